@@ -1,0 +1,75 @@
+# Host build of the VRduino toolkit: the Arduino libraries under lib/, their tests, the tools, the
+# virtual board, and the targets that cross-compile for the Teensy (firmware, bench-target).
+cmake_minimum_required(VERSION 3.16)
+project(vrduino_toolkit LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+# Every program lands in the build folder itself: build/vrduino-sim, build/vrduino-replay, ...
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+option(VRDUINO_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(VRDUINO_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The project's own code is built with these; third-party headers are included as SYSTEM.
+set(VRDUINO_WARNINGS -Wall -Wextra -Wdouble-promotion -Wshadow -Werror)
+function(vrduino_warnings target)
+  target_compile_options(${target} PRIVATE ${VRDUINO_WARNINGS})
+endfunction()
+
+# Each folder lib/<Name>/ is an Arduino library (library.properties, code in src/). It becomes the
+# static library <Name>, linked to the libraries its `depends=` line names.
+file(GLOB vrduino_library_files ${CMAKE_SOURCE_DIR}/lib/*/library.properties)
+set(VRDUINO_LIBRARIES "")
+foreach(props ${vrduino_library_files})
+  get_filename_component(dir ${props} DIRECTORY)
+  get_filename_component(name ${dir} NAME)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${dir}/src/*.cpp)
+  if(sources)
+    add_library(${name} STATIC ${sources})
+    target_include_directories(${name} PUBLIC ${dir}/src)
+  else()
+    add_library(${name} INTERFACE)
+    target_include_directories(${name} INTERFACE ${dir}/src)
+  endif()
+  list(APPEND VRDUINO_LIBRARIES ${name})
+endforeach()
+foreach(props ${vrduino_library_files})
+  get_filename_component(dir ${props} DIRECTORY)
+  get_filename_component(name ${dir} NAME)
+  file(STRINGS ${props} depends_line REGEX "^depends=")
+  get_target_property(kind ${name} TYPE)
+  if(kind STREQUAL "INTERFACE_LIBRARY")
+    set(scope INTERFACE)
+  else()
+    set(scope PUBLIC)
+    vrduino_warnings(${name})
+  endif()
+  if(depends_line)
+    string(REGEX REPLACE "^depends=" "" depends "${depends_line}")
+    string(REPLACE "," ";" depends "${depends}")
+    foreach(dep ${depends})
+      string(STRIP "${dep}" dep)
+      if(TARGET ${dep})
+        target_link_libraries(${name} ${scope} ${dep})
+      endif()
+    endforeach()
+  endif()
+endforeach()
+
+enable_testing()
+
+# Further parts of the build, each in its own folder.
+foreach(part host test tools firmware bench)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()

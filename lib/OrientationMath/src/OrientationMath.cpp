@@ -1,0 +1,89 @@
+#include "OrientationMath.h"
+
+#include <math.h>
+
+namespace {
+
+bool isFinite(Scalar v) { return v - v == 0.0f; }
+bool allFinite3(const Scalar v[3]) { return isFinite(v[0]) && isFinite(v[1]) && isFinite(v[2]); }
+bool validStep(Scalar dt) { return isFinite(dt) && dt >= 0.0f; }
+
+const Scalar kMinRateDps = 1e-8f;
+const Scalar kMinAccSquared = 1e-12f;  // (1e-6 m/s²)²: below this the direction of gravity is unknown
+
+// q · qΔ for a gyro sample; returns false (q untouched) when there is nothing to integrate.
+bool integrateGyro(Quaternion& q, const Scalar gyr[3], Scalar deltaT) {
+  if (!allFinite3(gyr) || !validStep(deltaT)) return false;
+  const Scalar rate = sqrtf(gyr[0] * gyr[0] + gyr[1] * gyr[1] + gyr[2] * gyr[2]);
+  if (!(rate >= kMinRateDps) || deltaT == 0.0f) return false;
+  const Scalar inv = 1.0f / rate;
+  const Quaternion qDelta = Quaternion().setFromAngleAxis(rate * deltaT, gyr[0] * inv, gyr[1] * inv, gyr[2] * inv);
+  q = Quaternion::multiply(q, qDelta);
+  return true;
+}
+
+}  // namespace
+
+Scalar computeFlatlandRollGyr(Scalar flatlandRollGyrPrev, const Scalar gyr[3], Scalar deltaT) {
+  if (!isFinite(gyr[2]) || !validStep(deltaT)) return flatlandRollGyrPrev;
+  return flatlandRollGyrPrev + gyr[2] * deltaT;
+}
+
+Scalar computeFlatlandRollAcc(const Scalar acc[3]) {
+  if (!isFinite(acc[0]) || !isFinite(acc[1])) return 0.0f;
+  return atan2f(acc[0], acc[1]) * vrmath::kDegPerRad;  // atan2f(0, 0) is 0
+}
+
+Scalar computeFlatlandRollComp(Scalar flatlandRollCompPrev, const Scalar gyr[3], Scalar flatlandRollAcc,
+                               Scalar deltaT, Scalar alpha) {
+  const Scalar predicted = computeFlatlandRollGyr(flatlandRollCompPrev, gyr, deltaT);
+  if (!isFinite(flatlandRollAcc) || !isFinite(alpha)) return predicted;
+  return alpha * predicted + (1.0f - alpha) * flatlandRollAcc;
+}
+
+Scalar computeAccPitch(const Scalar acc[3]) {
+  if (!allFinite3(acc)) return 0.0f;
+  const Scalar horizontal = sqrtf(acc[0] * acc[0] + acc[1] * acc[1]);
+  const Scalar signY = acc[1] < 0.0f ? -1.0f : 1.0f;
+  return -atan2f(acc[2], signY * horizontal) * vrmath::kDegPerRad;
+}
+
+Scalar computeAccRoll(const Scalar acc[3]) { return computeFlatlandRollAcc(acc); }
+
+void updateQuaternionGyr(Quaternion& q, const Scalar gyr[3], Scalar deltaT) {
+  if (integrateGyro(q, gyr, deltaT)) q.normalize();
+}
+
+void updateQuaternionComp(Quaternion& q, const Scalar gyr[3], const Scalar acc[3], Scalar deltaT, Scalar alpha) {
+  // (i)-(ii) gyro update.
+  integrateGyro(q, gyr, deltaT);
+  if (!allFinite3(acc) || !isFinite(alpha)) {
+    q.normalize();
+    return;
+  }
+  // (iii)-(iv) accelerometer as a vector quaternion, rotated into the world and normalised.
+  const Scalar n2 = acc[0] * acc[0] + acc[1] * acc[1] + acc[2] * acc[2];
+  if (!(n2 > kMinAccSquared)) {
+    q.normalize();
+    return;
+  }
+  Quaternion aWorld = Quaternion(0.0f, acc[0], acc[1], acc[2]).rotate(q);
+  const Scalar len = sqrtf(aWorld.q[1] * aWorld.q[1] + aWorld.q[2] * aWorld.q[2] + aWorld.q[3] * aWorld.q[3]);
+  const Scalar ax = aWorld.q[1] / len, ay = aWorld.q[2] / len, az = aWorld.q[3] / len;
+  // (v) angle to +y from the dot product (a·y = ay).
+  Scalar c = ay;
+  if (c > 1.0f) c = 1.0f;
+  if (c < -1.0f) c = -1.0f;
+  const Scalar phiDeg = acosf(c) * vrmath::kDegPerRad;
+  // (vi) axis a × y = (−az, 0, ax), normalised.
+  const Scalar nx = -az, nz = ax;
+  const Scalar nLen = sqrtf(nx * nx + nz * nz);
+  if (!(nLen > 1e-20f)) {  // a_w along ±y: nothing to correct (+y) or axis undefined (−y)
+    q.normalize();
+    return;
+  }
+  // (vii) world-frame tilt correction, pre-multiplied.
+  const Quaternion qTilt = Quaternion().setFromAngleAxis((1.0f - alpha) * phiDeg, nx / nLen, 0.0f, nz / nLen);
+  q = Quaternion::multiply(qTilt, q);
+  q.normalize();
+}

@@ -1,0 +1,81 @@
+#include "OrientationTracker.h"
+
+#include "OrientationMath.h"
+
+namespace {
+bool isFinite(Scalar v) { return v - v == 0.0f; }
+bool sampleFinite(const ImuSample& s) {
+  for (int i = 0; i < 3; ++i)
+    if (!isFinite(s.gyr[i]) || !isFinite(s.acc[i])) return false;
+  return true;
+}
+}  // namespace
+
+OrientationTracker::OrientationTracker(ImuSource& imuSource, Clock& clk, Scalar alphaImuFilter)
+    : imu(imuSource), clock(clk), alpha(alphaImuFilter) {}
+
+bool OrientationTracker::measureImuBiasVariance() {
+  ImuStatistics stats;
+  uint32_t failed = 0;
+  while (stats.count() < kCalibrationSamples) {
+    ImuSample s;
+    if (!imu.read(s)) {
+      if (++failed >= kMaxFailedReads) return false;
+      continue;
+    }
+    failed = 0;
+    if (sampleFinite(s)) stats.add(s);
+  }
+  setImuBiasVariance(stats);
+  return true;
+}
+
+void OrientationTracker::setImuBiasVariance(const ImuStatistics& stats) {
+  stats.gyrMean(gyrBias);
+  stats.gyrVariance(gyrVariance);
+  stats.accMean(accBias);
+  stats.accVariance(accVariance);
+  haveTimeImu = false;
+}
+
+void OrientationTracker::setImuBias(const Scalar bias[3]) {
+  for (int i = 0; i < 3; ++i) gyrBias[i] = bias[i];
+}
+
+bool OrientationTracker::updateImuVariables() {
+  ImuSample s;
+  if (!imu.read(s) || !sampleFinite(s)) return false;
+  const uint32_t now = clock.micros();
+  for (int i = 0; i < 3; ++i) {
+    gyr[i] = s.gyr[i] - gyrBias[i];
+    acc[i] = s.acc[i];
+  }
+  if (haveTimeImu) {
+    const uint32_t elapsedUs = now - previousTimeImu;  // wrap-safe in uint32_t
+    deltaT = static_cast<Scalar>(elapsedUs) * 1e-6f;
+    if (deltaT > kMaxDeltaT) deltaT = kMaxDeltaT;
+  } else {
+    deltaT = 0.0f;
+    haveTimeImu = true;
+  }
+  previousTimeImu = now;
+  return true;
+}
+
+void OrientationTracker::updateOrientation() {
+  flatlandRollGyr = computeFlatlandRollGyr(flatlandRollGyr, gyr, deltaT);
+  flatlandRollAcc = computeFlatlandRollAcc(acc);
+  flatlandRollComp = computeFlatlandRollComp(flatlandRollComp, gyr, flatlandRollAcc, deltaT, alpha);
+  updateQuaternionGyr(quaternionGyr, gyr, deltaT);
+  eulerAcc[0] = computeAccPitch(acc);
+  eulerAcc[1] = 0.0f;
+  eulerAcc[2] = computeAccRoll(acc);
+  updateQuaternionComp(quaternionComp, gyr, acc, deltaT, alpha);
+}
+
+void OrientationTracker::resetOrientation() {
+  flatlandRollGyr = flatlandRollAcc = flatlandRollComp = 0.0f;
+  quaternionGyr = Quaternion();
+  eulerAcc[0] = eulerAcc[1] = eulerAcc[2] = 0.0f;
+  quaternionComp = Quaternion();
+}
