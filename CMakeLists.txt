@@ -68,7 +68,7 @@ endforeach()
 enable_testing()
 
 # Further parts of the build, each in its own folder.
-foreach(part host test tools firmware bench)
+foreach(part host tools test firmware bench)
   if(EXISTS ${CMAKE_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -1,0 +1,7 @@
+# Each subfolder with a CMakeLists.txt is one part (a host library or a command-line tool).
+file(GLOB parts LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(part ${parts})
+  if(IS_DIRECTORY ${part} AND EXISTS ${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
