@@ -1,3 +1,6 @@
+# Host-only code: each subfolder with a CMakeLists.txt is one library; it registers itself with
+#   set_property(GLOBAL APPEND PROPERTY VRDUINO_HOST_LIBRARIES <target>)
+# so that every test under test/ links it.
 # Each subfolder with a CMakeLists.txt is one part (a host library or a command-line tool).
 file(GLOB parts LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(part ${parts})
