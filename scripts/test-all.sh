@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Sets up and runs every test of the VRduino toolkit on a Debian 12 machine:
+#   1. installs what is missing (scripts/install-deps.sh all),
+#   2. host build + unit/integration tests (ctest),
+#   3. the same suite under AddressSanitizer + UndefinedBehaviorSanitizer,
+#   4. the Teensy 3.2 / 4.0 firmware cross-build (sizes, no double-precision routines),
+#   5. builds the benchmarks (they are run by hand: see docs/performance.md),
+#   6. the web tests: node unit tests and the end-to-end browser tests.
+# Usage: scripts/test-all.sh [--no-sanitize]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+sanitize=1
+for arg in "$@"; do
+  case "$arg" in
+    --no-sanitize) sanitize=0 ;;
+    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    *) echo "test-all: unknown option '$arg'" >&2; exit 2 ;;
+  esac
+done
+
+jobs=$(nproc 2>/dev/null || echo 2)
+step() { printf '\n=== %s ===\n' "$*"; }
+
+step "dependencies"
+scripts/install-deps.sh all
+
+step "host build"
+cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+cmake --build build -j"$jobs"
+
+step "host tests"
+ctest --test-dir build --output-on-failure -j"$jobs"
+
+if [ "$sanitize" -eq 1 ]; then
+  step "host tests under AddressSanitizer + UndefinedBehaviorSanitizer"
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DVRDUINO_SANITIZE=ON >/dev/null
+  cmake --build build-asan -j"$jobs"
+  ctest --test-dir build-asan --output-on-failure -j"$jobs"
+fi
+
+if [ -f firmware/CMakeLists.txt ]; then
+  step "firmware for Teensy 3.2 and 4.0"
+  cmake --build build --target firmware
+fi
+
+if [ -f bench/CMakeLists.txt ]; then
+  step "benchmarks (build only)"
+  cmake --build build --target bench-target-build bench-host -j"$jobs"
+fi
+
+if [ -f web/package.json ]; then
+  step "web tests (node unit tests and headless-browser end-to-end tests)"
+  (cd web && npm test)
+fi
+
+printf '\nAll test steps passed.\n'
