@@ -53,9 +53,11 @@ if [ -n "$missing" ]; then
 fi
 
 node_major=$(node -p 'process.versions.node.split(".")[0]' 2>/dev/null || echo 0)
-if [ "$node_major" -lt 20 ]; then
-  echo "install-deps: Node.js $(node --version 2>/dev/null) is too old; serialport 13 needs Node.js 20 or newer" >&2
+if [ "$node_major" -lt 18 ]; then
+  echo "install-deps: Node.js $(node --version 2>/dev/null || echo missing) is too old; the web bridge needs 18 or newer (20 recommended)" >&2
   exit 1
+elif [ "$node_major" -lt 20 ]; then
+  echo "install-deps: note: Node.js $(node --version) is older than serialport 13 asks for (20); it usually works, Node.js 20 is what CI uses" >&2
 fi
 
 if [ "$want" = web ] || [ "$want" = all ]; then
