@@ -4,6 +4,26 @@
 
 namespace {
 bool isFinite(Scalar v) { return v - v == 0.0f; }  // false for NaN and ±inf; cheap without libm
+
+// |q|² is used directly when it is a comfortable float; outside this range it has overflowed,
+// underflowed or lost precision, and the slow path below rescales first.
+const Scalar kMinSquaredNorm = 1e-30f;
+const Scalar kMaxSquaredNorm = 1e30f;
+bool squaredNormUsable(Scalar n2) { return n2 > kMinSquaredNorm && n2 < kMaxSquaredNorm; }
+
+// Slow path for a quaternion whose squared length is not usable: q / max|component| has a
+// squared length in [1, 4]. Returns false when q is zero or has a non-finite component.
+bool rescaled(const Quaternion& in, Quaternion& unitish, Scalar& scale) {
+  scale = 0.0f;
+  for (Scalar c : in.q) {
+    if (!isFinite(c)) return false;
+    const Scalar a = fabsf(c);
+    if (a > scale) scale = a;
+  }
+  if (!(scale > 0.0f)) return false;
+  for (int i = 0; i < 4; ++i) unitish.q[i] = in.q[i] / scale;  // divide: 1/scale may overflow
+  return true;
+}
 }  // namespace
 
 Quaternion::Quaternion() : q{1.0f, 0.0f, 0.0f, 0.0f} {}
@@ -31,13 +51,24 @@ Quaternion& Quaternion::setFromAngleAxis(Scalar angleDeg, Scalar vx, Scalar vy, 
   return *this;
 }
 
-Scalar Quaternion::length() const { return sqrtf(dot(*this)); }
+Scalar Quaternion::length() const {
+  const Scalar n2 = dot(*this);
+  if (squaredNormUsable(n2)) return sqrtf(n2);
+  Quaternion p;
+  Scalar scale;
+  if (!rescaled(*this, p, scale)) return n2 == 0.0f ? 0.0f : sqrtf(n2);  // 0, or inf/NaN as given
+  return scale * sqrtf(p.dot(p));
+}
 
 Quaternion& Quaternion::normalize() {
-  const Scalar n2 = dot(*this);
-  if (!(n2 > 1e-30f) || !isFinite(n2)) {
-    *this = Quaternion();
-    return *this;
+  Scalar n2 = dot(*this);
+  if (!squaredNormUsable(n2)) {
+    Scalar scale;
+    if (!rescaled(*this, *this, scale)) {
+      *this = Quaternion();
+      return *this;
+    }
+    n2 = dot(*this);
   }
   const Scalar inv = 1.0f / sqrtf(n2);
   for (Scalar& c : q) c *= inv;
@@ -46,8 +77,20 @@ Quaternion& Quaternion::normalize() {
 
 Quaternion& Quaternion::inverse() {
   const Scalar n2 = dot(*this);
-  if (!(n2 > 1e-30f) || !isFinite(n2)) {
-    *this = Quaternion();
+  if (!squaredNormUsable(n2)) {
+    // conj(q)/|q|² = conj(q̂)/|q| with q̂ = q/|q|; identity when that is not a finite, non-zero
+    // quaternion (q zero or non-finite, or |q| beyond float range either way).
+    const Scalar len = length();
+    const Scalar invLen = 1.0f / len;
+    if (!isFinite(len) || !(len > 0.0f) || !isFinite(invLen) || !(invLen > 0.0f)) {
+      *this = Quaternion();
+      return *this;
+    }
+    normalize();
+    q[0] *= invLen;
+    q[1] *= -invLen;
+    q[2] *= -invLen;
+    q[3] *= -invLen;
     return *this;
   }
   const Scalar inv = 1.0f / n2;
@@ -68,6 +111,14 @@ Quaternion Quaternion::multiply(const Quaternion& a, const Quaternion& b) {
 }
 
 Quaternion Quaternion::rotate(const Quaternion& r) const {
+  if (!squaredNormUsable(r.dot(r))) {
+    Quaternion p;
+    Scalar scale;
+    // A zero or non-finite r has no inverse: rotate by nothing.
+    if (!rescaled(r, p, scale)) return *this;
+    // r and r/scale are the same rotation.
+    return rotate(p);
+  }
   Quaternion rInv = r;
   rInv.inverse();
   return multiply(multiply(r, *this), rInv);

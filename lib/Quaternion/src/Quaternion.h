@@ -24,14 +24,17 @@ class Quaternion {
   // normalised here. A zero or non-finite axis, or a non-finite angle, gives the identity.
   Quaternion& setFromAngleAxis(Scalar angleDeg, Scalar vx, Scalar vy, Scalar vz);
 
-  // Euclidean norm sqrt(w² + x² + y² + z²).
+  // Euclidean norm sqrt(w² + x² + y² + z²), also for components so large or small that their
+  // squares would overflow or underflow a float; inf or NaN when a component is.
   Scalar length() const;
 
-  // Scales *this to unit length. A quaternion of zero or non-finite length becomes the identity.
+  // Scales *this to unit length (any finite, non-zero quaternion, however large or small).
+  // A zero quaternion, or one with a non-finite component, becomes the identity.
   Quaternion& normalize();
 
   // Sets *this to its multiplicative inverse conj(q) / |q|² (for a unit quaternion, the opposite
-  // rotation). A quaternion of zero or non-finite length becomes the identity.
+  // rotation). A zero quaternion, one with a non-finite component, or one whose inverse is not a
+  // finite non-zero float quaternion, becomes the identity.
   Quaternion& inverse();
 
   // The Hamilton product a · b (first b, then a, when both act as rotations on a vector).
@@ -39,7 +42,8 @@ class Quaternion {
   static Quaternion multiply(const Quaternion& a, const Quaternion& b);
 
   // r · this · r⁻¹: *this (typically a vector quaternion (0, x, y, z)) rotated by r.
-  // *this is left unchanged. r need not be unit length (r⁻¹ is the true inverse).
+  // *this is left unchanged. r need not be unit length (r⁻¹ is the true inverse). A zero or
+  // non-finite r is no rotation: the result is *this.
   Quaternion rotate(const Quaternion& r) const;
 
   // (w, −x, −y, −z): the inverse of a unit quaternion, without the division.
