@@ -9,6 +9,10 @@ bool allFinite3(const Scalar v[3]) { return isFinite(v[0]) && isFinite(v[1]) && 
 bool validStep(Scalar dt) { return isFinite(dt) && dt >= 0.0f; }
 
 const Scalar kMinRateDps = 1e-8f;
+
+// alpha outside [0, 1] would make the filter error grow (alpha > 1) or flip sign every sample
+// (alpha < 0): it is clamped.
+Scalar clampAlpha(Scalar alpha) { return alpha < 0.0f ? 0.0f : (alpha > 1.0f ? 1.0f : alpha); }
 const Scalar kMinAccSquared = 1e-12f;  // (1e-6 m/s²)²: below this the direction of gravity is unknown
 
 // q · qΔ for a gyro sample; returns false (q untouched) when there is nothing to integrate.
@@ -36,8 +40,10 @@ Scalar computeFlatlandRollAcc(const Scalar acc[3]) {
 
 Scalar computeFlatlandRollComp(Scalar flatlandRollCompPrev, const Scalar gyr[3], Scalar flatlandRollAcc,
                                Scalar deltaT, Scalar alpha) {
+  if (!isFinite(gyr[2]) || !validStep(deltaT)) return flatlandRollCompPrev;  // sample ignored
   const Scalar predicted = computeFlatlandRollGyr(flatlandRollCompPrev, gyr, deltaT);
   if (!isFinite(flatlandRollAcc) || !isFinite(alpha)) return predicted;
+  alpha = clampAlpha(alpha);
   return alpha * predicted + (1.0f - alpha) * flatlandRollAcc;
 }
 
@@ -55,6 +61,8 @@ void updateQuaternionGyr(Quaternion& q, const Scalar gyr[3], Scalar deltaT) {
 }
 
 void updateQuaternionComp(Quaternion& q, const Scalar gyr[3], const Scalar acc[3], Scalar deltaT, Scalar alpha) {
+  // A non-finite gyro sample or time step, or a negative one, is ignored: q is kept.
+  if (!allFinite3(gyr) || !validStep(deltaT)) return;
   // (i)-(ii) gyro update.
   integrateGyro(q, gyr, deltaT);
   if (!allFinite3(acc) || !isFinite(alpha)) {
@@ -70,20 +78,18 @@ void updateQuaternionComp(Quaternion& q, const Scalar gyr[3], const Scalar acc[3
   Quaternion aWorld = Quaternion(0.0f, acc[0], acc[1], acc[2]).rotate(q);
   const Scalar len = sqrtf(aWorld.q[1] * aWorld.q[1] + aWorld.q[2] * aWorld.q[2] + aWorld.q[3] * aWorld.q[3]);
   const Scalar ax = aWorld.q[1] / len, ay = aWorld.q[2] / len, az = aWorld.q[3] / len;
-  // (v) angle to +y from the dot product (a·y = ay).
-  Scalar c = ay;
-  if (c > 1.0f) c = 1.0f;
-  if (c < -1.0f) c = -1.0f;
-  const Scalar phiDeg = acosf(c) * vrmath::kDegPerRad;
-  // (vi) axis a × y = (−az, 0, ax), normalised.
+  // (vi) axis a × y = (−az, 0, ax); its length is sin φ.
   const Scalar nx = -az, nz = ax;
   const Scalar nLen = sqrtf(nx * nx + nz * nz);
   if (!(nLen > 1e-20f)) {  // a_w along ±y: nothing to correct (+y) or axis undefined (−y)
     q.normalize();
     return;
   }
+  // (v) angle φ between a_w and +y. atan2(|a × y|, a·y) rather than acos(a·y): acos loses the
+  // small angles (cos φ rounds to 1 in float below about 0.02°), where the filter settles.
+  const Scalar phiDeg = atan2f(nLen, ay) * vrmath::kDegPerRad;
   // (vii) world-frame tilt correction, pre-multiplied.
-  const Quaternion qTilt = Quaternion().setFromAngleAxis((1.0f - alpha) * phiDeg, nx / nLen, 0.0f, nz / nLen);
+  const Quaternion qTilt = Quaternion().setFromAngleAxis((1.0f - clampAlpha(alpha)) * phiDeg, nx / nLen, 0.0f, nz / nLen);
   q = Quaternion::multiply(qTilt, q);
   q.normalize();
 }

@@ -3,10 +3,12 @@
 // Units: angles in degrees, angular rate in deg/s, acceleration in m/s², time step in seconds.
 // Frames: q maps sensor coordinates to the world; the world is y-up, so a board at rest reads
 // about +9.81 m/s² along the sensor axis that points up. alpha is the gyro's weight per sample
-// (1 = gyro only, 0 = accelerometer only).
+// (1 = gyro only, 0 = accelerometer only); a finite alpha outside [0, 1] is clamped to it.
 //
-// Bad input keeps the state: a non-finite sample or time step, or a negative time step, leaves
+// Bad input keeps the state: a non-finite gyro sample or time step, or a negative time step, leaves
 // the estimate as it was (the flatland functions return prev); values are never NaN afterwards.
+// A time step of 0 integrates nothing, but the accelerometer correction of the complementary
+// filters still applies (the first sample after start has deltaT = 0).
 #ifndef VRDUINO_ORIENTATION_MATH_H
 #define VRDUINO_ORIENTATION_MATH_H
 
@@ -20,7 +22,7 @@ Scalar computeFlatlandRollGyr(Scalar flatlandRollGyrPrev, const Scalar gyr[3], S
 Scalar computeFlatlandRollAcc(const Scalar acc[3]);
 
 // Flatland complementary filter: alpha·(prevComp + gyr[2]·dt) + (1 − alpha)·rollAcc, integrated
-// from the previous complementary estimate. A non-finite rollAcc is ignored (gyro only).
+// from the previous complementary estimate. A non-finite rollAcc or alpha is ignored (gyro only).
 Scalar computeFlatlandRollComp(Scalar flatlandRollCompPrev, const Scalar gyr[3], Scalar flatlandRollAcc,
                                Scalar deltaT, Scalar alpha);
 
@@ -40,8 +42,8 @@ void updateQuaternionGyr(Quaternion& q, const Scalar gyr[3], Scalar deltaT);
 //   qω = q · qΔ (gyro update as above); a_w = normalize(qω · (0, acc) · qω⁻¹);
 //   φ = angle between a_w and +y; n = normalize(a_w × +y);
 //   q ← normalize(qt · qω), qt the rotation by (1 − alpha)·φ about n (a world-frame correction).
-// Free fall (|acc| ≈ 0), a non-finite acc, or a_w exactly along −y (n undefined) skip the
-// correction for that sample: only the gyro update is applied.
+// Free fall (|acc| ≈ 0), a non-finite acc or alpha, or a_w exactly along −y (n undefined) skip
+// the correction for that sample: only the gyro update is applied.
 void updateQuaternionComp(Quaternion& q, const Scalar gyr[3], const Scalar acc[3], Scalar deltaT, Scalar alpha);
 
 #endif
