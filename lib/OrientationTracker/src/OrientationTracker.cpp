@@ -19,12 +19,14 @@ bool OrientationTracker::measureImuBiasVariance() {
   uint32_t failed = 0;
   while (stats.count() < kCalibrationSamples) {
     ImuSample s;
-    if (!imu.read(s)) {
+    // A read without a sample and a non-finite sample both count as a failed read: an IMU that
+    // only returns garbage must not keep this loop running forever.
+    if (!imu.read(s) || !sampleFinite(s)) {
       if (++failed >= kMaxFailedReads) return false;
       continue;
     }
     failed = 0;
-    if (sampleFinite(s)) stats.add(s);
+    stats.add(s);
   }
   setImuBiasVariance(stats);
   return true;
@@ -38,8 +40,11 @@ void OrientationTracker::setImuBiasVariance(const ImuStatistics& stats) {
   haveTimeImu = false;
 }
 
-void OrientationTracker::setImuBias(const Scalar bias[3]) {
+bool OrientationTracker::setImuBias(const Scalar bias[3]) {
+  for (int i = 0; i < 3; ++i)
+    if (!isFinite(bias[i])) return false;
   for (int i = 0; i < 3; ++i) gyrBias[i] = bias[i];
+  return true;
 }
 
 bool OrientationTracker::updateImuVariables() {

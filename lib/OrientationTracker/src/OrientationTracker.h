@@ -31,14 +31,16 @@ class OrientationTracker {
   // Reads kCalibrationSamples consecutive samples (the board must be at rest) and stores the mean
   // and unbiased variance of each gyro and accelerometer axis. Only the gyro bias is subtracted
   // from later samples. Non-finite samples are skipped. Returns false, keeping the previous values,
-  // when the IMU stops delivering samples. The next sample after it starts a new time base.
+  // when the IMU stops delivering usable samples (kMaxFailedReads reads in a row without a sample
+  // or with a non-finite one). After a success the next sample starts a new time base.
   bool measureImuBiasVariance();
 
   // Stores a bias/variance measured elsewhere (an incremental calibration, EEPROM).
   void setImuBiasVariance(const ImuStatistics& stats);
 
-  // Sets the gyro bias (deg/s) by hand, e.g. from the sketch's gyrBiasSet.
-  void setImuBias(const Scalar gyrBias[3]);
+  // Sets the gyro bias (deg/s) by hand, e.g. from the sketch's gyrBiasSet. A bias with a
+  // non-finite component is refused (returns false, the previous bias is kept).
+  bool setImuBias(const Scalar gyrBias[3]);
 
   // Reads one sample, subtracts the gyro bias and updates deltaT (s) from the clock, read once.
   // The first sample after start, calibration or resetTime() has deltaT = 0. Returns false when
