@@ -1,0 +1,139 @@
+// The VRduino serial protocol (docs/protocol.md) as seen by the bridge and the pages:
+// the command bytes a host may send, the stream modes, and a strict parser for the lines the
+// board prints. Plain ES module without dependencies, so Node (bridge, tests) and the
+// browser (pages) import the same file.
+
+/** Stream modes by number, as acknowledged by the board with `# mode N NAME`. */
+export const STREAM_MODES = Object.freeze({
+  0: 'INFO', 1: 'FLAT', 2: 'THREED', 3: 'GYR', 4: 'ACC', 5: 'QC', 6: 'RAW', 7: 'HEAD',
+});
+
+/** Every byte the board understands; the bridge forwards only these from pages. */
+export const COMMAND_BYTES = Object.freeze(['0', '1', '2', '3', '4', '5', '6', '7', 'r', 'b', '?']);
+
+const COMMAND_SET = new Set(COMMAND_BYTES);
+
+/** True when `text` is exactly one protocol command byte. */
+export function isCommandByte(text) {
+  return typeof text === 'string' && text.length === 1 && COMMAND_SET.has(text);
+}
+
+/** Longest line the board prints is a HEAD line (< 120 bytes); anything much longer is noise. */
+export const MAX_LINE_BYTES = 256;
+
+// Line layouts: prefix token, then the number of numeric fields and which of them are integers.
+// `fields` names the values (in order) for convenience; `values` keeps them as an array.
+const LAYOUTS = {
+  'nReads/sec:': { kind: 'INFO_RATE', fields: ['n'], integer: [0] },
+  'GYR_BIAS:': { kind: 'GYR_BIAS', fields: ['x', 'y', 'z'] },
+  'GYR_VAR:': { kind: 'GYR_VAR', fields: ['x', 'y', 'z'] },
+  'ACC_BIAS:': { kind: 'ACC_BIAS', fields: ['x', 'y', 'z'] },
+  'ACC_VAR:': { kind: 'ACC_VAR', fields: ['x', 'y', 'z'] },
+  QG: { kind: 'QG', fields: ['w', 'x', 'y', 'z'] },
+  EA: { kind: 'EA', fields: ['pitch', 'yaw', 'roll'] },
+  QC: { kind: 'QC', fields: ['w', 'x', 'y', 'z'] },
+  QH: { kind: 'QH', fields: ['w', 'x', 'y', 'z'] },
+  'GYR:': { kind: 'GYR', fields: ['x', 'y', 'z'] },
+  'ACC:': { kind: 'ACC', fields: ['x', 'y', 'z'] },
+  RAW: { kind: 'RAW', fields: ['t', 'gx', 'gy', 'gz', 'ax', 'ay', 'az'], integer: [0] },
+  HEAD: {
+    kind: 'HEAD',
+    fields: ['t', 'hw', 'hx', 'hy', 'hz', 'cw', 'cx', 'cy', 'cz', 'wx', 'wy', 'wz'],
+    integer: [0],
+  },
+};
+
+// FLAT carries labelled values, in this order.
+const FLAT_LABELS = ['gyr:', 'acc:', 'comp:'];
+
+const DECIMAL = /^[-+]?(?:\d+\.?\d*|\.\d+)$/;
+const UNSIGNED = /^\d+$/;
+const UINT32_MAX = 4294967295;
+
+// The firmware prints non-finite floats as nan, inf and -inf (docs/protocol.md, golden lines).
+const NON_FINITE = { nan: NaN, inf: Infinity, '-inf': -Infinity };
+
+function parseDecimal(token) {
+  if (Object.hasOwn(NON_FINITE, token)) return NON_FINITE[token];
+  if (!DECIMAL.test(token)) return null;
+  const v = Number(token);
+  return Number.isFinite(v) ? v : null;
+}
+
+function parseUnsigned(token) {
+  if (!UNSIGNED.test(token)) return null;
+  const v = Number(token);
+  return v <= UINT32_MAX ? v : null;
+}
+
+function build(kind, fieldNames, values, line) {
+  const fields = {};
+  fieldNames.forEach((name, i) => { fields[name] = values[i]; });
+  return { kind, values, fields, line };
+}
+
+/**
+ * Parses one line (without its line ending; a trailing CR is tolerated).
+ * Returns `{kind, values, fields, line}` for a data line, `{kind: 'MESSAGE', text, mode?, line}`
+ * for a `# ` message (with `mode: {number, name}` for a mode acknowledgement), or null when the
+ * line is not a protocol line (garbage, wrong field count, non-numeric field). `nan`, `inf` and
+ * `-inf` fields are protocol (the formatter prints them) and parse to NaN/±Infinity: users of the
+ * values must check `allFinite` before applying them.
+ */
+export function parseLine(rawLine) {
+  if (typeof rawLine !== 'string') return null;
+  const line = rawLine.endsWith('\r') ? rawLine.slice(0, -1) : rawLine;
+  if (line.length === 0 || line.length > MAX_LINE_BYTES) return null;
+  if (line.startsWith('#')) {
+    // Messages for people: printable text only, so binary noise that happens to start with '#' is refused.
+    if (!/^#( [\x20-\x7e]*)?$/.test(line)) return null;
+    const text = line.slice(2);
+    const message = { kind: 'MESSAGE', text, line };
+    const ack = /^mode (\d+) ([A-Z]+)$/.exec(text);
+    if (ack) message.mode = { number: Number(ack[1]), name: ack[2] };
+    return message;
+  }
+  const tokens = line.split(' ');
+  if (tokens[0] === 'FLAT') {
+    if (tokens.length !== 1 + FLAT_LABELS.length) return null;
+    const values = [];
+    for (let i = 0; i < FLAT_LABELS.length; i++) {
+      const token = tokens[i + 1];
+      if (!token.startsWith(FLAT_LABELS[i])) return null;
+      const v = parseDecimal(token.slice(FLAT_LABELS[i].length));
+      if (v === null) return null;
+      values.push(v);
+    }
+    return build('FLAT', ['gyr', 'acc', 'comp'], values, line);
+  }
+  const layout = LAYOUTS[tokens[0]];
+  if (!layout || tokens.length !== 1 + layout.fields.length) return null;
+  const integer = new Set(layout.integer ?? []);
+  const values = [];
+  for (let i = 0; i < layout.fields.length; i++) {
+    const v = integer.has(i) ? parseUnsigned(tokens[i + 1]) : parseDecimal(tokens[i + 1]);
+    if (v === null) return null;
+    values.push(v);
+  }
+  return build(layout.kind, layout.fields, values, line);
+}
+
+/** True when every value of a parsed data line is a finite number. */
+export function allFinite(values) {
+  return Array.isArray(values) && values.every((v) => Number.isFinite(v));
+}
+
+/** Which stream mode a data line belongs to (a hint for status displays), or null. */
+export function modeOfKind(kind) {
+  switch (kind) {
+    case 'INFO_RATE': case 'GYR_BIAS': case 'GYR_VAR': case 'ACC_BIAS': case 'ACC_VAR': return 0;
+    case 'FLAT': return 1;
+    case 'QG': case 'EA': case 'QH': return 2;
+    case 'GYR': return 3;
+    case 'ACC': return 4;
+    case 'QC': return null; // both THREED and QC mode print QC lines
+    case 'RAW': return 6;
+    case 'HEAD': return 7;
+    default: return null;
+  }
+}

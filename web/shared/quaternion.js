@@ -1,0 +1,43 @@
+// Quaternion helpers for the pages and tests: scalar-first arrays [w, x, y, z], Hamilton product,
+// a quaternion maps sensor coordinates to the y-up world (same conventions as lib/Quaternion).
+
+export const IDENTITY = Object.freeze([1, 0, 0, 0]);
+
+export function multiply(a, b) {
+  const [aw, ax, ay, az] = a;
+  const [bw, bx, by, bz] = b;
+  return [
+    aw * bw - ax * bx - ay * by - az * bz,
+    aw * bx + ax * bw + ay * bz - az * by,
+    aw * by - ax * bz + ay * bw + az * bx,
+    aw * bz + ax * by - ay * bx + az * bw,
+  ];
+}
+
+export function conjugate(q) {
+  return [q[0], -q[1], -q[2], -q[3]];
+}
+
+export function normalize(q) {
+  const n = Math.hypot(q[0], q[1], q[2], q[3]);
+  if (!(n > 0) || !Number.isFinite(n)) return [1, 0, 0, 0];
+  return [q[0] / n, q[1] / n, q[2] / n, q[3] / n];
+}
+
+/** Rotation by `angleRad` about the unit vector `axis`. */
+export function fromAxisAngle(axis, angleRad) {
+  const s = Math.sin(angleRad / 2);
+  return [Math.cos(angleRad / 2), axis[0] * s, axis[1] * s, axis[2] * s];
+}
+
+/** Rotates the 3-vector v by the unit quaternion q (q ⊗ v ⊗ q*). */
+export function rotateVector(q, v) {
+  const r = multiply(multiply(q, [0, v[0], v[1], v[2]]), conjugate(q));
+  return [r[1], r[2], r[3]];
+}
+
+/** Angle in radians between two unit quaternions (as rotations, so q and −q are equal). */
+export function angleBetween(a, b) {
+  const d = Math.abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]);
+  return 2 * Math.acos(Math.min(1, d));
+}

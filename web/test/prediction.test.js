@@ -1,0 +1,96 @@
+// Prediction by constant-rate extrapolation, and the render page's head pose built on it.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { predictOrientation } from '../shared/prediction.js';
+import { HeadPose } from '../shared/head-pose.js';
+import { MinOffsetClock } from '../shared/clock-sync.js';
+import { parseLine } from '../shared/protocol.js';
+import { fromAxisAngle, multiply, normalize, angleBetween, conjugate } from '../shared/quaternion.js';
+
+const DEG = Math.PI / 180;
+
+// A constant-rate turn about a body axis: q(t) = q0 ⊗ exp(ω t), ω in sensor axes.
+const q0 = normalize([0.9, 0.1, -0.3, 0.2]);
+const rateDegS = [20, -150, 60];
+const speed = Math.hypot(...rateDegS) * DEG;
+const axis = rateDegS.map((r) => (r * DEG) / speed);
+const truth = (tS) => normalize(multiply(q0, fromAxisAngle(axis, speed * tS)));
+
+function headLine(tUs, qh, qc, rate) {
+  const f4 = (v) => v.toFixed(4);
+  return parseLine(`HEAD ${tUs} ${qh.map(f4).join(' ')} ${qc.map(f4).join(' ')} ${rate.map((v) => v.toFixed(2)).join(' ')}`);
+}
+
+test('prediction cancels a known delay on a constant-rate turn', () => {
+  for (const delayS of [0.005, 0.02, 0.05]) {
+    const sampleT = 1.234;
+    const late = truth(sampleT);
+    const lag = angleBetween(late, truth(sampleT + delayS)) / DEG;
+    assert.ok(Math.abs(lag - (speed / DEG) * delayS) < 1e-6, `unpredicted error is rate × delay (${lag}°)`);
+    const predicted = predictOrientation(late, rateDegS, delayS);
+    assert.ok(angleBetween(predicted, truth(sampleT + delayS)) < 1e-9, `delay ${delayS} s cancelled`);
+  }
+  // Zero horizon and zero rate change nothing; a wrong rate does not cancel the delay.
+  assert.deepEqual(predictOrientation(q0, rateDegS, 0), q0);
+  assert.deepEqual(predictOrientation(q0, [0, 0, 0], 0.05), q0);
+  assert.ok(angleBetween(predictOrientation(q0, [150, 20, 60], 0.05), truth(0.05)) > 5 * DEG);
+});
+
+test('the head pose follows QH by default, predicts to frame time, and can switch to QC and off', () => {
+  const transportMs = 8;   // known fixed part of the delay (configured as extraHorizonMs)
+  const boardStartUs = 4294000000; // the counter wraps during the run
+  const pose = new HeadPose({ extraHorizonMs: transportMs });
+  const courseQ = [1, 0, 0, 0];
+  let worstPredicted = 0;
+  let worstUnpredicted = 0;
+  for (let i = 0; i < 300; i++) {
+    const tS = i / 100;
+    const boardUs = (boardStartUs + Math.round(tS * 1e6)) >>> 0;
+    const jitterMs = (i * 7) % 5; // 0..4 ms above the fastest line
+    const arrivalMs = 50000 + tS * 1000 + transportMs + jitterMs;
+    assert.ok(pose.update(headLine(boardUs, truth(tS), courseQ, rateDegS), arrivalMs));
+    const frameMs = arrivalMs + 3; // the frame is drawn 3 ms after the line arrived
+    const shown = pose.orientationAt(frameMs);
+    // Truth at frame time: sample time + transport + jitter + 3 ms.
+    const atFrame = truth(tS + (transportMs + jitterMs + 3) / 1000);
+    if (i > 0) worstPredicted = Math.max(worstPredicted, angleBetween(shown, atFrame));
+    worstUnpredicted = Math.max(worstUnpredicted, angleBetween(truth(tS), atFrame));
+  }
+  assert.ok(worstUnpredicted / DEG > 1.5, `without prediction the page lags by ${worstUnpredicted / DEG}°`);
+  assert.ok(worstPredicted / DEG < 0.1, `with prediction the error is ${worstPredicted / DEG}°`);
+
+  pose.predict = false;
+  const last = truth(2.99);
+  assert.ok(angleBetween(pose.orientationAt(1e9), last) < 0.02 * DEG, 'prediction off shows the sample');
+  pose.setSource('QC');
+  pose.update(headLine(5, truth(1), courseQ, rateDegS), 1);
+  assert.ok(angleBetween(pose.orientationAt(2), courseQ) < 1e-9, 'follows QC after the switch');
+  assert.equal(pose.update(parseLine('QH 0.000 1.000 0.000 0.000'), 3), false, 'QH ignored while following QC');
+  assert.ok(pose.update(parseLine('QC 0.000 1.000 0.000 0.000'), 3), 'QC lines of THREED mode are followed');
+});
+
+test('re-centring makes the current orientation straight ahead', () => {
+  const pose = new HeadPose({ predict: false });
+  const q = fromAxisAngle([0, 1, 0], 40 * DEG);
+  pose.update(parseLine(`QH ${q.map((v) => v.toFixed(3)).join(' ')}`), 0);
+  assert.ok(angleBetween(pose.orientationAt(0), q) < 1e-3);
+  pose.recenter();
+  assert.ok(angleBetween(pose.orientationAt(0), [1, 0, 0, 0]) < 1e-9);
+  const further = multiply(q, fromAxisAngle([0, 1, 0], 10 * DEG));
+  pose.update(parseLine(`QH ${further.map((v) => v.toFixed(4)).join(' ')}`), 0);
+  const rel = pose.orientationAt(0);
+  assert.ok(Math.abs(angleBetween(rel, [1, 0, 0, 0]) / DEG - 10) < 0.05, 'later turns are relative to the new centre');
+  assert.ok(angleBetween(rel, multiply(conjugate(q), further)) < 1e-3);
+});
+
+test('minimum-offset clock: delays above the fastest line, across the counter wrap', () => {
+  const clock = new MinOffsetClock();
+  const delays = [5, 2, 9, 2, 30, 3];
+  const seen = delays.map((d, i) => {
+    const boardUs = (4294967000 + i * 1000) >>> 0; // wraps after the first sample
+    return clock.observe(boardUs, 1000 + i + d);
+  });
+  // After the fastest (2 ms) line has been seen, delays are measured above it.
+  assert.deepEqual(seen.slice(1), [0, 7, 0, 28, 1]);
+  assert.ok(Math.abs(clock.toLocalMs((4294967000 + 5000) >>> 0) - (1000 + 5 + 2)) < 1e-6);
+});

@@ -1,0 +1,102 @@
+// The line parser against the shared golden lines (test/data/protocol-golden.txt, written with the
+// firmware's formatter) and against malformed lines the bridge must drop.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync, existsSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { parseLine, isCommandByte, allFinite, COMMAND_BYTES, MAX_LINE_BYTES } from '../shared/protocol.js';
+
+const goldenPath = fileURLToPath(new URL('../../test/data/protocol-golden.txt', import.meta.url));
+
+function goldenNumber(token) {
+  const special = { nan: NaN, inf: Infinity, '-inf': -Infinity };
+  return Object.hasOwn(special, token) ? special[token] : Number(token);
+}
+
+function decimalsOf(token) {
+  const dot = token.indexOf('.');
+  return dot < 0 ? 0 : token.length - dot - 1;
+}
+
+test('golden lines parse to their values within half a unit of the last printed decimal', (t) => {
+  if (!existsSync(goldenPath)) {
+    t.skip(`golden file not there yet: ${goldenPath}`);
+    return;
+  }
+  const rows = readFileSync(goldenPath, 'utf8').split('\n')
+    .filter((l) => l.length > 0 && !l.startsWith('#'));
+  assert.ok(rows.length > 0, 'golden file has rows');
+  const kindsSeen = new Set();
+  for (const row of rows) {
+    const first = row.indexOf('|');
+    const second = row.indexOf('|', first + 1);
+    const kind = row.slice(0, first);
+    const values = row.slice(first + 1, second).trim().split(/\s+/).map(goldenNumber);
+    const line = row.slice(second + 1);
+    const parsed = parseLine(line);
+    assert.ok(parsed, `parses: ${line}`);
+    assert.equal(parsed.kind, kind, `kind of ${line}`);
+    assert.equal(parsed.values.length, values.length, `field count of ${line}`);
+    // The printed tokens (labels stripped) tell how many decimals each value was rounded to.
+    const tokens = line.split(' ').slice(1).map((tok) => tok.replace(/^[a-z]+:/, ''));
+    parsed.values.forEach((v, i) => {
+      // VALUES are float32 numbers (the firmware's Scalar); integers (counters, times) are exact.
+      const integerField = /^\d+$/.test(tokens[i]);
+      const expected = integerField ? values[i] : Math.fround(values[i]);
+      if (!Number.isFinite(expected)) {
+        assert.ok(Object.is(v, expected), `${kind} field ${i}: parsed ${v}, golden ${expected} in "${line}"`);
+        return;
+      }
+      const tolerance = 0.5 * 10 ** -decimalsOf(tokens[i]) + 1e-12 * Math.max(1, Math.abs(expected));
+      assert.ok(Math.abs(v - expected) <= tolerance,
+        `${kind} field ${i}: parsed ${v}, golden ${expected} (± ${tolerance}) in "${line}"`);
+    });
+    kindsSeen.add(kind);
+  }
+  for (const kind of ['QC', 'HEAD', 'RAW', 'FLAT']) assert.ok(kindsSeen.has(kind), `golden file covers ${kind}`);
+});
+
+test('well-formed lines of every kind parse with named fields', () => {
+  const head = parseLine('HEAD 4294967295 1.0000 0.0000 -0.0000 0.0000 0.7071 0.7071 0.0000 0.0000 10.50 -3.25 0.00');
+  assert.equal(head.kind, 'HEAD');
+  assert.equal(head.fields.t, 4294967295);
+  assert.equal(head.fields.cx, 0.7071);
+  assert.equal(head.fields.wy, -3.25);
+  const flat = parseLine('FLAT gyr:1.500 acc:-2.000 comp:0.250');
+  assert.deepEqual(flat.values, [1.5, -2, 0.25]);
+  assert.deepEqual(parseLine('nReads/sec: 1000').values, [1000]);
+  assert.deepEqual(parseLine('EA 10.000 -20.000 30.000').fields, { pitch: 10, yaw: -20, roll: 30 });
+  assert.deepEqual(parseLine('GYR: 0.100 0.200 0.300\r').values, [0.1, 0.2, 0.3]);
+  assert.equal(parseLine('RAW 123 1.000 2.000 3.000 0.1000 9.8100 0.0000').fields.ay, 9.81);
+});
+
+test('nan and inf fields are protocol but flagged as not finite', () => {
+  const line = parseLine('QC nan inf -inf 0.000');
+  assert.equal(line.kind, 'QC');
+  assert.ok(Number.isNaN(line.values[0]));
+  assert.equal(line.values[2], -Infinity);
+  assert.equal(allFinite(line.values), false);
+  assert.equal(allFinite(parseLine('QC 1.000 0.000 0.000 0.000').values), true);
+});
+
+test('messages are recognised, mode acknowledgements decoded', () => {
+  assert.deepEqual(parseLine('# mode 7 HEAD').mode, { number: 7, name: 'HEAD' });
+  assert.equal(parseLine('# ERROR: IMU not found').kind, 'MESSAGE');
+  assert.equal(parseLine('#').kind, 'MESSAGE');
+});
+
+test('malformed lines are refused', () => {
+  const bad = [
+    '', 'QC 1 0 0', 'QC 1 0 0 0 0', 'QC 1 0 x 0', 'QC NaN 0 0 0', 'QC Infinity 0 0 0', 'QC 1e3 0 0 0', 'QC 0x1 0 0 0',
+    'QC  1 0 0 0', 'qc 1 0 0 0', 'HEAD -5 1 0 0 0 1 0 0 0 0 0 0', 'HEAD 1.5 1 0 0 0 1 0 0 0 0 0 0',
+    'RAW 4294967296 0 0 0 0 0 0', 'FLAT acc:1 gyr:2 comp:3', 'FLAT gyr:1 acc:2', 'hello world',
+    '#garbage', '# \u0001binary', `QC ${'1'.repeat(MAX_LINE_BYTES)} 0 0 0`, '\u00ff\u00fe QC 1 0 0 0',
+  ];
+  for (const line of bad) assert.equal(parseLine(line), null, `refused: ${JSON.stringify(line)}`);
+  assert.equal(parseLine(undefined), null);
+});
+
+test('only the protocol command bytes are commands', () => {
+  for (const c of COMMAND_BYTES) assert.ok(isCommandByte(c), c);
+  for (const c of ['8', 'x', 'd', 'R', '\n', '\r', '', '12', ' ', 'rr']) assert.equal(isCommandByte(c), false, JSON.stringify(c));
+});
