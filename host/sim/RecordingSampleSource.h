@@ -1,0 +1,32 @@
+// A SampleSource that replays a recording: each instant gets the latest recorded sample at or
+// before it (sample and hold); with loop the recording repeats with period count / rate.
+#ifndef VRDUINO_SIM_RECORDING_SAMPLE_SOURCE_H
+#define VRDUINO_SIM_RECORDING_SAMPLE_SOURCE_H
+
+#include <cstddef>
+#include <vector>
+
+#include "Recording.h"
+#include "SampleSource.h"
+
+class RecordingSampleSource : public SampleSource {
+ public:
+  // samples: non-empty, equally spaced in time (their rate is taken from the first two).
+  explicit RecordingSampleSource(std::vector<RecordedSample> samples, bool loop = true,
+                                 double temperatureC = 30.0);
+
+  PhysicalSample sampleAt(double t_s) override;
+
+  // Index of the sample the latest sampleAt() returned.
+  std::size_t lastIndex() const { return lastIndex_; }
+  const std::vector<RecordedSample>& samples() const { return samples_; }
+
+ private:
+  std::vector<RecordedSample> samples_;
+  bool loop_;
+  double temperatureC_;
+  double stepS_ = 0.001;
+  std::size_t lastIndex_ = 0;
+};
+
+#endif

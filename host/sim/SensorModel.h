@@ -1,0 +1,84 @@
+// A realistic MPU-9250 measurement model: the true angular rate and specific force in, what the
+// chip reports out. Figures from the MPU-9250 product specification (PS-MPU-9250A-01):
+//   measured = scale · true + bias(t) + white noise, quantised to the range's LSB, saturated at
+//   the range; bias(t) = constant offset + random walk.
+// White-noise standard deviation = noise density · √(bandwidth), the bandwidth being the low-pass
+// filter the driver selects (gyro 184 Hz: 0.01 °/s/√Hz → 0.136 °/s; accelerometer 99 Hz:
+// 300 µg/√Hz → 2.98 mg = 0.0293 m/s²).
+// Every random number comes from one std::mt19937 seeded with `seed`: runs are reproducible.
+#ifndef VRDUINO_SIM_SENSOR_MODEL_H
+#define VRDUINO_SIM_SENSOR_MODEL_H
+
+#include <stdint.h>
+
+#include <random>
+
+#include "Mpu9250Registers.h"
+#include "SampleSource.h"
+#include "SyntheticMotion.h"
+
+struct SensorModelSettings {
+  uint32_t seed = 1;
+  double gyroNoiseDensityDpsPerSqrtHz = 0.01;    // datasheet: 0.01 °/s/√Hz
+  double accelNoiseDensityUgPerSqrtHz = 300.0;   // datasheet: 300 µg/√Hz
+  double gyroBandwidthHz = 184.0;                // the driver's DLPF (CONFIG = 1)
+  double accelBandwidthHz = 99.0;                // the driver's DLPF (ACCEL_CONFIG2 = 2)
+  // Constant zero-rate offset, deg/s (datasheet: up to ±5 °/s at 25 °C).
+  double gyroBiasDps[3] = {0.9, -1.6, 0.45};
+  // Bias random walk, deg/s per √s (the bias wanders by this much in 1 s, √t-growth).
+  double gyroBiasRandomWalkDpsPerSqrtS = 0.002;
+  // Constant zero-g offset, m/s² (datasheet: ±60 mg on x, y, ±80 mg on z).
+  double accelBiasMps2[3] = {0.12, -0.18, 0.25};
+  double accelBiasRandomWalkMps2PerSqrtS = 0.0003;
+  // Scale factors (datasheet sensitivity tolerance ±3 %).
+  double gyroScale[3] = {1.004, 0.997, 1.002};
+  double accelScale[3] = {0.998, 1.003, 1.001};
+  mpu9250::GyroRange gyroRange = mpu9250::kGyro2000Dps;  // for quantisation and saturation
+  mpu9250::AccelRange accelRange = mpu9250::kAccel8G;
+  bool quantize = true;   // round to the range's LSB
+  bool saturate = true;   // clip to the range (the int16 words −32768 … 32767)
+  double temperatureC = 30.0;
+
+  // A perfect sensor: no noise, bias, scale error, quantisation or saturation.
+  static SensorModelSettings ideal();
+};
+
+class SensorModel {
+ public:
+  explicit SensorModel(const SensorModelSettings& settings = SensorModelSettings());
+
+  // The measurement of the true values at time t_s. Times must not decrease; the bias random walks
+  // advance by the time since the previous call (the first call starts them at t_s).
+  PhysicalSample measure(double t_s, const double gyrTrueDps[3], const double accTrueMps2[3]);
+  PhysicalSample measure(const MotionState& truth) {
+    return measure(truth.t_s, truth.gyr_dps, truth.acc_mps2);
+  }
+
+  // Back to the state right after construction (same seed, bias at its constant value).
+  void reset();
+
+  // The current bias (constant + random walk).
+  void gyroBiasDps(double out[3]) const;
+  void accelBiasMps2(double out[3]) const;
+  // Standard deviation of the white noise per sample.
+  double gyroNoiseStdDps() const;
+  double accelNoiseStdMps2() const;
+  // Quantisation step of the configured ranges.
+  double gyroLsbDps() const;
+  double accelLsbMps2() const;
+
+  const SensorModelSettings& settings() const { return settings_; }
+
+ private:
+  double shape(double value, double lsb, bool isGyro) const;
+
+  SensorModelSettings settings_;
+  std::mt19937 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+  double gyrWalk_[3] = {0, 0, 0};
+  double accWalk_[3] = {0, 0, 0};
+  bool started_ = false;
+  double lastT_ = 0;
+};
+
+#endif
