@@ -1,0 +1,112 @@
+#include "Evaluation.h"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+namespace vreval {
+
+namespace {
+
+const double kGravity = 9.81;  // m/s², for the |acc| − g trace only
+
+Motion motionOf(const vrrec::Recording& rec) {
+  Motion m;
+  const std::size_t n = rec.samples.size();
+  m.t.resize(n);
+  m.rateDps.resize(n);
+  m.accExcessMps2.resize(n);
+  m.scored.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const vrrec::RecordingSample& s = rec.samples[i];
+    m.t[i] = s.t;
+    m.rateDps[i] = std::sqrt(s.gyr[0] * s.gyr[0] + s.gyr[1] * s.gyr[1] + s.gyr[2] * s.gyr[2]);
+    m.accExcessMps2[i] = std::sqrt(s.acc[0] * s.acc[0] + s.acc[1] * s.acc[1] + s.acc[2] * s.acc[2]) - kGravity;
+    m.scored[i] = s.scored;
+  }
+  return m;
+}
+
+TrialEvaluation evaluateTrial(const std::string& path, const std::vector<FilterRun>& runs, bool keepSeries,
+                              std::FILE* progress, std::mutex& progressMutex, std::size_t index, std::size_t count) {
+  const auto start = std::chrono::steady_clock::now();
+  const vrrec::Recording rec = vrrec::readRecording(path);
+  if (!rec.hasTruth) throw vrrec::RecordingError(path, 0, 0, "has no truth columns (truth_w..truth_z): nothing to score");
+  if (!rec.hasScored) throw vrrec::RecordingError(path, 0, 0, "has no scored column: nothing to score");
+  TrialEvaluation trial;
+  trial.name = rec.name();
+  trial.path = path;
+  if (keepSeries) trial.motion = motionOf(rec);
+  const std::size_t n = rec.samples.size();
+  std::vector<double> t(n);
+  std::vector<vrmetric::Quatd> truth(n);
+  std::vector<bool> scored(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const vrrec::RecordingSample& s = rec.samples[i];
+    t[i] = s.t;
+    truth[i] = vrmetric::Quatd{s.truth[0], s.truth[1], s.truth[2], s.truth[3]};
+    scored[i] = s.scored;
+  }
+  for (const FilterRun& run : runs) {
+    if (progress) {
+      std::lock_guard<std::mutex> lock(progressMutex);
+      std::fprintf(progress, "[trial %zu/%zu] %s: %s\n", index + 1, count, trial.name.c_str(), run.label.c_str());
+      std::fflush(progress);
+    }
+    const std::vector<Quaternion> estimates = vrfilters::runFilter(*run.info, run.values, rec);
+    std::vector<vrmetric::Quatd> q(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      q[i] = vrmetric::Quatd{estimates[i].q[0], estimates[i].q[1], estimates[i].q[2], estimates[i].q[3]};
+    }
+    vrmetric::TrialResult r = vrmetric::scoreTrial(t, q, truth, scored);
+    if (!keepSeries) r.series = vrmetric::ErrorSeries();
+    trial.results.push_back(std::move(r));
+  }
+  trial.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return trial;
+}
+
+}  // namespace
+
+Evaluation evaluate(const std::vector<std::string>& files, const std::vector<FilterRun>& runs, int threads,
+                    bool keepSeries, std::FILE* progress) {
+  Evaluation ev;
+  ev.runs = runs;
+  ev.trials.resize(files.size());
+  std::atomic<std::size_t> next(0);
+  std::atomic<bool> failed(false);
+  std::exception_ptr error;
+  std::mutex mutex;
+  auto worker = [&]() {
+    for (;;) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= files.size() || failed.load()) return;
+      try {
+        ev.trials[i] = evaluateTrial(files[i], runs, keepSeries, progress, mutex, i, files.size());
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!error) error = std::current_exception();
+        failed.store(true);
+        return;
+      }
+    }
+  };
+  if (threads < 1) threads = 1;
+  std::vector<std::thread> pool;
+  for (int k = 1; k < threads && static_cast<std::size_t>(k) < files.size(); ++k) pool.emplace_back(worker);
+  worker();
+  for (std::thread& th : pool) th.join();
+  if (error) std::rethrow_exception(error);
+  for (std::size_t f = 0; f < runs.size(); ++f) {
+    std::vector<vrmetric::TrialScore> scores;
+    for (const TrialEvaluation& trial : ev.trials) scores.push_back(trial.results[f].score);
+    ev.summaries.push_back(vrmetric::summarize(scores));
+  }
+  return ev;
+}
+
+}  // namespace vreval

@@ -1,0 +1,208 @@
+// vrduino-eval: scores filters on recordings with truth using the BROAD metric (docs/evaluation.md).
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "Evaluation.h"
+#include "FilterRegistry.h"
+#include "Report.h"
+
+namespace {
+
+const char* const kUsage =
+    "usage: vrduino-eval [--filter NAME[,NAME...]]... [filter options] [--json] [--plot FILE.html]\n"
+    "                    [--threads N] [--quiet] FILE_OR_DIR...\n"
+    "\n"
+    "Runs filters on recordings with truth (CSV, see docs/evaluation.md) and scores them with the BROAD\n"
+    "metric: inclination error, heading-aligned total error (RMS per trial, degrees) and heading drift\n"
+    "(deg/min); a set of trials is summarised by the mean of the per-trial figures (drift: mean of the\n"
+    "absolute per-trial drift). A folder stands for every *.csv in it.\n"
+    "\n"
+    "  --filter SPEC     filters to compare, comma-separated or repeated; default: every filter. A SPEC is\n"
+    "                    NAME or NAME:OPTION=VALUE[:OPTION=VALUE...], e.g. comp:alpha=0.9995, so one\n"
+    "                    run can compare a filter at several settings\n"
+    "  --OPTION VALUE    a filter setting (below) for every selected filter that has it\n"
+    "  --json            print the figures as JSON instead of tables\n"
+    "  --plot FILE.html  also write a self-contained HTML report: per trial, each filter's inclination\n"
+    "                    and heading error over time above the motion\n"
+    "  --threads N       trials evaluated in parallel (default 2)\n"
+    "  --quiet           no progress lines on stderr\n"
+    "  --help            this text\n"
+    "\n"
+    "Exit status: 0 on success, 1 for a bad recording (the message names file, line and column),\n"
+    "2 for a bad command line.\n\n";
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> parts;
+  std::string part;
+  std::istringstream in(s);
+  while (std::getline(in, part, sep)) parts.push_back(part);
+  if (!s.empty() && s.back() == sep) parts.push_back("");
+  return parts;
+}
+
+// "comp:alpha=0.9995" → the filter and its own settings.
+vreval::FilterRun parseSpec(const std::string& spec, const vrfilters::OptionValues& global) {
+  const std::vector<std::string> parts = split(spec, ':');
+  if (parts.empty() || parts[0].empty()) throw UsageError("--filter: empty filter name");
+  vreval::FilterRun run;
+  run.label = spec;
+  run.info = vrfilters::findFilter(parts[0]);
+  if (run.info == nullptr) throw UsageError("--filter: unknown filter '" + parts[0] + "' (see --help)");
+  vrfilters::OptionValues values = global;
+  for (std::size_t i = 1; i < parts.size(); ++i) {
+    const std::size_t eq = parts[i].find('=');
+    if (eq == std::string::npos) throw UsageError("--filter " + spec + ": expected OPTION=VALUE, got '" + parts[i] + "'");
+    const std::string name = parts[i].substr(0, eq);
+    bool known = false;
+    for (const vrfilters::FilterOption& o : run.info->options) known = known || o.name == name;
+    if (!known) throw UsageError("--filter " + spec + ": filter " + run.info->name + " has no option '" + name + "'");
+    try {
+      values[name] = vrfilters::parseOptionValue(name, parts[i].substr(eq + 1));
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+  }
+  try {
+    run.values = vrfilters::resolveOptions(*run.info, values);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  return run;
+}
+
+std::vector<std::string> collectFiles(const std::vector<std::string>& inputs) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> files;
+  for (const std::string& in : inputs) {
+    std::error_code ec;
+    if (fs::is_directory(in, ec)) {
+      std::vector<std::string> found;
+      for (const fs::directory_entry& e : fs::directory_iterator(in, ec)) {
+        if (e.is_regular_file(ec) && e.path().extension() == ".csv") found.push_back(e.path().string());
+      }
+      if (ec) throw vrrec::RecordingError(in, 0, 0, "cannot list the folder: " + ec.message());
+      if (found.empty()) throw vrrec::RecordingError(in, 0, 0, "the folder holds no *.csv recording");
+      std::sort(found.begin(), found.end());
+      files.insert(files.end(), found.begin(), found.end());
+    } else {
+      files.push_back(in);  // readRecording reports a missing file
+    }
+  }
+  return files;
+}
+
+int run(int argc, char** argv) {
+  std::vector<std::string> specs, inputs;
+  vrfilters::OptionValues global;
+  std::vector<std::string> globalNames;
+  bool json = false, quiet = false;
+  std::string plotPath;
+  int threads = 2;
+  for (int i = 1; i < argc; ++i) {
+    std::string arg = argv[i];
+    std::string value;
+    bool hasInlineValue = false;
+    if (arg.rfind("--", 0) == 0) {
+      const std::size_t eq = arg.find('=');
+      if (eq != std::string::npos) {
+        value = arg.substr(eq + 1);
+        arg = arg.substr(0, eq);
+        hasInlineValue = true;
+      }
+    }
+    auto needValue = [&]() -> std::string {
+      if (hasInlineValue) return value;
+      if (i + 1 >= argc) throw UsageError(arg + " needs a value");
+      return argv[++i];
+    };
+    if (arg == "--help" || arg == "-h") {
+      std::cout << kUsage << vrfilters::describeFilters();
+      return 0;
+    } else if (arg == "--filter") {
+      for (const std::string& s : split(needValue(), ',')) specs.push_back(s);
+    } else if (arg == "--json") {
+      json = true;
+    } else if (arg == "--quiet") {
+      quiet = true;
+    } else if (arg == "--plot") {
+      plotPath = needValue();
+      if (plotPath.empty()) throw UsageError("--plot needs a file name");
+    } else if (arg == "--threads") {
+      const std::string v = needValue();
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || n < 1 || n > 64) throw UsageError("--threads: expected 1 to 64, got '" + v + "'");
+      threads = static_cast<int>(n);
+    } else if (arg.rfind("--", 0) == 0 && arg.size() > 2) {
+      const std::string name = arg.substr(2);
+      if (!vrfilters::isFilterOption(name)) throw UsageError("unknown option " + arg + " (see --help)");
+      try {
+        global[name] = vrfilters::parseOptionValue(name, needValue());
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+      }
+      globalNames.push_back(name);
+    } else if (arg == "-" || arg.rfind("-", 0) != 0) {
+      inputs.push_back(argv[i]);
+    } else {
+      throw UsageError("unknown option " + arg + " (see --help)");
+    }
+  }
+  if (inputs.empty()) throw UsageError("no recording given");
+  if (specs.empty()) {
+    for (const vrfilters::FilterInfo& f : vrfilters::filterRegistry()) specs.push_back(f.name);
+  }
+  std::vector<vreval::FilterRun> runs;
+  for (const std::string& s : specs) runs.push_back(parseSpec(s, global));
+  for (const std::string& name : globalNames) {
+    bool used = false;
+    for (const vreval::FilterRun& r : runs)
+      for (const vrfilters::FilterOption& o : r.info->options) used = used || o.name == name;
+    if (!used) throw UsageError("--" + name + " is not a setting of any selected filter");
+  }
+  const std::vector<std::string> files = collectFiles(inputs);
+  const vreval::Evaluation ev = vreval::evaluate(files, runs, threads, !plotPath.empty(), quiet ? nullptr : stderr);
+  if (json) {
+    vreval::writeJsonReport(std::cout, ev);
+  } else {
+    vreval::writeTextReport(std::cout, ev);
+  }
+  if (!plotPath.empty()) {
+    std::ofstream out(plotPath, std::ios::binary);
+    if (out) vreval::writeHtmlReport(out, ev);
+    out.flush();
+    if (!out) throw vrrec::RecordingError(plotPath, 0, 0, "cannot write the HTML report");
+    if (!quiet) std::fprintf(stderr, "wrote %s\n", plotPath.c_str());
+  }
+  std::cout.flush();
+  return std::cout ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "vrduino-eval: %s\n(run vrduino-eval --help for the options)\n", e.what());
+    return 2;
+  } catch (const vrrec::RecordingError& e) {
+    std::fprintf(stderr, "vrduino-eval: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vrduino-eval: %s\n", e.what());
+    return 1;
+  }
+}
