@@ -1,0 +1,136 @@
+#include "HeadTracker.h"
+
+#include <math.h>
+
+#include "LowPassGain.h"
+#include "Vec3.h"
+
+using headtracker::allFinite3;
+using headtracker::dot3;
+using headtracker::inverseTimeConstant;
+using headtracker::isFinite;
+using headtracker::lowPassGain;
+using headtracker::set3;
+
+namespace {
+const Scalar kMinAccSquared = 1e-6f;  // (1 mm/s²)²: below this the accelerometer gives no direction
+
+bool anyAtOrBeyond(const Scalar v[3], Scalar limit) {
+  return fabsf(v[0]) >= limit || fabsf(v[1]) >= limit || fabsf(v[2]) >= limit;
+}
+}  // namespace
+
+HeadTracker::HeadTracker(const HeadTrackerSettings& settings)
+    : settings_(settings), rest_(settings), bias_(settings), initialised_(false) {
+  invTauAcc_ = inverseTimeConstant(settings_.tauAccS);
+  invTauAccRest_ = inverseTimeConstant(settings_.tauAccRestS);
+  invTauAccRecovery_ = inverseTimeConstant(settings_.tauAccRecoveryS);
+  const Scalar g = settings_.gravityMps2, tol = settings_.accMagnitudeToleranceMps2;
+  const Scalar lo = g - tol > 0.0f ? g - tol : 0.0f;
+  accMin2_ = lo * lo;
+  accMax2_ = (g + tol) * (g + tol);
+  reset();
+}
+
+void HeadTracker::reset() {
+  q_ = Quaternion();
+  initialised_ = false;
+  tilt_.reset(settings_.gravityMps2);
+  rest_.reset();
+  blockS_ = 0.0f;
+  set3(correctionSumRad_, 0.0f, 0.0f, 0.0f);
+  recoveryLeftS_ = 0.0f;
+}
+
+void HeadTracker::setGyroBias(const Scalar biasDps[3]) { bias_.set(biasDps); }
+
+void HeadTracker::gyroBias(Scalar outDps[3]) const { headtracker::copy3(outDps, bias_.bias()); }
+
+void HeadTracker::levelFromAccelerometer(const Scalar a[3]) {
+  // The rotation taking a to +y about a × y = (−az, 0, ax): q ∝ (|a| + ay, −az, 0, ax).
+  const Scalar len = sqrtf(dot3(a, a));
+  if (a[1] + len > 1e-6f * len) {
+    q_ = Quaternion(len + a[1], -a[2], 0.0f, a[0]);
+    q_.normalize();
+  } else {
+    q_ = Quaternion(0.0f, 1.0f, 0.0f, 0.0f);  // upside down: half a turn about x
+  }
+  tilt_.reset(len);
+}
+
+void HeadTracker::integrateGyro(const Scalar g[3], Scalar dt) {
+  const Scalar* b = bias_.bias();
+  const Scalar s = 0.5f * vrmath::kRadPerDeg * dt;  // half angle per deg/s
+  const Scalar hx = (g[0] - b[0]) * s, hy = (g[1] - b[1]) * s, hz = (g[2] - b[2]) * s;
+  // q ← q · (1, h), first order in the half angle h.
+  const Scalar w = q_.q[0], x = q_.q[1], y = q_.q[2], z = q_.q[3];
+  q_.q[0] = w - x * hx - y * hy - z * hz;
+  q_.q[1] = x + w * hx + y * hz - z * hy;
+  q_.q[2] = y + w * hy - x * hz + z * hx;
+  q_.q[3] = z + w * hz + x * hy - y * hx;
+}
+
+void HeadTracker::renormalise() {
+  const Scalar n2 = q_.dot(q_);
+  if (n2 > 0.9f && n2 < 1.1f) {
+    // One Newton step for 1/sqrt(n2) about 1: relative error below (1 − n2)², i.e. < 1e-6 here
+    // after one sample, and the next step removes what is left.
+    const Scalar k = 1.5f - 0.5f * n2;
+    for (Scalar& c : q_.q) c *= k;
+  } else {
+    q_.normalize();  // far from unit length (never in normal operation): the exact way
+  }
+}
+
+void HeadTracker::update(const Scalar gyrDps[3], const Scalar accMps2[3], Scalar deltaT) {
+  if (!isFinite(deltaT) || deltaT < 0.0f) return;
+  if (deltaT > settings_.maxDeltaTS) deltaT = settings_.maxDeltaTS;
+  const bool gyrOk = allFinite3(gyrDps);
+  const bool accOk = allFinite3(accMps2);
+  const Scalar acc2 = accOk ? dot3(accMps2, accMps2) : 0.0f;
+  const bool accUsable =
+      accOk && acc2 >= accMin2_ && acc2 <= accMax2_ && !anyAtOrBeyond(accMps2, settings_.accSaturationMps2);
+
+  if (!initialised_) {
+    // Start level from the first accelerometer sample that gives a direction.
+    if (!accOk || !(acc2 > kMinAccSquared) || !isFinite(acc2)) return;
+    levelFromAccelerometer(accMps2);
+    initialised_ = true;
+    return;
+  }
+
+  if (gyrOk) {
+    if (anyAtOrBeyond(gyrDps, settings_.gyroSaturationDps)) recoveryLeftS_ = settings_.recoveryS;
+    integrateGyro(gyrDps, deltaT);
+  }
+  if (accUsable) {
+    Scalar accWorld[3], correction[3];
+    headtracker::rotate3(q_, accMps2, accWorld);
+    Scalar invTau = rest_.atRest() ? invTauAccRest_ : invTauAcc_;
+    if (recoveryLeftS_ > 0.0f) invTau = invTauAccRecovery_;
+    tilt_.update(q_, accWorld, lowPassGain(deltaT, invTau), correction);
+    for (int i = 0; i < 3; ++i) correctionSumRad_[i] += correction[i];
+  }
+  if (recoveryLeftS_ > 0.0f) recoveryLeftS_ -= deltaT;
+  renormalise();
+
+  // Slow part: rest detection and bias, once per block.
+  if (gyrOk && accOk && isFinite(acc2)) rest_.add(gyrDps, accMps2, acc2);
+  blockS_ += deltaT;
+  if (blockS_ >= settings_.slowPeriodS) slowStep();
+}
+
+void HeadTracker::slowStep() {
+  rest_.endBlock(blockS_);
+  if (rest_.blockCount() > 0) {
+    if (rest_.atRest()) {
+      bias_.updateAtRest(rest_.blockGyroMean(), rest_.gyroLowPass(), blockS_);
+    } else {
+      Scalar correctionSensor[3];
+      headtracker::rotateInverse3(q_, correctionSumRad_, correctionSensor);
+      bias_.updateInMotion(correctionSensor, blockS_);
+    }
+  }
+  blockS_ = 0.0f;
+  set3(correctionSumRad_, 0.0f, 0.0f, 0.0f);
+}

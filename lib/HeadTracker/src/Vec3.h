@@ -1,0 +1,39 @@
+// The few 3-vector operations the head tracker needs, on plain Scalar[3] arrays.
+#ifndef VRDUINO_HEAD_TRACKER_VEC3_H
+#define VRDUINO_HEAD_TRACKER_VEC3_H
+
+#include "Quaternion.h"
+
+namespace headtracker {
+
+inline bool isFinite(Scalar v) { return v - v == 0.0f; }  // false for NaN and ±inf
+inline bool allFinite3(const Scalar v[3]) { return isFinite(v[0]) && isFinite(v[1]) && isFinite(v[2]); }
+inline Scalar dot3(const Scalar a[3], const Scalar b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline void set3(Scalar out[3], Scalar x, Scalar y, Scalar z) {
+  out[0] = x;
+  out[1] = y;
+  out[2] = z;
+}
+inline void copy3(Scalar out[3], const Scalar in[3]) { set3(out, in[0], in[1], in[2]); }
+
+// out = q · v · q⁻¹ for a unit quaternion q (sensor → world for the tracker's q), without building
+// quaternions: t = 2 (q_v × v), out = v + w t + q_v × t. 15 multiplications, 15 additions.
+inline void rotate3(const Quaternion& q, const Scalar v[3], Scalar out[3]) {
+  const Scalar w = q.q[0], x = q.q[1], y = q.q[2], z = q.q[3];
+  const Scalar tx = 2.0f * (y * v[2] - z * v[1]);
+  const Scalar ty = 2.0f * (z * v[0] - x * v[2]);
+  const Scalar tz = 2.0f * (x * v[1] - y * v[0]);
+  out[0] = v[0] + w * tx + (y * tz - z * ty);
+  out[1] = v[1] + w * ty + (z * tx - x * tz);
+  out[2] = v[2] + w * tz + (x * ty - y * tx);
+}
+
+// out = q⁻¹ · v · q for a unit quaternion q (world → sensor for the tracker's q).
+inline void rotateInverse3(const Quaternion& q, const Scalar v[3], Scalar out[3]) {
+  const Quaternion c(q.q[0], -q.q[1], -q.q[2], -q.q[3]);
+  rotate3(c, v, out);
+}
+
+}  // namespace headtracker
+
+#endif
