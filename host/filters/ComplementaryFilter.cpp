@@ -63,8 +63,8 @@ FilterInfo complementaryFilterInfo() {
   info.description =
       "the course's complementary filter as the firmware runs it (updateQuaternionComp, per-sample alpha), "
       "gyro bias = mean of the first 1000 samples, from the identity";
-  info.options.push_back(FilterOption{"alpha", "1 (per sample)",
-                                      "gyro weight per sample; the time constant is deltaT/(1 - alpha)", 0.9, 0.0,
+  info.options.push_back(FilterOption{"alpha", "1",
+                                      "gyro weight per sample (a time constant of deltaT/(1 - alpha), so it depends on the sample rate)", 0.9, 0.0,
                                       1.0});
   info.create = [](const OptionValues& v) {
     return std::unique_ptr<Filter>(new ComplementaryFilter(static_cast<Scalar>(v.at("alpha"))));

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "Quaternion.h"
-#include "Recording.h"
+#include "RecordingFile.h"
 
 namespace vrfilters {
 

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "Recording.h"
+#include "RecordingFile.h"
 
 namespace vrrec {
 

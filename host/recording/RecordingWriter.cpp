@@ -4,7 +4,7 @@
 #include <fstream>
 #include <ostream>
 
-#include "Recording.h"
+#include "RecordingFile.h"
 
 namespace vrrec {
 

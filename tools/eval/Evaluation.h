@@ -7,7 +7,7 @@
 
 #include "BroadMetric.h"
 #include "FilterRegistry.h"
-#include "Recording.h"
+#include "RecordingFile.h"
 
 namespace vreval {
 
