@@ -7,6 +7,9 @@
 namespace vrfilters {
 
 FilterInfo gyroFilterInfo();           // GyroFilter.cpp
+#ifdef VRDUINO_HAVE_HEAD_TRACKER
+FilterInfo recommendedFilterInfo();    // RecommendedFilter.cpp (built when lib/HeadTracker is)
+#endif
 FilterInfo complementaryFilterInfo();  // ComplementaryFilter.cpp
 
 // The shortest rotation taking the measured up (acc, sensor axes) to the y-up world's +y: a level

@@ -11,6 +11,9 @@ namespace vrfilters {
 
 const std::vector<FilterInfo>& filterRegistry() {
   static const std::vector<FilterInfo> filters = {
+#ifdef VRDUINO_HAVE_HEAD_TRACKER
+      recommendedFilterInfo(),
+#endif
       complementaryFilterInfo(),
       gyroFilterInfo(),
   };
