@@ -70,7 +70,7 @@ class SensorModel {
   const SensorModelSettings& settings() const { return settings_; }
 
  private:
-  double shape(double value, double lsb, bool isGyro) const;
+  double shape(double value, double lsb) const;
 
   SensorModelSettings settings_;
   std::mt19937 rng_;

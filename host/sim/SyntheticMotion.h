@@ -4,7 +4,7 @@
 // 'YXZ') and its position are each a constant plus a sum of smooth steps (quintic minimum-jerk
 // profiles, continuous up to the acceleration). The script: a rest of initialRestS (for the
 // calibration), then looks left and right (up to ~200 °/s), nods, tilts, short fast turns
-// (~400 °/s), combined moves with a little translation (≈1 m/s²), rest breaks, and back to the
+// (375–625 °/s), combined moves with a little translation (≈1 m/s²), rest breaks, and back to the
 // start pose at rest — so the motion loops smoothly with period periodS().
 //
 // For each instant at() gives the orientation (sensor→world), the body angular rate (sensor axes,
@@ -29,15 +29,15 @@ struct MotionState {
 };
 
 enum class MotionScript {
-  kFull,   // about 64 s: every kind of move, several rests
-  kShort,  // about 25 s: the built-in recording of the board's simulateImu mode
+  kFull,   // 60 s (with the default 3 s initial rest): every kind of move, several rests
+  kShort,  // 25 s (with the default 3 s initial rest): the built-in recording of the board's simulateImu mode
 };
 
 struct SyntheticMotionSettings {
   MotionScript script = MotionScript::kFull;
   double initialRestS = 3.0;      // rest before the first move, s (≥ 2 for the calibration)
   double amplitudeScale = 1.0;    // multiplies every angle of the moves
-  double speedScale = 1.0;        // > 1 makes every move (not the rests) faster by this factor
+  double speedScale = 1.0;        // > 1 plays the script after the initial rest this much faster
   double translationScale = 1.0;  // multiplies every translation (0 = rotation only)
   // The pose at rest (the constant part of the angles), degrees.
   double restYawDeg = 0.0, restPitchDeg = 6.0, restRollDeg = -3.0;

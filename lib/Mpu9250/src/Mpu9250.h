@@ -115,6 +115,7 @@ class Mpu9250 : public ImuSource {
   Error fail(Error e, const char* text);
   Error failHex(Error e, const char* before, uint8_t value, const char* after);
   void checkSilence();
+  bool busFailure();
 
   I2cBus& bus_;
   Clock& clock_;
@@ -124,6 +125,7 @@ class Mpu9250 : public ImuSource {
   uint8_t whoAmI_ = 0;
   uint8_t previous_[14];
   uint16_t identicalFrames_ = 0;
+  bool lastFrameZero_ = false;
   uint8_t consecutiveBusErrors_ = 0;
   uint32_t lastSampleUs_ = 0;
   Scalar gyrLsbPerDps_ = 16.4f;

@@ -43,7 +43,8 @@ class SimulatedImu : public ImuSource {
   // call delivers the recording's first sample at once); false otherwise, s unchanged.
   bool read(ImuSample& s) override;
 
-  // White noise on (default) or off (then the output is the exact interpolation of the recording).
+  // White noise on (default) or off (then the output is the linear interpolation of the recording,
+  // rounded to whole LSB like the chip's words).
   void setNoise(bool on) { noise_ = on; }
   // Back to the recording's first sample; the next read() delivers it and starts a new time base.
   void restart();
@@ -56,11 +57,14 @@ class SimulatedImu : public ImuSource {
  private:
   void advance(uint32_t periods);
   Scalar noise();
+  void emit(ImuSample& s);
 
   Clock& clock_;
   const SimulatedImuRecording& recording_;
   uint32_t outputRateHz_;
   uint32_t periodUs_;
+  Scalar gyrScale_;  // deg/s per LSB
+  Scalar accScale_;  // m/s² per LSB
   uint32_t seed_;
   uint32_t rngState_;
   bool noise_ = true;

@@ -1,0 +1,94 @@
+#include "SensorModel.h"
+
+#include <algorithm>
+#include <cmath>
+
+SensorModelSettings SensorModelSettings::ideal() {
+  SensorModelSettings s;
+  s.gyroNoiseDensityDpsPerSqrtHz = 0;
+  s.accelNoiseDensityUgPerSqrtHz = 0;
+  s.gyroBiasRandomWalkDpsPerSqrtS = 0;
+  s.accelBiasRandomWalkMps2PerSqrtS = 0;
+  for (int i = 0; i < 3; ++i) {
+    s.gyroBiasDps[i] = 0;
+    s.accelBiasMps2[i] = 0;
+    s.gyroScale[i] = 1;
+    s.accelScale[i] = 1;
+  }
+  s.quantize = false;
+  s.saturate = false;
+  return s;
+}
+
+SensorModel::SensorModel(const SensorModelSettings& settings)
+    : settings_(settings), rng_(settings.seed) {}
+
+void SensorModel::reset() {
+  rng_.seed(settings_.seed);
+  normal_.reset();
+  for (int i = 0; i < 3; ++i) gyrWalk_[i] = accWalk_[i] = 0;
+  started_ = false;
+  lastT_ = 0;
+}
+
+double SensorModel::gyroNoiseStdDps() const {
+  return settings_.gyroNoiseDensityDpsPerSqrtHz * std::sqrt(settings_.gyroBandwidthHz);
+}
+
+double SensorModel::accelNoiseStdMps2() const {
+  return settings_.accelNoiseDensityUgPerSqrtHz * 1e-6 * kSimGravity *
+         std::sqrt(settings_.accelBandwidthHz);
+}
+
+double SensorModel::gyroLsbDps() const {
+  return 1.0 / static_cast<double>(mpu9250::gyroLsbPerDps(settings_.gyroRange));
+}
+
+double SensorModel::accelLsbMps2() const {
+  return kSimGravity / static_cast<double>(mpu9250::accelLsbPerG(settings_.accelRange));
+}
+
+void SensorModel::gyroBiasDps(double out[3]) const {
+  for (int i = 0; i < 3; ++i) out[i] = settings_.gyroBiasDps[i] + gyrWalk_[i];
+}
+
+void SensorModel::accelBiasMps2(double out[3]) const {
+  for (int i = 0; i < 3; ++i) out[i] = settings_.accelBiasMps2[i] + accWalk_[i];
+}
+
+// Quantisation to whole LSB and saturation to the int16 words, in physical units.
+double SensorModel::shape(double value, double lsb) const {
+  double words = value / lsb;
+  if (settings_.quantize) words = std::nearbyint(words);
+  if (settings_.saturate) words = std::min(32767.0, std::max(-32768.0, words));
+  return words * lsb;
+}
+
+PhysicalSample SensorModel::measure(double t_s, const double gyrTrueDps[3],
+                                    const double accTrueMps2[3]) {
+  if (!started_) {
+    started_ = true;
+    lastT_ = t_s;
+  }
+  const double dt = std::max(0.0, t_s - lastT_);
+  lastT_ = std::max(lastT_, t_s);
+  const double sq = std::sqrt(dt);
+  // Always the same 12 draws per call, whatever the settings, so runs stay comparable.
+  double n[12];
+  for (double& x : n) x = normal_(rng_);
+  const double gyrStd = gyroNoiseStdDps(), accStd = accelNoiseStdMps2();
+  const double gyrLsb = gyroLsbDps(), accLsb = accelLsbMps2();
+  PhysicalSample out;
+  out.temperature_c = settings_.temperatureC;
+  for (int i = 0; i < 3; ++i) {
+    gyrWalk_[i] += settings_.gyroBiasRandomWalkDpsPerSqrtS * sq * n[i];
+    accWalk_[i] += settings_.accelBiasRandomWalkMps2PerSqrtS * sq * n[3 + i];
+    const double g = settings_.gyroScale[i] * gyrTrueDps[i] + settings_.gyroBiasDps[i] +
+                     gyrWalk_[i] + gyrStd * n[6 + i];
+    const double a = settings_.accelScale[i] * accTrueMps2[i] + settings_.accelBiasMps2[i] +
+                     accWalk_[i] + accStd * n[9 + i];
+    out.gyr_dps[i] = shape(g, gyrLsb);
+    out.acc_mps2[i] = shape(a, accLsb);
+  }
+  return out;
+}

@@ -1,0 +1,155 @@
+#include "SimulatedMpu9250.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "Mpu9250Registers.h"
+
+using namespace mpu9250;
+
+namespace {
+
+const double kGravity = 9.80665;
+
+bool isReadOnly(uint8_t reg) {
+  return (reg >= kIntStatus && reg <= 0x60) || reg == kWhoAmI;
+}
+
+int16_t toWord(double value) {
+  const double w = std::nearbyint(value);
+  if (!(w == w)) return 0;  // NaN
+  return static_cast<int16_t>(std::min(32767.0, std::max(-32768.0, w)));
+}
+
+}  // namespace
+
+SimulatedMpu9250::SimulatedMpu9250(Clock& clock, SampleSource* source, uint8_t address)
+    : clock_(clock), source_(source), address_(address) {
+  resetRegisters();
+  lastUs_ = clock_.micros();
+  haveTime_ = true;
+  restartSampling();
+}
+
+void SimulatedMpu9250::resetRegisters() {
+  for (uint8_t& r : regs_) r = 0;
+  regs_[kPwrMgmt1] = kPwrMgmt1AfterReset;
+  unreadSample_ = false;
+}
+
+void SimulatedMpu9250::powerOnReset() {
+  update();
+  resetRegisters();
+  busyUntilUs_ = elapsedUs_;
+  restartSampling();
+}
+
+double SimulatedMpu9250::samplePeriodUs() const {
+  const uint8_t dlpf = regs_[kConfig] & 0x07;
+  const uint8_t fchoiceB = regs_[kGyroConfig] & 0x03;
+  if (fchoiceB != 0) return 1e6 / 32000.0;
+  if (dlpf == 0 || dlpf == 7) return 1e6 / 8000.0;
+  return 1000.0 * (1.0 + regs_[kSmplrtDiv]);
+}
+
+void SimulatedMpu9250::restartSampling() {
+  nextSampleUs_ = static_cast<double>(std::max(elapsedUs_, busyUntilUs_)) + samplePeriodUs();
+}
+
+void SimulatedMpu9250::update() {
+  const uint32_t now = clock_.micros();
+  elapsedUs_ += static_cast<uint32_t>(now - lastUs_);
+  lastUs_ = now;
+  const bool awake = !(regs_[kPwrMgmt1] & kPwrMgmt1Sleep) && fault_ != Fault::kSilent &&
+                     fault_ != Fault::kAbsent && elapsedUs_ >= busyUntilUs_;
+  if (!awake) {
+    sampling_ = false;
+    return;
+  }
+  if (!sampling_) {  // waking up: the first sample comes one period later
+    sampling_ = true;
+    restartSampling();
+    return;
+  }
+  const double now64 = static_cast<double>(elapsedUs_);
+  if (now64 < nextSampleUs_) return;
+  const double period = samplePeriodUs();
+  const double due = std::floor((now64 - nextSampleUs_) / period) + 1.0;
+  const double sampleUs = nextSampleUs_ + (due - 1.0) * period;
+  nextSampleUs_ += due * period;
+  samplesMissed_ += static_cast<uint64_t>(due - 1.0) + (unreadSample_ ? 1 : 0);
+  latchSample(sampleUs * 1e-6);
+}
+
+void SimulatedMpu9250::latchSample(double t_s) {
+  PhysicalSample p;
+  if (source_) p = source_->sampleAt(t_s);
+  const double gyrLsb = gyroLsbPerDps(static_cast<GyroRange>((regs_[kGyroConfig] >> 3) & 0x03));
+  const double accLsb = accelLsbPerG(static_cast<AccelRange>((regs_[kAccelConfig] >> 3) & 0x03));
+  int16_t words[7];
+  for (int i = 0; i < 3; ++i) {
+    words[i] = toWord(p.acc_mps2[i] / kGravity * accLsb);
+    words[4 + i] = toWord(p.gyr_dps[i] * gyrLsb);
+  }
+  words[3] = toWord((p.temperature_c - static_cast<double>(kTempOffsetDegC)) *
+                    static_cast<double>(kTempLsbPerDegC));
+  for (int i = 0; i < 7; ++i) {
+    const uint16_t w = static_cast<uint16_t>(words[i]);
+    regs_[kAccelXoutH + 2 * i] = static_cast<uint8_t>(w >> 8);
+    regs_[kAccelXoutH + 2 * i + 1] = static_cast<uint8_t>(w & 0xFF);
+  }
+  if (regs_[kIntEnable] & kIntEnableRawReady) regs_[kIntStatus] |= kIntStatusRawReady;
+  unreadSample_ = true;
+  ++samplesTaken_;
+}
+
+bool SimulatedMpu9250::beginTransaction(uint8_t address) {
+  ++transactions_;
+  update();
+  bool ok = true;
+  if (fault_ == Fault::kAbsent || fault_ == Fault::kStuckBus) ok = false;
+  if (failNext_ > 0) {
+    --failNext_;
+    ok = false;
+  }
+  if (address != address_) ok = false;
+  if (elapsedUs_ < busyUntilUs_) ok = false;  // restarting after a reset: no acknowledge
+  if (!ok) ++failedTransactions_;
+  return ok;
+}
+
+bool SimulatedMpu9250::writeRegisters(uint8_t address, uint8_t reg, const uint8_t* data,
+                                      uint8_t count) {
+  if (!beginTransaction(address)) return false;
+  for (uint8_t i = 0; i < count; ++i) {
+    const uint8_t r = static_cast<uint8_t>((reg + i) & 0x7F);
+    const uint8_t v = data[i];
+    writes_.push_back(RegisterWrite{address, r, v, lastUs_});
+    if (isReadOnly(r)) continue;
+    if (r == kPwrMgmt1 && (v & kPwrMgmt1Reset)) {
+      resetRegisters();
+      busyUntilUs_ = elapsedUs_ + resetBusyUs_;
+      sampling_ = false;
+      return true;  // the rest of the transaction is lost in the reset
+    }
+    regs_[r] = v;
+    if (r == kSmplrtDiv || r == kConfig || r == kGyroConfig) restartSampling();
+  }
+  return true;
+}
+
+bool SimulatedMpu9250::readRegisters(uint8_t address, uint8_t reg, uint8_t* data, uint8_t count) {
+  if (!beginTransaction(address)) return false;
+  for (uint8_t i = 0; i < count; ++i) {
+    const uint8_t r = static_cast<uint8_t>((reg + i) & 0x7F);
+    data[i] = r == kWhoAmI ? whoAmI_ : regs_[r];
+    if (r == kIntStatus) regs_[kIntStatus] &= static_cast<uint8_t>(~kIntStatusRawReady);
+    if (r >= kAccelXoutH && r < kAccelXoutH + kDataBytes) unreadSample_ = false;
+  }
+  return true;
+}
+
+void SimulatedMpu9250::recover() {
+  ++recoverCount_;
+  if (fault_ == Fault::kStuckBus) fault_ = Fault::kNone;
+}

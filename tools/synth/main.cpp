@@ -1,0 +1,170 @@
+// vrduino-synth: writes synthetic head-motion recordings (SyntheticMotion measured through the
+// MPU-9250 SensorModel) with their truth as CSV, and the sketch's built-in recording as a header.
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "BuiltinRecordingWriter.h"
+#include "Recording.h"
+#include "SensorModel.h"
+#include "SyntheticMotion.h"
+
+namespace {
+
+const char* const kUsage =
+    "usage: vrduino-synth [options] --out FILE.csv | --header FILE.h\n"
+    "\n"
+    "Synthetic head motion (rest, looks left/right, nods, tilts, fast turns, a little\n"
+    "translation) measured through a model of the MPU-9250 (noise density, bias with random\n"
+    "walk, scale error, quantisation, range), reproducible from a seed.\n"
+    "\n"
+    "  --out FILE.csv     write a recording with truth (columns t_s, gyr_*_dps, acc_*_mps2,\n"
+    "                     truth_w..truth_z, scored). The truth maps sensor axes to an ENU z-up\n"
+    "                     world like the BROAD files: truth = (cos45, sin45, 0, 0) * q_yup.\n"
+    "  --header FILE.h    write the sketch's built-in recording (lib/SimulatedImu/src/\n"
+    "                     BuiltinRecording.h): raw words without white noise, at most 40 KB.\n"
+    "  --duration S       seconds to generate (default: one pass of the script, 60 s for\n"
+    "                     'full', 25 s for 'short'); the motion loops for longer durations\n"
+    "  --rate HZ          sample rate (default 1000 for --out, 100 for --header)\n"
+    "  --seed N           sensor-model seed (default 1)\n"
+    "  --script NAME      'full' (default for --out) or 'short' (default for --header)\n"
+    "  --speed X          play the moves X times faster (default 1)\n"
+    "  --ideal            a perfect sensor: no noise, bias, scale error, quantisation or range\n"
+    "  --help             show this text\n";
+
+bool parseDouble(const char* text, double& value) {
+  errno = 0;
+  char* end = nullptr;
+  value = std::strtod(text, &end);
+  return errno == 0 && end != text && *end == '\0' && std::isfinite(value);
+}
+
+bool parseUnsigned(const char* text, unsigned long& value) {
+  if (text[0] == '-' || text[0] == '+') return false;
+  errno = 0;
+  char* end = nullptr;
+  value = std::strtoul(text, &end, 10);
+  return errno == 0 && end != text && *end == '\0' && value <= 0xFFFFFFFFul;
+}
+
+int usageError(const std::string& message) {
+  std::fprintf(stderr, "vrduino-synth: %s\n(try --help)\n", message.c_str());
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string outPath, headerPath, script;
+  double duration = -1, rate = -1, speed = 1;
+  unsigned long seed = 1;
+  bool ideal = false;
+  std::string regenerate = "build/vrduino-synth";
+
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&](const char*& v) {
+      if (i + 1 >= argc) return false;
+      v = argv[++i];
+      return true;
+    };
+    const char* v = nullptr;
+    if (arg == "--help" || arg == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    } else if (arg == "--ideal") {
+      ideal = true;
+    } else if (arg == "--out" || arg == "--header" || arg == "--duration" || arg == "--rate" ||
+               arg == "--seed" || arg == "--script" || arg == "--speed") {
+      if (!value(v)) return usageError(arg + " needs a value");
+      if (arg == "--out") {
+        outPath = v;
+      } else if (arg == "--header") {
+        headerPath = v;
+      } else if (arg == "--duration") {
+        if (!parseDouble(v, duration) || duration <= 0 || duration > 24 * 3600.0)
+          return usageError("--duration must be a number of seconds > 0 (at most a day)");
+      } else if (arg == "--rate") {
+        if (!parseDouble(v, rate) || rate <= 0 || rate > 100000)
+          return usageError("--rate must be a number of Hz > 0 (at most 100000)");
+      } else if (arg == "--seed") {
+        if (!parseUnsigned(v, seed)) return usageError("--seed must be an integer 0 ... 4294967295");
+      } else if (arg == "--script") {
+        script = v;
+        if (script != "full" && script != "short")
+          return usageError("--script must be 'full' or 'short'");
+      } else if (arg == "--speed") {
+        if (!parseDouble(v, speed) || speed <= 0 || speed > 100)
+          return usageError("--speed must be a number > 0 (at most 100)");
+      }
+      if (arg != "--header" && arg != "--out") regenerate += " " + arg + " " + v;
+    } else {
+      return usageError("unknown argument '" + arg + "'");
+    }
+  }
+  if (outPath.empty() && headerPath.empty()) return usageError("nothing to do: give --out and/or --header");
+  if (duration > 0 && rate > 0 && duration * rate > 5e8)
+    return usageError("--duration times --rate is too many samples (at most 5e8)");
+
+  SensorModelSettings sensor = ideal ? SensorModelSettings::ideal() : SensorModelSettings();
+  sensor.seed = static_cast<uint32_t>(seed);
+
+  auto motionFor = [&](MotionScript defaultScript) {
+    SyntheticMotionSettings m;
+    m.script = script.empty() ? defaultScript : (script == "short" ? MotionScript::kShort
+                                                                   : MotionScript::kFull);
+    m.speedScale = speed;
+    return m;
+  };
+
+  if (!outPath.empty()) {
+    const SyntheticMotionSettings motion = motionFor(MotionScript::kFull);
+    const double r = rate > 0 ? rate : 1000.0;
+    const double d = duration > 0 ? duration : SyntheticMotion(motion).periodS();
+    const std::vector<RecordedSample> samples = generateRecording(motion, sensor, r, d);
+    char description[200];
+    std::snprintf(description, sizeof description,
+                  "vrduino-synth synthetic head motion, script %s, speed %g, sensor model seed "
+                  "%lu%s",
+                  motion.script == MotionScript::kShort ? "short" : "full", speed, seed,
+                  ideal ? " (ideal sensor)" : "");
+    std::string error;
+    if (!writeRecordingCsvFile(outPath, samples, description, r, &error)) {
+      std::fprintf(stderr, "vrduino-synth: %s\n", error.c_str());
+      return 1;
+    }
+    std::printf("wrote %zu samples (%.3f s at %g Hz) to %s\n", samples.size(),
+                static_cast<double>(samples.size()) / r, r, outPath.c_str());
+  }
+
+  if (!headerPath.empty()) {
+    const SyntheticMotionSettings motion = motionFor(MotionScript::kShort);
+    const double r = rate > 0 ? rate : 100.0;
+    const double d = duration > 0 ? duration : SyntheticMotion(motion).periodS();
+    std::ofstream out(headerPath);
+    if (!out) {
+      std::fprintf(stderr, "vrduino-synth: cannot open %s for writing\n", headerPath.c_str());
+      return 1;
+    }
+    std::string error;
+    if (!writeBuiltinRecordingHeader(out, motion, sensor, r, d,
+                                     regenerate + " --header " + headerPath, &error)) {
+      out.close();
+      std::remove(headerPath.c_str());
+      std::fprintf(stderr, "vrduino-synth: %s\n", error.c_str());
+      return 1;
+    }
+    out.close();
+    if (!out) {
+      std::fprintf(stderr, "vrduino-synth: writing %s failed\n", headerPath.c_str());
+      return 1;
+    }
+    std::printf("wrote the built-in recording (%.0f samples at %g Hz) to %s\n",
+                std::floor(d * r + 1e-9), r, headerPath.c_str());
+  }
+  return 0;
+}
