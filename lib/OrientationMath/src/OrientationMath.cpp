@@ -13,6 +13,12 @@ const Scalar kMinRateDps = 1e-8f;
 // alpha outside [0, 1] would make the filter error grow (alpha > 1) or flip sign every sample
 // (alpha < 0): it is clamped.
 Scalar clampAlpha(Scalar alpha) { return alpha < 0.0f ? 0.0f : (alpha > 1.0f ? 1.0f : alpha); }
+
+// An angle difference in degrees brought into [−180, 180).
+Scalar wrapDegrees(Scalar d) {
+  if (d >= -180.0f && d < 180.0f) return d;  // the usual case: no division
+  return d - 360.0f * floorf((d + 180.0f) * (1.0f / 360.0f));
+}
 const Scalar kMinAccSquared = 1e-12f;  // (1e-6 m/s²)²: below this the direction of gravity is unknown
 
 // q · qΔ for a gyro sample; returns false (q untouched) when there is nothing to integrate.
@@ -44,14 +50,21 @@ Scalar computeFlatlandRollComp(Scalar flatlandRollCompPrev, const Scalar gyr[3],
   const Scalar predicted = computeFlatlandRollGyr(flatlandRollCompPrev, gyr, deltaT);
   if (!isFinite(flatlandRollAcc) || !isFinite(alpha)) return predicted;
   alpha = clampAlpha(alpha);
-  return alpha * predicted + (1.0f - alpha) * flatlandRollAcc;
+  // alpha·predicted + (1 − alpha)·rollAcc, written as a step towards rollAcc along the shorter way
+  // round the circle: the gyro estimate is not wrapped (it may pass ±180°, or turn many times), the
+  // accelerometer angle is in (−180°, 180°], and mixing them directly across the seam would pull
+  // the estimate the long way round (179° and −179° would give 143°).
+  return predicted + (1.0f - alpha) * wrapDegrees(flatlandRollAcc - predicted);
 }
 
 Scalar computeAccPitch(const Scalar acc[3]) {
   if (!allFinite3(acc)) return 0.0f;
+  // With roll = atan2(ax, ay) over the full circle, the gravity reading of Rx(pitch)·Rz(roll) is
+  // g·(cos p·sin r, cos p·cos r, −sin p): √(ax² + ay²) = g·cos p ≥ 0 for pitch in [−90°, 90°].
+  // (The course's sign(ay)·√(ax² + ay²) belongs with a roll limited to ±90°; with the full-range
+  // roll it gives a pitch 180° off whenever ay < 0.)
   const Scalar horizontal = sqrtf(acc[0] * acc[0] + acc[1] * acc[1]);
-  const Scalar signY = acc[1] < 0.0f ? -1.0f : 1.0f;
-  return -atan2f(acc[2], signY * horizontal) * vrmath::kDegPerRad;
+  return -atan2f(acc[2], horizontal) * vrmath::kDegPerRad;
 }
 
 Scalar computeAccRoll(const Scalar acc[3]) { return computeFlatlandRollAcc(acc); }

@@ -22,15 +22,19 @@ Scalar computeFlatlandRollGyr(Scalar flatlandRollGyrPrev, const Scalar gyr[3], S
 Scalar computeFlatlandRollAcc(const Scalar acc[3]);
 
 // Flatland complementary filter: alpha·(prevComp + gyr[2]·dt) + (1 − alpha)·rollAcc, integrated
-// from the previous complementary estimate. A non-finite rollAcc or alpha is ignored (gyro only).
+// from the previous complementary estimate, with the difference rollAcc − prediction taken the
+// short way round the circle (so 179° and −179° mix to about 179.2°, not 143°). The estimate is
+// not wrapped: like the gyro-only angle it is continuous and may leave (−180°, 180°].
+// A non-finite rollAcc or alpha is ignored (gyro only).
 Scalar computeFlatlandRollComp(Scalar flatlandRollCompPrev, const Scalar gyr[3], Scalar flatlandRollAcc,
                                Scalar deltaT, Scalar alpha);
 
 // Tilt from gravity with yaw 0, such that the board's orientation is Rx(pitch)·Rz(roll)
 // (three.js Euler order 'YXZ' with yaw 0):
-//   roll  = atan2(ax, ay)
-//   pitch = −atan2(az, sign(ay)·sqrt(ax² + ay²))       (sign(0) = +1)
-// A zero or non-finite acceleration gives 0.
+//   roll  = atan2(ax, ay)                 in (−180°, 180°]
+//   pitch = −atan2(az, sqrt(ax² + ay²))   in [−90°, 90°]
+// (The course writes sign(ay)·sqrt(ax² + ay²), which is right only for a roll within ±90°; with
+// the full-range roll it is off by 180° when ay < 0.) A zero or non-finite acceleration gives 0.
 Scalar computeAccPitch(const Scalar acc[3]);
 Scalar computeAccRoll(const Scalar acc[3]);
 
