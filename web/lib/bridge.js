@@ -1,0 +1,121 @@
+// The bridge proper: board lines → (checked against the protocol) → every WebSocket client, and
+// command bytes from pages or the terminal → board. Lines that are not protocol lines (garbage)
+// and over-long lines are dropped and counted; page bytes that are not protocol commands are
+// refused and counted. Bridge state goes to the pages as protocol message lines
+// `# bridge: KEY=VALUE ...`, which every parser already skips.
+
+import { EventEmitter } from 'node:events';
+import { parseLine, isCommandByte } from '../shared/protocol.js';
+
+export class Bridge extends EventEmitter {
+  /**
+   * @param link      SerialLink (or anything with write(), connected, connectedPath and its events)
+   * @param hub       WsHub
+   * @param recorder  Recorder or null
+   * @param log       function(text) for messages to the user
+   * @param print     function(line) for the lines, while printing is on
+   * @param startMode command byte sent whenever the board connects, or null
+   */
+  constructor({ link, hub, recorder = null, log = () => {}, print = () => {}, printing = true, startMode = null }) {
+    super();
+    this.link = link;
+    this.hub = hub;
+    this.recorder = recorder;
+    this.log = log;
+    this.print = print;
+    this.printing = printing;
+    this.startMode = startMode;
+    this.counts = { lines: 0, garbage: 0, overlong: 0, refused: 0, connects: 0 };
+    this.rate = 0;
+    this.linesAtLastTick = 0;
+    this.lastGarbage = null;
+    this.garbageReported = 0;
+
+    link.on('line', (line) => this.onBoardLine(line));
+    link.on('overlong', () => { this.counts.overlong += 1; });
+    link.on('connected', (path) => {
+      this.counts.connects += 1;
+      if (this.counts.connects > 1 && this.recorder) this.recorder.newSegment('board reconnected');
+      this.log(`board connected: ${path}`);
+      if (this.startMode !== null) link.write(this.startMode);
+      this.hub.broadcast(this.statusLine());
+    });
+    link.on('disconnected', (path, reason) => {
+      this.log(`board disconnected: ${path} (${reason}); waiting for it to come back`);
+      this.hub.broadcast(this.statusLine());
+    });
+    link.on('waiting', (what) => this.log(`waiting for ${what} ...`));
+    hub.on('client-connected', (client) => {
+      this.log(`page connected (${client.remoteLabel}), ${hub.clientCount} open`);
+      hub.send(client, this.statusLine());
+    });
+    hub.on('client-disconnected', (client) => this.log(`page disconnected (${client.remoteLabel}), ${hub.clientCount} open`));
+    hub.on('message', (text, client) => this.onPageMessage(text, client));
+    this.ticker = setInterval(() => this.tick(), 1000);
+    this.ticker.unref();
+  }
+
+  onBoardLine(line) {
+    const parsed = parseLine(line);
+    if (!parsed) {
+      this.counts.garbage += 1;
+      this.lastGarbage = line;
+      return;
+    }
+    this.counts.lines += 1;
+    this.hub.broadcast(parsed.line);
+    if (this.recorder) this.recorder.write(parsed);
+    if (this.printing) this.print(parsed.line);
+  }
+
+  onPageMessage(text, client) {
+    if (isCommandByte(text)) {
+      if (!this.link.write(text)) this.hub.send(client, '# bridge: error=no-board command not sent');
+      return;
+    }
+    this.counts.refused += 1;
+    const shown = JSON.stringify(text.length > 16 ? `${text.slice(0, 16)}...` : text);
+    this.log(`refused a page command that is not a protocol command: ${shown}`);
+    this.hub.send(client, `# bridge: refused=${this.counts.refused} (not a protocol command byte)`);
+  }
+
+  /** Terminal command byte. */
+  command(byte) {
+    if (!this.link.write(byte)) this.log(`board not connected: '${byte}' not sent`);
+  }
+
+  toggleDisplay() {
+    this.printing = !this.printing;
+    this.log(`printing lines ${this.printing ? 'on' : 'off'} (d toggles)`);
+  }
+
+  statusLine() {
+    const c = this.counts;
+    return `# bridge: board=${this.link.connected ? 'connected' : 'disconnected'} rate=${this.rate}`
+      + ` lines=${c.lines} garbage=${c.garbage} overlong=${c.overlong} refused=${c.refused}`
+      + ` skipped=${this.hub.skipped} clients=${this.hub.clientCount}`;
+  }
+
+  statsText() {
+    const c = this.counts;
+    return `board ${this.link.connected ? `connected (${this.link.connectedPath})` : 'not connected'}, ${this.rate} lines/s,`
+      + ` ${c.lines} lines, dropped ${c.garbage} garbage + ${c.overlong} over-long, refused ${c.refused} page commands,`
+      + ` skipped ${this.hub.skipped} for slow pages, ${this.hub.clientCount} pages open`;
+  }
+
+  tick() {
+    this.rate = this.counts.lines - this.linesAtLastTick;
+    this.linesAtLastTick = this.counts.lines;
+    const dropped = this.counts.garbage + this.counts.overlong;
+    if (dropped > this.garbageReported) {
+      const last = this.lastGarbage === null ? '' : ` (last garbage: ${JSON.stringify(this.lastGarbage.slice(0, 40))})`;
+      this.log(`dropped ${this.counts.garbage} garbage and ${this.counts.overlong} over-long lines so far${last}`);
+      this.garbageReported = dropped;
+    }
+    this.hub.broadcast(this.statusLine());
+  }
+
+  stop() {
+    clearInterval(this.ticker);
+  }
+}

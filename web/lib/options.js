@@ -1,0 +1,82 @@
+// Command-line options of web/server.js. parseOptions throws UsageError with a clear message on bad
+// input; server.js prints it with the usage and exits with status 2.
+
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const REPO_DIR = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
+
+export class UsageError extends Error {}
+
+export const USAGE = `Usage: node web/server.js [options]
+
+Bridges a VRduino's USB serial port to WebSocket clients and serves the pages on one port.
+
+Board (pick one; default: find a Teensy by USB id 16c0:0483 and wait for it):
+  --port PATH          open this serial device (e.g. /dev/ttyACM0, or a pty)
+  --sim                start the virtual board (vrduino-sim --pty) and use it
+  --sim-bin PATH       virtual board executable (default: build/vrduino-sim of the repository)
+  --replay FILE.csv    with --sim: the virtual board replays this recording instead of synthetic motion
+  --sim-arg ARG        with --sim: pass ARG to the virtual board (repeatable)
+
+Server:
+  --host ADDR          address to listen on (default 127.0.0.1; 0.0.0.0 opens it to the network)
+  --http-port N        port of the pages and of the WebSocket endpoint /ws (default 8081; 0 = any free)
+  --record FILE.csv    switch the board to RAW mode (6) and write its samples to FILE.csv
+                       (the recording CSV format read by vrduino-replay / vrduino-eval)
+  --mode N             send stream mode N (0-7) to the board whenever it connects
+  --quiet              start with the line printing off (toggle with d)
+  --max-line N         drop board lines longer than N bytes (default 256)
+  --poll-ms N          how often to look for an unplugged board (default 500)
+  --help               show this help
+
+Keys in this terminal: 0-7 stream mode, r reset, b re-measure bias, ? board help,
+  d toggle printing the lines, s print counters, q or Ctrl-C quit.
+Pages: http://HOST:PORT/ (index), /visualizer.html, /render.html; WebSocket: ws://HOST:PORT/ws`;
+
+function intArg(name, text, min, max) {
+  if (text === undefined || !/^\d+$/.test(text)) throw new UsageError(`${name} needs an integer, not '${text ?? ''}'`);
+  const v = Number(text);
+  if (v < min || v > max) throw new UsageError(`${name} must be between ${min} and ${max}, not ${v}`);
+  return v;
+}
+
+export function parseOptions(argv) {
+  const o = {
+    port: null, sim: false, simBin: path.join(REPO_DIR, 'build', 'vrduino-sim'), simArgs: [],
+    host: '127.0.0.1', httpPort: 8081, record: null, mode: null, quiet: false, maxLine: 256,
+    pollMs: 500, help: false,
+  };
+  const args = [...argv];
+  const value = (name) => {
+    const v = args.shift();
+    if (v === undefined || v === '') throw new UsageError(`${name} needs a value`);
+    return v;
+  };
+  while (args.length > 0) {
+    let arg = args.shift();
+    const eq = arg.startsWith('--') ? arg.indexOf('=') : -1;
+    if (eq > 0) { args.unshift(arg.slice(eq + 1)); arg = arg.slice(0, eq); }
+    switch (arg) {
+      case '--help': case '-h': o.help = true; break;
+      case '--port': o.port = value(arg); break;
+      case '--sim': o.sim = true; break;
+      case '--sim-bin': o.simBin = path.resolve(value(arg)); break;
+      case '--replay': o.simArgs.push('--replay', path.resolve(value(arg))); break;
+      case '--sim-arg': o.simArgs.push(value(arg)); break;
+      case '--host': o.host = value(arg); break;
+      case '--http-port': o.httpPort = intArg(arg, args.shift(), 0, 65535); break;
+      case '--record': o.record = path.resolve(value(arg)); break;
+      case '--mode': o.mode = String(intArg(arg, args.shift(), 0, 7)); break;
+      case '--quiet': o.quiet = true; break;
+      case '--max-line': o.maxLine = intArg(arg, args.shift(), 16, 65536); break;
+      case '--poll-ms': o.pollMs = intArg(arg, args.shift(), 10, 60000); break;
+      default: throw new UsageError(`unknown option '${arg}'`);
+    }
+  }
+  if (o.sim && o.port) throw new UsageError('--sim and --port exclude each other');
+  if (!o.sim && o.simArgs.length > 0) throw new UsageError('--replay and --sim-arg need --sim');
+  if (o.record && o.mode !== null && o.mode !== '6') throw new UsageError('--record needs the RAW mode; drop --mode');
+  if (o.record) o.mode = '6';
+  return o;
+}

@@ -1,0 +1,140 @@
+// The connection to the board: opens the serial port (an explicit path, or a Teensy found by USB
+// id), splits its bytes into lines, and when the port goes away (board unplugged, pty closed)
+// polls until it is back and reopens it. A watchdog also checks that the device path still leads
+// to the device that was opened: a closed pty does not always wake a pending read, and a replugged
+// board may come back as a new device under the same name. Emits:
+//   'line' (text)                    every complete line within the length limit
+//   'overlong' (count)               a line longer than the limit was dropped
+//   'connected' (path), 'disconnected' (path, reason)
+//   'waiting' (description)          once per disconnection, while polling for the board
+
+import { EventEmitter } from 'node:events';
+import { existsSync, realpathSync } from 'node:fs';
+import { SerialPort } from 'serialport';
+import { LineSplitter } from './line-splitter.js';
+import { findTeensy } from './port-finder.js';
+
+function realDevice(path) {
+  try { return realpathSync(path); } catch { return null; }
+}
+
+export class SerialLink extends EventEmitter {
+  /**
+   * @param path         serial device to open; null = find a Teensy by USB id
+   * @param pollMs       how often to look for the board while disconnected
+   * @param baudRate     ignored by the Teensy's USB serial; 115200 for real UARTs
+   * @param maxLineBytes longer lines are dropped
+   * @param find         finder used when path is null (for tests)
+   */
+  constructor({ path = null, pollMs = 500, baudRate = 115200, maxLineBytes = 256, find = findTeensy } = {}) {
+    super();
+    this.path = path;
+    this.pollMs = pollMs;
+    this.baudRate = baudRate;
+    this.maxLineBytes = maxLineBytes;
+    this.find = find;
+    this.port = null;
+    this.connectedPath = null;
+    this.timer = null;
+    this.stopped = true;
+    this.opening = false;
+  }
+
+  get connected() {
+    return this.connectedPath !== null;
+  }
+
+  start() {
+    this.stopped = false;
+    this.emit('waiting', this.path ?? 'a Teensy (USB 16c0:0483)');
+    this.poll();
+  }
+
+  async stop() {
+    this.stopped = true;
+    clearTimeout(this.timer);
+    clearInterval(this.watchdog);
+    const port = this.port;
+    if (port && port.isOpen) await new Promise((resolve) => port.close(() => resolve()));
+  }
+
+  /** Sends bytes to the board; returns false when not connected. */
+  write(text) {
+    if (!this.port || !this.port.isOpen) return false;
+    this.port.write(Buffer.from(text, 'latin1'));
+    return true;
+  }
+
+  schedule() {
+    if (this.stopped) return;
+    clearTimeout(this.timer);
+    this.timer = setTimeout(() => this.poll(), this.pollMs);
+  }
+
+  async poll() {
+    if (this.stopped || this.port || this.opening) return;
+    this.opening = true;
+    try {
+      const path = this.path ?? (await this.find());
+      if (!path || !existsSync(path) || this.stopped) {
+        this.schedule();
+        return;
+      }
+      await this.open(path);
+    } catch (err) {
+      this.emit('debug', `open failed: ${err.message}`);
+      this.schedule();
+    } finally {
+      this.opening = false;
+    }
+  }
+
+  open(path) {
+    return new Promise((resolve, reject) => {
+      const port = new SerialPort({ path, baudRate: this.baudRate, autoOpen: false });
+      port.open((err) => {
+        if (err) {
+          reject(err);
+          return;
+        }
+        this.port = port;
+        this.connectedPath = path;
+        this.connectedDevice = realDevice(path);
+        this.watchdog = setInterval(() => {
+          if (this.port === port && realDevice(path) !== this.connectedDevice) this.drop(port, 'device gone');
+        }, this.pollMs);
+        const splitter = new LineSplitter({ maxLineBytes: this.maxLineBytes });
+        splitter.on('data', (line) => this.emit('line', line));
+        splitter.on('overlong', (n) => this.emit('overlong', n));
+        port.pipe(splitter);
+        let reason = 'closed';
+        port.on('error', (e) => { reason = e.message; });
+        port.on('close', () => this.onClose(port, reason));
+        this.emit('connected', path);
+        resolve();
+      });
+    });
+  }
+
+  /** Forgets a port whose device went away, even if the port itself never reports it. */
+  drop(port, reason) {
+    this.onClose(port, reason);
+    port.removeAllListeners('close');
+    port.on('error', () => {});
+    if (port.isOpen) port.close(() => {});
+  }
+
+  onClose(port, reason) {
+    if (this.port !== port) return;
+    clearInterval(this.watchdog);
+    const path = this.connectedPath;
+    this.port = null;
+    this.connectedPath = null;
+    port.removeAllListeners('data');
+    this.emit('disconnected', path, reason);
+    if (!this.stopped) {
+      this.emit('waiting', this.path ?? 'a Teensy (USB 16c0:0483)');
+      this.schedule();
+    }
+  }
+}

@@ -1,0 +1,116 @@
+#!/usr/bin/env node
+// VRduino bridge: serial port (a Teensy, a given device, or the virtual board) ↔ WebSocket, and the
+// pages over HTTP on the same port. See `node web/server.js --help` and web/README.md.
+
+import { parseOptions, UsageError, USAGE } from './lib/options.js';
+import { SerialLink } from './lib/serial-link.js';
+import { WsHub } from './lib/ws-hub.js';
+import { createStaticServer } from './lib/static-server.js';
+import { Recorder } from './lib/recorder.js';
+import { SimLauncher } from './lib/sim-launcher.js';
+import { attachTerminal } from './lib/terminal.js';
+import { Bridge } from './lib/bridge.js';
+
+const log = (text) => process.stderr.write(`bridge: ${text}\n`);
+
+async function main() {
+  let options;
+  try {
+    options = parseOptions(process.argv.slice(2));
+  } catch (err) {
+    if (!(err instanceof UsageError)) throw err;
+    process.stderr.write(`server.js: ${err.message}\n\n${USAGE}\n`);
+    process.exit(2);
+  }
+  if (options.help) {
+    process.stdout.write(`${USAGE}\n`);
+    return;
+  }
+
+  let sim = null;
+  let portPath = options.port;
+  if (options.sim) {
+    sim = new SimLauncher({ bin: options.simBin, args: options.simArgs });
+    sim.on('stderr', (text) => process.stderr.write(text.replace(/^/gm, 'vrduino-sim: ')));
+    try {
+      portPath = await sim.start();
+    } catch (err) {
+      log(err.message);
+      process.exit(1);
+    }
+    log(`virtual board started: ${options.simBin} --pty ${portPath}`);
+  }
+
+  const http = createStaticServer();
+  const hub = new WsHub({ server: http });
+  const link = new SerialLink({ path: portPath, pollMs: options.pollMs, maxLineBytes: options.maxLine });
+  link.on('debug', (text) => { if (process.env.VRDUINO_DEBUG) log(text); });
+  let recorder = null;
+  if (options.record) {
+    try {
+      recorder = new Recorder(options.record, { source: portPath ?? 'Teensy' });
+    } catch (err) {
+      log(`cannot write ${options.record}: ${err.message}`);
+      process.exit(1);
+    }
+    recorder.out.on('error', (err) => { log(`recording failed: ${err.message}`); });
+    log(`recording the RAW stream to ${options.record}`);
+  }
+  const bridge = new Bridge({
+    link, hub, recorder, log, printing: !options.quiet, startMode: options.mode,
+    print: (line) => process.stdout.write(`${line}\n`),
+  });
+
+  let quitting = false;
+  const quit = async (code = 0) => {
+    if (quitting) return;
+    quitting = true;
+    log(bridge.statsText());
+    detach();
+    bridge.stop();
+    if (sim) sim.stop();
+    await link.stop();
+    await hub.close();
+    http.close();
+    if (recorder) {
+      await recorder.close();
+      log(`recording: ${recorder.rows} samples written to ${options.record}`);
+    }
+    process.exit(code);
+  };
+  const detach = attachTerminal({
+    onCommand: (byte) => bridge.command(byte),
+    onToggleDisplay: () => bridge.toggleDisplay(),
+    onStats: () => log(bridge.statsText()),
+    onQuit: () => quit(0),
+    onHint: (ch) => log(`key ${JSON.stringify(ch)} does nothing; keys: 0-7 r b ? (board), d s q (bridge)`),
+  });
+  process.on('SIGINT', () => quit(0));
+  process.on('SIGTERM', () => quit(0));
+  if (sim) {
+    sim.on('exit', (code, signal) => {
+      if (quitting) return;
+      log(`the virtual board ended (exit code ${code}, signal ${signal}); stopping`);
+      quit(1);
+    });
+  }
+
+  http.on('error', (err) => {
+    log(`cannot listen on ${options.host}:${options.httpPort}: ${err.message}`);
+    quit(1);
+  });
+  http.listen(options.httpPort, options.host, () => {
+    const { port } = http.address();
+    const host = options.host.includes(':') ? `[${options.host}]` : options.host;
+    const base = `http://${host === '0.0.0.0' ? '127.0.0.1' : host}:${port}`;
+    log(`serving on ${base}/`);
+    process.stdout.write(`VRduino pages:\n  visualizer: ${base}/visualizer.html\n  render:     ${base}/render.html\n`
+      + `  WebSocket:  ws://${base.slice(7)}/ws\n`);
+    link.start();
+  });
+}
+
+main().catch((err) => {
+  log(`fatal: ${err.stack ?? err}`);
+  process.exit(1);
+});

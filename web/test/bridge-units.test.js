@@ -1,0 +1,99 @@
+// The bridge's building blocks on their own: line splitting with a length bound, finding a Teensy
+// in sysfs, the recording CSV writer, and the command-line options.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { mkdtempSync, mkdirSync, writeFileSync, symlinkSync, readFileSync, rmSync } from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { LineSplitter } from '../lib/line-splitter.js';
+import { findInSysfs } from '../lib/port-finder.js';
+import { Recorder } from '../lib/recorder.js';
+import { parseOptions, UsageError } from '../lib/options.js';
+import { parseLine } from '../shared/protocol.js';
+
+function split(chunks, maxLineBytes) {
+  const s = new LineSplitter({ maxLineBytes });
+  const lines = [];
+  s.on('data', (l) => lines.push(l));
+  for (const c of chunks) s.write(Buffer.from(c, 'latin1'));
+  return { lines, overlong: s.overlong };
+}
+
+test('line splitter: lines across chunks, CR removed, over-long lines dropped whole', () => {
+  assert.deepEqual(split(['QC 1', '.0 0 0 0\r\nQ', 'G 1\n\n'], 20).lines, ['QC 1.0 0 0 0', 'QG 1', '']);
+  const r = split(['short\n', 'x'.repeat(15), 'y'.repeat(15), 'z\nafter\n', 'a'.repeat(21), '\nok\n'], 20);
+  assert.deepEqual(r.lines, ['short', 'after', 'ok']);
+  assert.equal(r.overlong, 2);
+  assert.deepEqual(split(['a'.repeat(20) + '\r\n'], 20).lines, ['a'.repeat(20)], 'exactly the limit passes');
+  assert.deepEqual(split(['\xff\xfe\n'], 20).lines, ['\xff\xfe'], 'bytes kept one-to-one for the parser to refuse');
+});
+
+test('port finder: a Teensy (16c0:0483) is found in sysfs, other USB serial devices are not', () => {
+  const root = mkdtempSync(path.join(os.tmpdir(), 'vrduino-sysfs-'));
+  try {
+    const sys = path.join(root, 'sys');
+    const mk = (name, vendor, product) => {
+      const usbDev = path.join(sys, 'devices', 'pci0', `usb-${name}`);
+      const iface = path.join(usbDev, `${name}:1.0`);
+      mkdirSync(path.join(iface, 'tty', name), { recursive: true });
+      writeFileSync(path.join(usbDev, 'idVendor'), `${vendor}\n`);
+      writeFileSync(path.join(usbDev, 'idProduct'), `${product}\n`);
+      mkdirSync(path.join(sys, 'class', 'tty', name), { recursive: true });
+      symlinkSync(iface, path.join(sys, 'class', 'tty', name, 'device'));
+    };
+    mk('ttyACM0', '2341', '0043'); // an Arduino Uno
+    mk('ttyACM1', '16C0', '0483'); // a Teensy (upper case as some kernels print it)
+    mk('ttyUSB0', '0403', '6001');
+    mkdirSync(path.join(sys, 'class', 'tty', 'ttyS0'), { recursive: true });
+    assert.deepEqual(findInSysfs({ sysRoot: sys, devRoot: '/dev' }), ['/dev/ttyACM1']);
+    assert.deepEqual(findInSysfs({ sysRoot: path.join(root, 'none') }), []);
+  } finally {
+    rmSync(root, { recursive: true, force: true });
+  }
+});
+
+test('recorder: RAW lines become recording CSV rows; time unwraps and survives a reconnect', async () => {
+  const dir = mkdtempSync(path.join(os.tmpdir(), 'vrduino-rec-'));
+  try {
+    const file = path.join(dir, 'r.csv');
+    const rec = new Recorder(file);
+    const raw = (t, gx = 1) => parseLine(`RAW ${t} ${gx.toFixed(3)} 2.000 -3.000 0.1000 9.8100 -0.2000`);
+    rec.write(raw(4294966000));
+    rec.write(raw(4294967000));
+    rec.write(raw(704));            // wrapped: 1000 µs after the previous one
+    rec.write(parseLine('QC 1.000 0.000 0.000 0.000')); // not a RAW line: ignored
+    rec.write(parseLine('RAW 1704 nan 0.000 0.000 0.0000 0.0000 0.0000')); // non-finite: skipped
+    rec.newSegment('board reconnected');
+    rec.write(raw(50, 4));          // the counter restarted
+    rec.write(raw(1050, 5));
+    await rec.close();
+    const lines = readFileSync(file, 'utf8').trim().split('\n');
+    assert.match(lines[0], /^# VRduino recording/);
+    assert.equal(lines[1], 't_s,gyr_x_dps,gyr_y_dps,gyr_z_dps,acc_x_mps2,acc_y_mps2,acc_z_mps2');
+    const rows = lines.filter((l) => !l.startsWith('#')).slice(1);
+    assert.deepEqual(rows, [
+      '0.000000,1,2,-3,0.1,9.81,-0.2', '0.001000,1,2,-3,0.1,9.81,-0.2', '0.002000,1,2,-3,0.1,9.81,-0.2',
+      '0.003000,4,2,-3,0.1,9.81,-0.2', '0.004000,5,2,-3,0.1,9.81,-0.2',
+    ]);
+    assert.ok(lines.some((l) => /^# board reconnected; time continues at t_s = 0.003000$/.test(l)));
+    assert.equal(rec.rows, 5);
+    assert.equal(rec.skipped, 1);
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
+
+test('options: defaults, values, and clear errors', () => {
+  const d = parseOptions([]);
+  assert.equal(d.host, '127.0.0.1');
+  assert.equal(d.port, null);
+  assert.equal(d.sim, false);
+  const o = parseOptions(['--sim', '--http-port=9000', '--replay', 'x.csv', '--record', 'y.csv']);
+  assert.equal(o.httpPort, 9000);
+  assert.deepEqual(o.simArgs, ['--replay', path.resolve('x.csv')]);
+  assert.equal(o.mode, '6');
+  for (const bad of [['--http-port', 'x'], ['--http-port', '70000'], ['--port'], ['--sim', '--port', 'p'],
+    ['--replay', 'f'], ['--mode', '8'], ['--wat'], ['--record', 'f', '--mode', '2']]) {
+    assert.throws(() => parseOptions(bad), UsageError, bad.join(' '));
+  }
+});

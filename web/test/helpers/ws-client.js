@@ -1,0 +1,43 @@
+// A WebSocket client for tests that keeps every message and can wait for one that matches.
+import WebSocket from 'ws';
+
+export async function connectClient(url) {
+  const socket = new WebSocket(url);
+  const messages = [];
+  const waiters = new Set();
+  socket.on('message', (data) => {
+    const text = data.toString();
+    messages.push(text);
+    for (const w of waiters) if (w.test(text)) { waiters.delete(w); w.resolve(text); }
+  });
+  await new Promise((resolve, reject) => { socket.once('open', resolve); socket.once('error', reject); });
+  return {
+    socket,
+    messages,
+    /** Resolves with the first message (from now on) matching predicate. */
+    next(predicate, ms = 5000, what = String(predicate)) {
+      return new Promise((resolve, reject) => {
+        const w = { test: predicate, resolve };
+        const timer = setTimeout(() => { waiters.delete(w); reject(new Error(`timed out waiting for ${what}`)); }, ms);
+        w.resolve = (text) => { clearTimeout(timer); resolve(text); };
+        waiters.add(w);
+      });
+    },
+    send(text) { socket.send(text); },
+    close() {
+      return new Promise((resolve) => {
+        if (socket.readyState === WebSocket.CLOSED) { resolve(); return; }
+        socket.once('close', resolve);
+        socket.close();
+      });
+    },
+  };
+}
+
+/** Reads `# bridge: k=v ...` status fields into an object (numbers where numeric). */
+export function parseBridgeStatus(text) {
+  if (!text.startsWith('# bridge: ')) return null;
+  const out = {};
+  for (const m of text.slice(10).matchAll(/(\w+)=(\S+)/g)) out[m[1]] = /^\d+$/.test(m[2]) ? Number(m[2]) : m[2];
+  return out;
+}
