@@ -1,0 +1,185 @@
+// The filter registry of the tools (host/filters): options, and the gyro and comp filters run
+// sample by sample on in-memory recordings.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include "BuiltinFilters.h"
+#include "FilterRegistry.h"
+#include "OrientationMath.h"
+
+namespace {
+
+// v rotated by q (sensor → world).
+void rotate(const Quaternion& q, const float v[3], float out[3]) {
+  const Quaternion r = Quaternion(0.0f, v[0], v[1], v[2]).rotate(q);
+  out[0] = r.q[1];
+  out[1] = r.q[2];
+  out[2] = r.q[3];
+}
+
+// n samples at 100 Hz with a constant gyro and accelerometer.
+vrrec::Recording constantRecording(std::size_t n, const double gyr[3], const double acc[3]) {
+  vrrec::Recording r;
+  for (std::size_t i = 0; i < n; ++i) {
+    vrrec::RecordingSample s;
+    s.t = 0.01 * static_cast<double>(i);
+    for (int k = 0; k < 3; ++k) {
+      s.gyr[k] = gyr[k];
+      s.acc[k] = acc[k];
+    }
+    r.samples.push_back(s);
+  }
+  return r;
+}
+
+TEST(FilterRegistry, ListsTheFiltersWithSaneOptions) {
+  ASSERT_NE(vrfilters::findFilter("gyro"), nullptr);
+  ASSERT_NE(vrfilters::findFilter("comp"), nullptr);
+  EXPECT_EQ(vrfilters::findFilter("no-such-filter"), nullptr);
+  EXPECT_NE(vrfilters::findFilter(vrfilters::defaultFilterName()), nullptr);
+  std::set<std::string> names;
+  const std::string help = vrfilters::describeFilters();
+  for (const vrfilters::FilterInfo& f : vrfilters::filterRegistry()) {
+    EXPECT_TRUE(names.insert(f.name).second) << f.name;
+    EXPECT_FALSE(f.description.empty()) << f.name;
+    EXPECT_NE(help.find("  " + f.name + "\n"), std::string::npos) << f.name;
+    std::set<std::string> options;
+    for (const vrfilters::FilterOption& o : f.options) {
+      EXPECT_TRUE(options.insert(o.name).second) << f.name << " --" << o.name;
+      EXPECT_FALSE(o.unit.empty()) << o.name;
+      EXPECT_LE(o.minValue, o.defaultValue) << o.name;
+      EXPECT_GE(o.maxValue, o.defaultValue) << o.name;
+      EXPECT_TRUE(vrfilters::isFilterOption(o.name));
+      EXPECT_NE(help.find("--" + o.name + " VALUE"), std::string::npos) << o.name;
+    }
+    // Every filter runs with its defaults.
+    const double gyr[3] = {1.0, 2.0, 3.0}, acc[3] = {0.0, 9.81, 0.0};
+    EXPECT_EQ(vrfilters::runFilter(f, {}, constantRecording(50, gyr, acc)).size(), 50u) << f.name;
+  }
+  EXPECT_FALSE(vrfilters::isFilterOption("no_such_option"));
+}
+
+TEST(FilterRegistry, ResolveOptionsFillsDefaultsAndChecksRanges) {
+  const vrfilters::FilterInfo& comp = *vrfilters::findFilter("comp");
+  EXPECT_DOUBLE_EQ(vrfilters::resolveOptions(comp, {}).at("alpha"), 0.9);
+  const vrfilters::OptionValues v = vrfilters::resolveOptions(comp, {{"alpha", 0.99}, {"something_else", 5.0}});
+  EXPECT_DOUBLE_EQ(v.at("alpha"), 0.99);
+  EXPECT_EQ(v.count("something_else"), 0u);
+  EXPECT_THROW(vrfilters::resolveOptions(comp, {{"alpha", 1.5}}), std::invalid_argument);
+  EXPECT_THROW(vrfilters::resolveOptions(comp, {{"alpha", std::nan("")}}), std::invalid_argument);
+  try {
+    vrfilters::resolveOptions(comp, {{"alpha", -1.0}});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--alpha"), std::string::npos) << e.what();
+  }
+}
+
+TEST(FilterRegistry, ParseOptionValueAcceptsOnlyFiniteNumbers) {
+  EXPECT_DOUBLE_EQ(vrfilters::parseOptionValue("alpha", "0.9995"), 0.9995);
+  EXPECT_DOUBLE_EQ(vrfilters::parseOptionValue("alpha", "-2e-3"), -0.002);
+  for (const char* bad : {"", "abc", "0.5x", "inf", "nan", "1e999"}) {
+    EXPECT_THROW(vrfilters::parseOptionValue("alpha", bad), std::invalid_argument) << bad;
+  }
+}
+
+TEST(LevelFromAccelerometer, TakesTheMeasuredUpToWorldUp) {
+  const float cases[][3] = {{0.0f, 0.0f, 9.81f}, {0.0f, 9.81f, 0.0f}, {3.0f, -4.0f, 8.0f},
+                            {0.0f, -9.81f, 0.0f}, {-9.0f, 0.1f, 0.0f}, {1e-3f, -9.8f, 1e-4f}};
+  for (const auto& acc : cases) {
+    const Quaternion q = vrfilters::levelFromAccelerometer(acc);
+    float up[3];
+    rotate(q, acc, up);
+    const float n = std::sqrt(acc[0] * acc[0] + acc[1] * acc[1] + acc[2] * acc[2]);
+    EXPECT_NEAR(up[0] / n, 0.0f, 1e-5f);
+    EXPECT_NEAR(up[1] / n, 1.0f, 1e-5f);
+    EXPECT_NEAR(up[2] / n, 0.0f, 1e-5f);
+  }
+  const float zero[3] = {0.0f, 0.0f, 0.0f};
+  const Quaternion q = vrfilters::levelFromAccelerometer(zero);
+  EXPECT_FLOAT_EQ(q.q[0], 1.0f);
+}
+
+TEST(GyroFilter, StartsLevelAndIntegratesTheRawRate) {
+  // Sensor lying z-up, turning about its z (up) axis at 90 °/s for 1 s.
+  const double gyr[3] = {0.0, 0.0, 90.0}, acc[3] = {0.0, 0.0, 9.81};
+  const vrrec::Recording rec = constantRecording(101, gyr, acc);
+  const std::vector<Quaternion> q = vrfilters::runFilter(*vrfilters::findFilter("gyro"), {}, rec);
+  ASSERT_EQ(q.size(), 101u);
+  const float z[3] = {0.0f, 0.0f, 1.0f}, x[3] = {1.0f, 0.0f, 0.0f};
+  float up[3], x0[3], x1[3];
+  rotate(q.back(), z, up);
+  EXPECT_NEAR(up[1], 1.0f, 1e-5f);  // still level: z stays up
+  rotate(q.front(), x, x0);
+  rotate(q.back(), x, x1);
+  // After 1 s, sensor x has turned 90° about world up: x0 · x1 = cos 90° = 0, x0 × x1 along +y.
+  EXPECT_NEAR(x0[0] * x1[0] + x0[1] * x1[1] + x0[2] * x1[2], 0.0f, 1e-4f);
+  EXPECT_NEAR(x0[2] * x1[0] - x0[0] * x1[2], 1.0f, 1e-4f);
+}
+
+TEST(GyroFilter, KeepsTheBias) {
+  // At rest with a 10 °/s offset on the up axis: the gyro-only filter turns 10° per second.
+  const double gyr[3] = {0.0, 10.0, 0.0}, acc[3] = {0.0, 9.81, 0.0};
+  const std::vector<Quaternion> q = vrfilters::runFilter(*vrfilters::findFilter("gyro"), {}, constantRecording(201, gyr, acc));
+  EXPECT_NEAR(2.0f * std::acos(std::fabs(q.back().q[0])) * vrmath::kDegPerRad, 20.0f, 1e-2f);
+}
+
+TEST(ComplementaryFilter, RemovesTheMeanOfTheFirst1000SamplesAsBias) {
+  // At rest, level, with a gyro offset: alpha 1 (gyro only) must not move once the bias is removed.
+  const double gyr[3] = {1.5, -2.0, 0.5}, acc[3] = {0.0, 9.81, 0.0};
+  vrrec::Recording rec = constantRecording(3000, gyr, acc);
+  const std::vector<Quaternion> q = vrfilters::runFilter(*vrfilters::findFilter("comp"), {{"alpha", 1.0}}, rec);
+  EXPECT_NEAR(q.back().q[0], 1.0f, 1e-6f);
+  // Only the first 1000 samples count: an offset that starts later is not removed.
+  for (std::size_t i = 1000; i < rec.samples.size(); ++i) rec.samples[i].gyr[1] += 3.0;
+  const std::vector<Quaternion> later = vrfilters::runFilter(*vrfilters::findFilter("comp"), {{"alpha", 1.0}}, rec);
+  EXPECT_NEAR(2.0f * std::acos(std::fabs(later.back().q[0])) * vrmath::kDegPerRad, 60.0f, 0.05f);  // 3 °/s · 20 s
+}
+
+TEST(ComplementaryFilter, IsTheFirmwaresUpdateWithPerSampleAlpha) {
+  // A tilted sensor, slowly turning, with a bias: the registry filter equals updateQuaternionComp
+  // called sample by sample with the calibrated bias removed, from the identity.
+  vrrec::Recording rec;
+  for (int i = 0; i < 1500; ++i) {
+    vrrec::RecordingSample s;
+    s.t = 0.004 * i;
+    s.gyr[0] = 0.3 + (i > 1000 ? 20.0 : 0.0);
+    s.gyr[1] = -0.2;
+    s.gyr[2] = 0.1 * std::sin(0.01 * i);
+    s.acc[0] = 1.0;
+    s.acc[1] = 9.0;
+    s.acc[2] = 3.0;
+    rec.samples.push_back(s);
+  }
+  const std::vector<Quaternion> q = vrfilters::runFilter(*vrfilters::findFilter("comp"), {{"alpha", 0.98}}, rec);
+  float bias[3] = {0.0f, 0.0f, 0.0f};
+  for (int i = 0; i < 1000; ++i)
+    for (int k = 0; k < 3; ++k) bias[k] += static_cast<float>(rec.samples[i].gyr[k]) / 1000.0f;
+  Quaternion expected;
+  for (std::size_t i = 0; i < rec.samples.size(); ++i) {
+    const vrrec::RecordingSample& s = rec.samples[i];
+    const float gyr[3] = {static_cast<float>(s.gyr[0]) - bias[0], static_cast<float>(s.gyr[1]) - bias[1],
+                          static_cast<float>(s.gyr[2]) - bias[2]};
+    const float acc[3] = {static_cast<float>(s.acc[0]), static_cast<float>(s.acc[1]), static_cast<float>(s.acc[2])};
+    updateQuaternionComp(expected, gyr, acc, i == 0 ? 0.0f : static_cast<float>(s.t - rec.samples[i - 1].t), 0.98f);
+    for (int k = 0; k < 4; ++k) ASSERT_NEAR(q[i].q[k], expected.q[k], 2e-5f) << "sample " << i;
+  }
+}
+
+TEST(ComplementaryFilter, ConvergesToTheTiltFromTheIdentity) {
+  // Sensor lying z-up: the comp filter starts at the identity (90° off) and levels itself.
+  const double gyr[3] = {0.0, 0.0, 0.0}, acc[3] = {0.0, 0.0, 9.81};
+  const std::vector<Quaternion> q =
+      vrfilters::runFilter(*vrfilters::findFilter("comp"), {{"alpha", 0.95}}, constantRecording(1500, gyr, acc));
+  const float z[3] = {0.0f, 0.0f, 1.0f};
+  float up0[3], up[3];
+  rotate(q.front(), z, up0);
+  rotate(q.back(), z, up);
+  EXPECT_LT(up0[1], 0.2f);
+  EXPECT_NEAR(up[1], 1.0f, 1e-4f);
+}
+
+}  // namespace
