@@ -3,3 +3,23 @@ find_package(Threads REQUIRED)
 add_executable(vrduino-eval main.cpp Evaluation.cpp TextReport.cpp JsonReport.cpp HtmlReport.cpp)
 target_link_libraries(vrduino-eval PRIVATE vr_filters vr_metric vr_recording Threads::Threads)
 vrduino_warnings(vrduino-eval)
+
+set(recordings ${CMAKE_SOURCE_DIR}/test/data/recordings)
+function(vrduino_eval_test name rc)
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-eval> -DEXPECT_RC=${rc} ${ARGN}
+                                -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
+endfunction()
+vrduino_eval_test(eval_help 0 "-DARGS=--help" "-DSTDOUT_REGEX=--plot FILE.html.*--alpha VALUE")
+# The exact recording: gyro integration from a level start scores ~0 inclination.
+vrduino_eval_test(eval_json 0 "-DARGS=--json|--quiet|--filter|gyro,comp:alpha=0.99|--filter|comp|${recordings}/turn_tilted.csv"
+                  -DJSON_CHECK=ON -DJSON_GYRO_INCLINATION_BELOW=0.01)
+vrduino_eval_test(eval_table 0 "-DARGS=--filter|gyro|${recordings}/turn_tilted.csv"
+                  "-DSTDOUT_REGEX=filter gyro\ntrial .*turn_tilted .*mean of 1 trials"
+                  "-DSTDERR_REGEX=\\[trial 1/1\\] turn_tilted: gyro")
+vrduino_eval_test(eval_folder_with_bad_file 1 "-DARGS=--quiet|--filter|gyro|${recordings}"
+                  "-DSTDERR_REGEX=bad_[a-z_]+\\.csv:[0-9]+:[0-9]+: ")
+vrduino_eval_test(eval_unknown_option 2 "-DARGS=--frobnicate|${recordings}/turn_tilted.csv" "-DSTDERR_REGEX=unknown option --frobnicate")
+vrduino_eval_test(eval_bad_spec 2 "-DARGS=--filter|comp:beta=1|${recordings}/turn_tilted.csv" "-DSTDERR_REGEX=has no option 'beta'")
+vrduino_eval_test(eval_no_truth 1 "-DARGS=--quiet|${recordings}/bad_missing_column.csv" "-DSTDERR_REGEX=missing required column")
+vrduino_eval_test(eval_plot 0 "-DARGS=--quiet|--filter|gyro,comp|--plot|${CMAKE_CURRENT_BINARY_DIR}/eval_plot_test.html|${recordings}/turn_tilted.csv"
+                  "-DSTDOUT_REGEX=summary")

@@ -2,3 +2,35 @@
 add_executable(vrduino-replay main.cpp)
 target_link_libraries(vrduino-replay PRIVATE vr_filters vr_recording)
 vrduino_warnings(vrduino-replay)
+
+# Command-line tests (no BROAD data needed: small hand-made files in test/data/recordings).
+set(recordings ${CMAKE_SOURCE_DIR}/test/data/recordings)
+function(vrduino_tool_test name tool rc)
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:${tool}> -DEXPECT_RC=${rc} ${ARGN}
+                                -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
+endfunction()
+vrduino_tool_test(replay_help vrduino-replay 0 "-DARGS=--help" "-DSTDOUT_REGEX=--alpha VALUE.*gyro")
+vrduino_tool_test(replay_output vrduino-replay 0 "-DARGS=--filter|gyro|${recordings}/turn_tilted.csv"
+                  "-DSTDOUT_REGEX=^t_s,w,x,y,z\n0\\.000000(,-?[01]\\.[0-9][0-9][0-9][0-9][0-9][0-9][0-9]).*\n0\\.010000,.*\n2\\.990000(,-?[01]\\.[0-9]+)(,-?[01]\\.[0-9]+)(,-?[01]\\.[0-9]+)(,-?[01]\\.[0-9]+)\n$"
+                  -DSTDOUT_LINES=301)
+vrduino_tool_test(replay_comp_alpha vrduino-replay 0 "-DARGS=--filter|comp|--alpha=0.99|${recordings}/turn_tilted.csv"
+                  -DSTDOUT_LINES=301)
+vrduino_tool_test(replay_default_filter vrduino-replay 0 "-DARGS=${recordings}/turn_tilted.csv" -DSTDOUT_LINES=301)
+vrduino_tool_test(replay_missing_file vrduino-replay 1 "-DARGS=${recordings}/no_such_file.csv"
+                  "-DSTDERR_REGEX=no_such_file\\.csv: cannot open")
+vrduino_tool_test(replay_non_numeric vrduino-replay 1 "-DARGS=${recordings}/bad_non_numeric.csv"
+                  "-DSTDERR_REGEX=bad_non_numeric\\.csv:4:8: non-numeric value 'abc' in column gyr_y_dps")
+vrduino_tool_test(replay_time_backwards vrduino-replay 1 "-DARGS=${recordings}/bad_time_backwards.csv"
+                  "-DSTDERR_REGEX=bad_time_backwards\\.csv:5:1: time goes backwards")
+vrduino_tool_test(replay_missing_column vrduino-replay 1 "-DARGS=${recordings}/bad_missing_column.csv"
+                  "-DSTDERR_REGEX=bad_missing_column\\.csv:2:1: missing required column acc_z_mps2")
+vrduino_tool_test(replay_unknown_filter vrduino-replay 2 "-DARGS=--filter|nope|${recordings}/turn_tilted.csv"
+                  "-DSTDERR_REGEX=unknown filter 'nope'")
+vrduino_tool_test(replay_bad_value vrduino-replay 2 "-DARGS=--filter|comp|--alpha|abc|${recordings}/turn_tilted.csv"
+                  "-DSTDERR_REGEX=--alpha: 'abc' is not a finite number")
+vrduino_tool_test(replay_out_of_range vrduino-replay 2 "-DARGS=--filter|comp|--alpha|1.5|${recordings}/turn_tilted.csv"
+                  "-DSTDERR_REGEX=outside the range")
+vrduino_tool_test(replay_option_of_other_filter vrduino-replay 2 "-DARGS=--filter|gyro|--alpha|0.5|${recordings}/turn_tilted.csv"
+                  "-DSTDERR_REGEX=not a setting of filter gyro")
+vrduino_tool_test(replay_no_input vrduino-replay 2 "-DARGS=--filter|gyro" "-DSTDERR_REGEX=no recording given")
+vrduino_tool_test(replay_missing_value vrduino-replay 2 "-DARGS=${recordings}/turn_tilted.csv|--alpha" "-DSTDERR_REGEX=needs a value")
