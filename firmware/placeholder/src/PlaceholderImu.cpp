@@ -35,6 +35,7 @@ bool PlaceholderImu::begin() {
   writeRegister(0x19, 0x00);  // 1 kHz output
   writeRegister(0x1B, 0x18);  // ±2000 °/s
   writeRegister(0x1C, 0x18);  // ±16 g
+  writeRegister(0x38, 0x01);  // data-ready flag in INT_STATUS
   return true;
 }
 

@@ -1,0 +1,34 @@
+# build/vrduino-sim: the virtual VRduino — the real sketch (vrduino/vrduino.ino + vrduino/src/ + the
+# lib/ libraries) compiled for the host against host/arduino, driven by the simulated MPU-9250 of
+# host/sim. Until vrduino/vrduino.ino exists, the firmware pipeline's placeholder sketch is used.
+file(GLOB sim_sketch_ino CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/vrduino/vrduino.ino)
+if(sim_sketch_ino)
+  set(sim_sketch_dir ${CMAKE_SOURCE_DIR}/vrduino)
+  set(sim_sketch_name vrduino)
+else()
+  set(sim_sketch_dir ${CMAKE_SOURCE_DIR}/firmware/placeholder)
+  set(sim_sketch_name placeholder)
+  message(STATUS "vrduino-sim: vrduino/vrduino.ino not found, using the placeholder sketch")
+endif()
+
+# The .ino compiled as C++ after Arduino.h, as the Arduino IDE does (without its generated
+# prototypes: the sketch declares what it uses before using it).
+set(sim_sketch_ino_path ${sim_sketch_dir}/${sim_sketch_name}.ino)
+set(sim_wrapper ${CMAKE_CURRENT_BINARY_DIR}/${sim_sketch_name}.ino.cpp)
+file(WRITE ${sim_wrapper}.in "// Generated: the sketch compiled as C++, as the Arduino IDE does.\n#include <Arduino.h>\n#line 1 \"${sim_sketch_ino_path}\"\n#include \"${sim_sketch_ino_path}\"\n")
+configure_file(${sim_wrapper}.in ${sim_wrapper} COPYONLY)
+set_source_files_properties(${sim_wrapper} PROPERTIES OBJECT_DEPENDS ${sim_sketch_ino_path})
+file(GLOB_RECURSE sim_sketch_sources CONFIGURE_DEPENDS ${sim_sketch_dir}/src/*.cpp)
+
+# The sketch's code as the board sees it: Teensyduino's macros for a Teensy 3.2 (but not
+# __MK20DX256__, which would select target-only code) and VRDUINO_VIRTUAL_BOARD.
+add_library(vrduino_sketch_host OBJECT ${sim_wrapper} ${sim_sketch_sources})
+target_include_directories(vrduino_sketch_host PRIVATE ${sim_sketch_dir})
+target_compile_definitions(vrduino_sketch_host PRIVATE ARDUINO=10819 TEENSYDUINO=158 ARDUINO_TEENSY32
+                           F_CPU=72000000 VRDUINO_VIRTUAL_BOARD=1)
+target_link_libraries(vrduino_sketch_host PRIVATE vr_host_arduino ${VRDUINO_LIBRARIES})
+vrduino_warnings(vrduino_sketch_host)
+
+add_executable(vrduino-sim main.cpp Options.cpp StdioPort.cpp PtyPort.cpp $<TARGET_OBJECTS:vrduino_sketch_host>)
+target_link_libraries(vrduino-sim PRIVATE vr_host_arduino vr_sim vr_recording ${VRDUINO_LIBRARIES})
+vrduino_warnings(vrduino-sim)

@@ -1,0 +1,175 @@
+#include "Options.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+namespace {
+
+bool parseDouble(const std::string& text, double& out) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text.c_str(), &end);
+  if (errno != 0 || end == text.c_str() || *end != '\0' || !std::isfinite(v)) return false;
+  out = v;
+  return true;
+}
+
+bool parseUint32(const std::string& text, uint32_t& out) {
+  if (text.empty() || text[0] == '-') return false;
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long v = std::strtoull(text.c_str(), &end, 0);
+  if (errno != 0 || end == text.c_str() || *end != '\0' || v > 0xFFFFFFFFull) return false;
+  out = static_cast<uint32_t>(v);
+  return true;
+}
+
+}  // namespace
+
+std::string simUsage() {
+  return R"(Usage: vrduino-sim [options]
+
+The virtual VRduino: the real sketch (vrduino/vrduino.ino, vrduino/src, lib/) compiled for this
+computer against a host implementation of the Arduino/Teensy API. Its MPU-9250 is simulated at
+register level, measuring synthetic head motion (default) or replaying a recording; its USB serial
+port is stdin/stdout or a pseudo-terminal. It speaks docs/protocol.md: send the command bytes
+0-7, r, b, ? and read the lines.
+
+Serial port (one of):
+  --stdio            protocol over stdin/stdout: bytes read from stdin are command bytes, the
+                     board's output goes to stdout (default). EOF on stdin only stops the input.
+  --pty PATH         create a pseudo-terminal in raw mode and link it at PATH (e.g. /tmp/vrduino),
+                     so any serial program can open PATH; output is discarded while no program has
+                     it open, and programs may close and reopen it. The link is removed at exit.
+
+IMU input:
+  --motion NAME      synthetic head motion: full (60 s script: turns, nods, tilts, fast turns,
+                     rests; loops), short (25 s script), rest (the board lies still). Default full.
+  --replay FILE.csv  replay a recording instead (CSV: t_s,gyr_*_dps,acc_*_mps2,... as in
+                     docs/evaluation.md); it loops; samples are held until the next one.
+  --seed N           seed of the sensor model's noise and bias walk (default 1).
+  --imu STATE        ok (default), mpu9255 (WHO_AM_I 0x73), absent (nothing answers on the bus),
+                     silent (answers, never has data), stuck (bus stuck until cleared),
+                     wrong-id (WHO_AM_I 0x00): to see the sketch's error handling.
+
+Time:
+  --speed X          run X times real time (default 1: samples at the IMU's real rate).
+  --fast             as fast as possible (tests).
+  --duration S       stop after S simulated seconds (default: run until interrupted).
+  --start-us N       first value of micros() (default 0; 4294000000 shows the 32-bit wrap after
+                     about 16 s).
+
+Board:
+  --eeprom FILE      keep the board's 2048-byte EEPROM in FILE (created when missing), so a
+                     calibration stored by the sketch is there at the next start. Default: in
+                     memory, erased at every start.
+  --quiet            no status messages on stderr.
+  --help             this text.
+
+Exit status: 0 after --duration or on SIGINT/SIGTERM, 1 on a runtime failure, 2 on bad options.
+)";
+}
+
+bool parseSimOptions(int argc, char** argv, SimOptions& o, std::string& error) {
+  bool havePort = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&](std::string& out) {
+      if (i + 1 >= argc) {
+        error = "option " + arg + " needs a value";
+        return false;
+      }
+      out = argv[++i];
+      return true;
+    };
+    std::string v;
+    if (arg == "--help" || arg == "-h") {
+      o.help = true;
+    } else if (arg == "--stdio") {
+      if (havePort && o.port != SimOptions::Port::kStdio) {
+        error = "--stdio and --pty exclude each other";
+        return false;
+      }
+      o.port = SimOptions::Port::kStdio;
+      havePort = true;
+    } else if (arg == "--pty") {
+      if (!value(v)) return false;
+      if (havePort && o.port != SimOptions::Port::kPty) {
+        error = "--stdio and --pty exclude each other";
+        return false;
+      }
+      if (v.empty()) {
+        error = "--pty needs a path";
+        return false;
+      }
+      o.port = SimOptions::Port::kPty;
+      o.ptyPath = v;
+      havePort = true;
+    } else if (arg == "--replay") {
+      if (!value(v)) return false;
+      o.replayPath = v;
+    } else if (arg == "--motion") {
+      if (!value(v)) return false;
+      if (v == "full") o.motion = SimOptions::Motion::kFull;
+      else if (v == "short") o.motion = SimOptions::Motion::kShort;
+      else if (v == "rest") o.motion = SimOptions::Motion::kRest;
+      else {
+        error = "--motion must be full, short or rest, not '" + v + "'";
+        return false;
+      }
+    } else if (arg == "--speed") {
+      if (!value(v)) return false;
+      if (!parseDouble(v, o.speed) || o.speed <= 0.0 || o.speed > 1e6) {
+        error = "--speed needs a number > 0 (times real time), not '" + v + "'";
+        return false;
+      }
+    } else if (arg == "--fast") {
+      o.fast = true;
+    } else if (arg == "--duration") {
+      if (!value(v)) return false;
+      if (!parseDouble(v, o.durationS) || o.durationS < 0.0 || o.durationS > 1e9) {
+        error = "--duration needs simulated seconds >= 0, not '" + v + "'";
+        return false;
+      }
+    } else if (arg == "--eeprom") {
+      if (!value(v)) return false;
+      if (v.empty()) {
+        error = "--eeprom needs a file name";
+        return false;
+      }
+      o.eepromPath = v;
+    } else if (arg == "--seed") {
+      if (!value(v)) return false;
+      if (!parseUint32(v, o.seed)) {
+        error = "--seed needs an integer 0..4294967295, not '" + v + "'";
+        return false;
+      }
+    } else if (arg == "--start-us") {
+      if (!value(v)) return false;
+      if (!parseUint32(v, o.startUs)) {
+        error = "--start-us needs an integer 0..4294967295, not '" + v + "'";
+        return false;
+      }
+    } else if (arg == "--imu") {
+      if (!value(v)) return false;
+      if (v == "ok") o.imu = SimOptions::Imu::kOk;
+      else if (v == "mpu9255") o.imu = SimOptions::Imu::kMpu9255;
+      else if (v == "absent") o.imu = SimOptions::Imu::kAbsent;
+      else if (v == "silent") o.imu = SimOptions::Imu::kSilent;
+      else if (v == "stuck") o.imu = SimOptions::Imu::kStuck;
+      else if (v == "wrong-id") o.imu = SimOptions::Imu::kWrongId;
+      else {
+        error = "--imu must be ok, mpu9255, absent, silent, stuck or wrong-id, not '" + v + "'";
+        return false;
+      }
+    } else if (arg == "--quiet") {
+      o.quiet = true;
+    } else {
+      error = "unknown option '" + arg + "'";
+      return false;
+    }
+  }
+  return true;
+}

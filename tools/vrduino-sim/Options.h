@@ -1,0 +1,35 @@
+// Command line of vrduino-sim.
+#ifndef VRDUINO_SIM_TOOL_OPTIONS_H
+#define VRDUINO_SIM_TOOL_OPTIONS_H
+
+#include <stdint.h>
+
+#include <string>
+
+struct SimOptions {
+  enum class Port { kStdio, kPty };
+  enum class Imu { kOk, kMpu9255, kAbsent, kSilent, kStuck, kWrongId };
+  enum class Motion { kFull, kShort, kRest };
+
+  Port port = Port::kStdio;
+  std::string ptyPath;
+  std::string replayPath;     // empty: the synthetic motion
+  Motion motion = Motion::kFull;
+  double speed = 1.0;         // simulated seconds per wall-clock second
+  bool fast = false;          // as fast as possible
+  double durationS = 0.0;     // stop after this much simulated time; 0 = run until stopped
+  std::string eepromPath;     // empty: EEPROM in memory only
+  uint32_t seed = 1;
+  uint32_t startUs = 0;       // first micros() value
+  Imu imu = Imu::kOk;
+  bool quiet = false;         // no status messages on stderr
+  bool help = false;
+};
+
+// Parses argv. Returns false with a message for people on bad input.
+bool parseSimOptions(int argc, char** argv, SimOptions& options, std::string& error);
+
+// The --help text.
+std::string simUsage();
+
+#endif

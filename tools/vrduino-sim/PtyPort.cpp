@@ -1,0 +1,157 @@
+// The serial port as a pseudo-terminal: the simulator holds the master side; the slave side's name
+// is linked at the path the user gave. A program that opens the link talks to the board; the
+// simulator notices when it closes (POLLHUP on the master) and when a program opens it again.
+#include <fcntl.h>
+#include <poll.h>
+#include <stdlib.h>
+#include <sys/stat.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+
+#include "HostPort.h"
+
+namespace {
+
+class PtyPort : public HostPort {
+ public:
+  PtyPort(int master, std::string linkPath) : master_(master), linkPath_(std::move(linkPath)) {}
+
+  ~PtyPort() override {
+    // Remove the link only if it still points at our terminal.
+    char target[256];
+    const ssize_t n = readlink(linkPath_.c_str(), target, sizeof(target) - 1);
+    if (n > 0) {
+      target[n] = '\0';
+      if (slaveName() == target) unlink(linkPath_.c_str());
+    }
+    close(master_);
+  }
+
+  std::string slaveName() const {
+    const char* name = ptsname(master_);
+    return name ? name : "";
+  }
+
+  void receive(std::string& in, int64_t timeoutUs) override {
+    updateConnection();
+    pollfd p{master_, POLLIN, 0};
+    int timeoutMs = timeoutUs <= 0 ? 0 : static_cast<int>((timeoutUs + 999) / 1000);
+    if (!connected_) {
+      // POLLHUP would wake poll at once: just wait.
+      if (timeoutUs > 0) usleep(static_cast<useconds_t>(timeoutUs));
+      return;
+    }
+    if (poll(&p, 1, timeoutMs) <= 0) return;
+    if (p.revents & POLLIN) {
+      char buf[4096];
+      const ssize_t n = read(master_, buf, sizeof(buf));
+      if (n > 0) in.append(buf, static_cast<size_t>(n));
+    }
+    if (p.revents & POLLHUP) connected_ = false;
+  }
+
+  bool connected() override {
+    updateConnection();
+    return connected_;
+  }
+
+  bool send(const std::string& bytes) override {
+    updateConnection();
+    if (!connected_) {
+      dropped_ += bytes.size();
+      return true;
+    }
+    size_t done = 0;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(50);
+    while (done < bytes.size()) {
+      const ssize_t n = write(master_, bytes.data() + done, bytes.size() - done);
+      if (n > 0) {
+        done += static_cast<size_t>(n);
+        continue;
+      }
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0 && errno == EAGAIN && std::chrono::steady_clock::now() < deadline) {
+        // The reader is behind: wait a little for room, as the Teensy's USB serial does.
+        pollfd p{master_, POLLOUT, 0};
+        poll(&p, 1, 5);
+        continue;
+      }
+      break;  // gone or stuck: drop the rest
+    }
+    dropped_ += bytes.size() - done;
+    return true;
+  }
+
+  uint64_t droppedBytes() const override { return dropped_; }
+
+ private:
+  void updateConnection() {
+    pollfd p{master_, 0, 0};
+    poll(&p, 1, 0);
+    const bool open = (p.revents & POLLHUP) == 0;
+    if (open && !connected_) setRaw();  // a program opened the terminal
+    connected_ = open;
+  }
+
+  // Raw mode on the terminal (no echo, no line editing, no CR/LF translation), keeping its speed.
+  void setRaw() {
+    termios t;
+    if (tcgetattr(master_, &t) != 0) return;
+    cfmakeraw(&t);
+    tcsetattr(master_, TCSANOW, &t);
+  }
+
+  int master_;
+  std::string linkPath_;
+  bool connected_ = false;
+  uint64_t dropped_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<HostPort> makePtyPort(const std::string& linkPath, std::string& error) {
+  const int master = posix_openpt(O_RDWR | O_NOCTTY | O_CLOEXEC);
+  if (master < 0) {
+    error = std::string("posix_openpt failed: ") + strerror(errno);
+    return nullptr;
+  }
+  if (grantpt(master) != 0 || unlockpt(master) != 0) {
+    error = std::string("grantpt/unlockpt failed: ") + strerror(errno);
+    close(master);
+    return nullptr;
+  }
+  const int flags = fcntl(master, F_GETFL);
+  fcntl(master, F_SETFL, flags | O_NONBLOCK);
+  termios t;
+  if (tcgetattr(master, &t) == 0) {
+    cfmakeraw(&t);
+    cfsetispeed(&t, B115200);
+    cfsetospeed(&t, B115200);
+    tcsetattr(master, TCSANOW, &t);
+  }
+  const char* slave = ptsname(master);
+  if (slave == nullptr) {
+    error = std::string("ptsname failed: ") + strerror(errno);
+    close(master);
+    return nullptr;
+  }
+  struct stat st;
+  if (lstat(linkPath.c_str(), &st) == 0) {
+    if (!S_ISLNK(st.st_mode)) {
+      error = "'" + linkPath + "' exists and is not a symbolic link; not replacing it";
+      close(master);
+      return nullptr;
+    }
+    unlink(linkPath.c_str());
+  }
+  if (symlink(slave, linkPath.c_str()) != 0) {
+    error = "cannot create the link '" + linkPath + "' -> " + slave + ": " + strerror(errno);
+    close(master);
+    return nullptr;
+  }
+  return std::unique_ptr<HostPort>(new PtyPort(master, linkPath));
+}

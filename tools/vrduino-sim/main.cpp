@@ -1,0 +1,236 @@
+// vrduino-sim: the virtual VRduino. Runs the real sketch's setup() and loop() against the host
+// Arduino implementation (host/arduino), with a register-level simulated MPU-9250 on Wire that
+// measures synthetic motion or replays a recording, and the USB serial port on stdio or a pty.
+// See Options.cpp (--help) for the command line.
+#include <Arduino.h>
+#include <signal.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "HostArduino.h"
+#include "HostPort.h"
+#include "ModelSampleSource.h"
+#include "Options.h"
+#include "Recording.h"
+#include "RecordingFile.h"
+#include "RecordingSampleSource.h"
+#include "SimulatedMpu9250.h"
+
+namespace {
+
+// Simulated CPU time of one pass through loop() outside the I2C transactions (which are charged
+// their bus time by the host Wire), µs.
+const uint32_t kLoopCostUs = 5;
+// A pump (serial I/O, pacing, stop checks) every this many simulated µs.
+const uint32_t kPumpPeriodUs = 1000;
+// Real-time mode gives up catching up when it falls further behind than this (slow machine).
+const double kMaxLagS = 0.25;
+
+volatile sig_atomic_t stopRequested = 0;
+void onSignal(int) { stopRequested = 1; }
+
+// Thrown by the pump to leave the sketch's code and end the run.
+struct StopSimulation {
+  int status;
+  const char* reason;
+};
+
+class Simulation {
+ public:
+  Simulation(const SimOptions& options, HostPort& port)
+      : options_(options), port_(port), wallStart_(std::chrono::steady_clock::now()) {}
+
+  // Serial I/O, real-time pacing and the stop conditions; runs every kPumpPeriodUs of simulated time.
+  void pump(uint64_t elapsedUs) {
+    if (stopRequested) throw StopSimulation{0, "stopped by a signal"};
+    drainOutput();
+    std::string in;
+    int64_t waitUs = 0;
+    if (!options_.fast) {
+      const double simS = static_cast<double>(elapsedUs) * 1e-6 / options_.speed;
+      const double wallS = secondsSince(wallStart_);
+      if (wallS - simS > kMaxLagS) {
+        // Too slow to keep up: continue from here instead of racing to catch up.
+        wallStart_ = std::chrono::steady_clock::now() - std::chrono::microseconds(static_cast<int64_t>(simS * 1e6));
+      }
+      waitUs = static_cast<int64_t>((simS - wallS) * 1e6);
+    }
+    port_.receive(in, waitUs);
+    if (!options_.fast) {
+      // Input ended the wait early: sleep the rest, so the board never runs ahead of real time.
+      const double ahead = static_cast<double>(elapsedUs) * 1e-6 / options_.speed - secondsSince(wallStart_);
+      if (ahead > 0) std::this_thread::sleep_for(std::chrono::microseconds(static_cast<int64_t>(ahead * 1e6)));
+    }
+    if (!in.empty()) hostarduino::feedSerialInput(in);
+    hostarduino::setSerialConnected(port_.connected());
+    if (options_.durationS > 0 && static_cast<double>(elapsedUs) * 1e-6 >= options_.durationS) {
+      drainOutput();
+      throw StopSimulation{0, "duration reached"};
+    }
+  }
+
+  void drainOutput() {
+    const std::string out = hostarduino::takeSerialOutput();
+    if (!out.empty() && !port_.send(out)) throw StopSimulation{0, "the reader closed the output"};
+  }
+
+ private:
+  static double secondsSince(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  }
+
+  const SimOptions& options_;
+  HostPort& port_;
+  std::chrono::steady_clock::time_point wallStart_;
+};
+
+// The recording file as the simulated chip's input (truth is not needed to drive the board).
+bool loadReplay(const std::string& path, std::vector<RecordedSample>& samples, std::string& error) {
+  try {
+    const vrrec::Recording rec = vrrec::readRecording(path);
+    if (rec.samples.size() < 2) {
+      error = path + ": a recording needs at least 2 samples";
+      return false;
+    }
+    samples.clear();
+    samples.reserve(rec.samples.size());
+    for (const vrrec::RecordingSample& s : rec.samples) {
+      RecordedSample r;
+      r.t_s = s.t - rec.samples.front().t;
+      for (int i = 0; i < 3; ++i) {
+        r.gyr_dps[i] = s.gyr[i];
+        r.acc_mps2[i] = s.acc[i];
+      }
+      r.scored = s.scored;
+      samples.push_back(r);
+    }
+    if (!(samples[1].t_s > 0)) {
+      error = path + ": the first two samples have the same time; the sample rate is unknown";
+      return false;
+    }
+    return true;
+  } catch (const std::exception& e) {
+    error = e.what();
+    return false;
+  }
+}
+
+void setupImuState(SimulatedMpu9250& mpu, SimOptions::Imu imu) {
+  switch (imu) {
+    case SimOptions::Imu::kOk: break;
+    case SimOptions::Imu::kMpu9255: mpu.setWhoAmI(0x73); break;
+    case SimOptions::Imu::kAbsent: mpu.setFault(SimulatedMpu9250::Fault::kAbsent); break;
+    case SimOptions::Imu::kSilent: mpu.setFault(SimulatedMpu9250::Fault::kSilent); break;
+    case SimOptions::Imu::kStuck: mpu.setFault(SimulatedMpu9250::Fault::kStuckBus); break;
+    case SimOptions::Imu::kWrongId: mpu.setWhoAmI(0x00); break;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  SimOptions options;
+  std::string error;
+  if (!parseSimOptions(argc, argv, options, error)) {
+    std::fprintf(stderr, "vrduino-sim: %s\n(see vrduino-sim --help)\n", error.c_str());
+    return 2;
+  }
+  if (options.help) {
+    std::fputs(simUsage().c_str(), stdout);
+    return 0;
+  }
+  auto status = [&](const std::string& text) {
+    if (!options.quiet) std::fprintf(stderr, "vrduino-sim: %s\n", text.c_str());
+  };
+
+  // The IMU's input.
+  std::unique_ptr<SampleSource> source;
+  if (!options.replayPath.empty()) {
+    std::vector<RecordedSample> samples;
+    if (!loadReplay(options.replayPath, samples, error)) {
+      std::fprintf(stderr, "vrduino-sim: %s\n", error.c_str());
+      return 2;
+    }
+    status("replaying " + options.replayPath + " (" + std::to_string(samples.size()) + " samples, looped)");
+    source.reset(new RecordingSampleSource(std::move(samples), true));
+  } else {
+    SyntheticMotionSettings motion;
+    motion.script = options.motion == SimOptions::Motion::kShort ? MotionScript::kShort : MotionScript::kFull;
+    if (options.motion == SimOptions::Motion::kRest) {
+      motion.amplitudeScale = 0.0;
+      motion.translationScale = 0.0;
+    }
+    SensorModelSettings sensor;
+    sensor.seed = options.seed;
+    source.reset(new ModelSampleSource(SyntheticMotion(motion), SensorModel(sensor)));
+  }
+
+  if (!options.eepromPath.empty() && !hostarduino::openEepromFile(options.eepromPath, &error)) {
+    std::fprintf(stderr, "vrduino-sim: %s\n", error.c_str());
+    return 2;
+  }
+
+  std::unique_ptr<HostPort> port;
+  if (options.port == SimOptions::Port::kPty) {
+    port = makePtyPort(options.ptyPath, error);
+    if (!port) {
+      std::fprintf(stderr, "vrduino-sim: %s\n", error.c_str());
+      return 1;
+    }
+    char target[256];
+    const ssize_t n = readlink(options.ptyPath.c_str(), target, sizeof(target) - 1);
+    status("serial port at " + options.ptyPath + (n > 0 ? " -> " + std::string(target, static_cast<size_t>(n)) : ""));
+  } else {
+    port = makeStdioPort();
+  }
+
+  struct sigaction sa {};
+  sa.sa_handler = onSignal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  signal(SIGPIPE, SIG_IGN);  // a closed stdout shows up as EPIPE instead
+
+  hostarduino::resetClock(options.startUs);
+  hostarduino::setMicrosCallCostUs(1);
+  SimulatedMpu9250 mpu(hostarduino::boardClock(), source.get());
+  setupImuState(mpu, options.imu);
+  hostarduino::attachI2cDevice(0x68, &mpu);
+
+  Simulation sim(options, *port);
+  hostarduino::setPumpHook([&sim](uint64_t elapsed) { sim.pump(elapsed); }, kPumpPeriodUs);
+  hostarduino::setSerialFlushHook([&sim]() { sim.drainOutput(); });
+  hostarduino::setSerialConnected(port->connected());
+
+  int exitStatus = 0;
+  try {
+    setup();
+    for (;;) {
+      loop();
+      hostarduino::advanceUs(kLoopCostUs);
+      yield();
+    }
+  } catch (const StopSimulation& stop) {
+    exitStatus = stop.status;
+    status(std::string(stop.reason) + " after " + std::to_string(hostarduino::elapsedUs() / 1000000.0) +
+           " simulated s; I2C transactions " + std::to_string(hostarduino::wireTransactionCount()) + " (" +
+           std::to_string(hostarduino::wireNackCount()) + " not acknowledged); IMU samples " +
+           std::to_string(mpu.samplesTaken()) + " (" +
+           std::to_string(mpu.samplesMissed()) + " not read), serial bytes dropped " +
+           std::to_string(port->droppedBytes()));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vrduino-sim: failed: %s\n", e.what());
+    exitStatus = 1;
+  }
+  hostarduino::setPumpHook(nullptr);
+  hostarduino::setSerialFlushHook(nullptr);
+  hostarduino::attachI2cDevice(0x68, nullptr);
+  hostarduino::closeEepromFile();
+  port.reset();  // removes the pty link
+  return exitStatus;
+}
