@@ -1,0 +1,336 @@
+#include "VrduinoApp.h"
+
+#include "CalibrationStore.h"
+#include "LineWriter.h"
+
+namespace {
+// Command bytes handled per loop() at most, so a flood of input cannot starve the IMU.
+const int kMaxBytesPerLoop = 64;
+const uint32_t kUsPerSecond = 1000000u;
+}  // namespace
+
+VrduinoApp::VrduinoApp(ImuDevice& imu, Clock& clock, ByteStream& serial, ByteStorage& storage,
+                       const VrduinoSettings& settings, SelfTestRunner* selfTest)
+    : imu_(imu),
+      clock_(clock),
+      serial_(serial),
+      storage_(storage),
+      settings_(settings),
+      selfTest_(selfTest),
+      tee_(imu),
+      tracker_(tee_, clock, settings.alphaImuFilter),
+      mode_(settings.streamMode),
+      outputPeriodUs_(settings.streamRateHz == 0 ? 0u : kUsPerSecond / settings.streamRateHz) {
+  line_[0] = '\0';
+}
+
+const Quaternion& VrduinoApp::headOrientation() const {
+#if VRDUINO_APP_HAS_HEAD_TRACKER
+  return head_.orientation();
+#else
+  return tracker_.getQuaternionComp();  // TEMPORARY stand-in until lib/HeadTracker is present
+#endif
+}
+
+// ---------------------------------------------------------------------------------------------
+// Output helpers
+
+void VrduinoApp::send(size_t n) {
+  if (n > 0) serial_.write(line_, n);
+}
+
+void VrduinoApp::sendText(const char* text) {
+  size_t n = 0;
+  while (text[n] != '\0') ++n;
+  serial_.write(text, n);
+}
+
+// ---------------------------------------------------------------------------------------------
+// setup()
+
+void VrduinoApp::setup() {
+  sendText("# VRduino toolkit; send ? for the list of commands\n");
+  {
+    LineWriter w(line_, sizeof line_);
+    w.text("# stream mode ").unsignedInt(static_cast<uint32_t>(mode_)).space().text(protocol::streamModeName(mode_));
+    w.text(", ").unsignedInt(settings_.streamRateHz).text(" lines/s, alphaImuFilter ").fixed(settings_.alphaImuFilter, 3);
+    if (settings_.simulateImu) w.text(", simulated IMU (built-in recording)");
+    send(w.finishLine());
+  }
+
+  if (settings_.test) {
+    testPassed_ = testTotal_ = 0;
+    if (selfTest_ != nullptr) {
+      selfTest_->run(serial_, testPassed_, testTotal_);
+    } else {
+      sendText("# WARNING: no self-tests built into this sketch\n");
+    }
+    LineWriter w(line_, sizeof line_);
+    w.text("total passes: ").unsignedInt(testPassed_).character('/').unsignedInt(testTotal_);
+    send(w.finishLine());
+  }
+
+  if (settings_.measureImuBias) {
+    CalibrationValues stored;
+    const CalibrationLoad result = loadCalibration(storage_, stored, settings_.eepromAddress);
+    LineWriter w(line_, sizeof line_);
+    if (result == CalibrationLoad::Loaded) {
+      applyCalibration(stored);
+      w.text("# calibration loaded from EEPROM: gyro bias");
+      for (int i = 0; i < 3; ++i) w.space().fixed(stored.gyrBias[i], 3);
+      w.text(" deg/s");
+    } else {
+      w.text("# no stored calibration (").text(calibrationLoadText(result)).text(")");
+    }
+    send(w.finishLine());
+    calibration_.start();
+    startupCalibration_ = true;
+    sendText("# calibrating: hold the board still (1000 samples)\n");
+  } else {
+    CalibrationValues manual;
+    for (int i = 0; i < 3; ++i) manual.gyrBias[i] = settings_.gyrBiasSet[i];
+    applyCalibration(manual);
+    LineWriter w(line_, sizeof line_);
+    w.text("# measureImuBias = false: using gyrBiasSet");
+    for (int i = 0; i < 3; ++i) w.space().fixed(manual.gyrBias[i], 3);
+    w.text(" deg/s");
+    send(w.finishLine());
+  }
+
+  startImu();
+}
+
+// ---------------------------------------------------------------------------------------------
+// loop()
+
+void VrduinoApp::loop() {
+  for (int i = 0; i < kMaxBytesPerLoop; ++i) {
+    const int byte = serial_.read();
+    if (byte < 0) break;
+    handleByte(byte);
+  }
+
+  if (imuState_ == ImuMissing) {
+    if (clock_.micros() - lastAttemptUs_ >= settings_.imuRetryUs) startImu();
+    return;
+  }
+
+  if (tracker_.updateImuVariables()) {
+    onSample();
+    return;
+  }
+  if (imu_.failed()) {
+    imuFailed(imu_.errorText());
+    return;
+  }
+  const uint32_t sinceSampleUs = clock_.micros() - lastSampleUs_;
+  if (sinceSampleUs >= settings_.imuSilentUs) {
+    char what[64];
+    LineWriter w(what, sizeof what);
+    w.text("IMU silent: no sample for ").unsignedInt(sinceSampleUs / 1000u).text(" ms");
+    imuFailed(what);
+  }
+}
+
+void VrduinoApp::handleByte(int byte) {
+  const protocol::Command c = protocol::parseCommand(byte);
+  switch (c.type) {
+    case protocol::Command::SetMode:
+      mode_ = c.mode;
+      haveOutputTime_ = false;  // the new mode's first line goes out with the next sample
+      send(protocol::formatModeAck(line_, sizeof line_, mode_));
+      break;
+    case protocol::Command::Reset:
+      resetEstimates();
+      sendText("# orientation reset\n");
+      break;
+    case protocol::Command::Bias:
+      calibration_.start();
+      sendText("# calibrating: hold the board still (1000 samples)\n");
+      break;
+    case protocol::Command::Help:
+      sendText(protocol::kHelpText);
+      break;
+    case protocol::Command::None:
+      break;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The IMU
+
+void VrduinoApp::startImu() {
+  lastAttemptUs_ = clock_.micros();
+  if (!imu_.begin()) {
+    imuFailed(imu_.errorText());
+    return;
+  }
+  imuState_ = ImuRunning;
+  lastSampleUs_ = clock_.micros();
+  tracker_.resetTime();         // the gap before is not integrated
+  haveOutputTime_ = false;
+  haveRateWindow_ = false;
+  if (calibration_.running()) calibration_.start();  // samples from before the gap do not count
+  sendText("# IMU ready\n");
+}
+
+void VrduinoApp::imuFailed(const char* what) {
+  imuState_ = ImuMissing;
+  lastAttemptUs_ = clock_.micros();
+  readsPerSecond_ = 0;
+  LineWriter w(line_, sizeof line_);
+  w.text("# ERROR: ").text(what).text("; retrying every ").unsignedInt(settings_.imuRetryUs / 1000u).text(" ms");
+  send(w.finishLine());
+}
+
+// ---------------------------------------------------------------------------------------------
+// One sample
+
+void VrduinoApp::onSample() {
+  const ImuSample& raw = tee_.last;
+  const uint32_t t = tracker_.getPreviousTimeImu();
+  lastSampleUs_ = t;
+
+  tracker_.updateOrientation();
+#if VRDUINO_APP_HAS_HEAD_TRACKER
+  head_.update(raw.gyr, raw.acc, tracker_.getDeltaT());
+#endif
+  ++samplesFiltered_;
+
+  if (calibration_.running() && calibration_.add(raw)) finishCalibration();
+
+  // nReads/sec: samples filtered per second of sample time.
+  bool secondDone = false;
+  if (!haveRateWindow_) {
+    haveRateWindow_ = true;
+    rateWindowStartUs_ = t;
+    rateCount_ = 0;
+  }
+  const uint32_t inWindowUs = t - rateWindowStartUs_;
+  if (inWindowUs >= kUsPerSecond) {
+    readsPerSecond_ = rateCount_;
+    rateCount_ = 0;
+    // Keep the phase; after a long gap start afresh.
+    rateWindowStartUs_ = inWindowUs < 2u * kUsPerSecond ? rateWindowStartUs_ + kUsPerSecond : t;
+    secondDone = true;
+  }
+  ++rateCount_;
+
+  if (mode_ == protocol::StreamMode::Raw) {
+    send(protocol::formatRaw(line_, sizeof line_, t, raw.gyr, raw.acc));
+    return;
+  }
+  if (mode_ == protocol::StreamMode::Info) {
+    if (secondDone) streamInfo();
+    return;
+  }
+  if (!haveOutputTime_) {
+    haveOutputTime_ = true;
+    nextOutputUs_ = t;
+  }
+  if (static_cast<int32_t>(t - nextOutputUs_) < 0) return;
+  nextOutputUs_ += outputPeriodUs_;
+  if (static_cast<int32_t>(t - nextOutputUs_) >= 0) nextOutputUs_ = t + outputPeriodUs_;  // fell behind
+  streamLines();
+}
+
+void VrduinoApp::streamInfo() {
+  send(protocol::formatReadsPerSecond(line_, sizeof line_, readsPerSecond_));
+  send(protocol::formatGyrBias(line_, sizeof line_, calib_.gyrBias));
+  send(protocol::formatGyrVariance(line_, sizeof line_, calib_.gyrVariance));
+  send(protocol::formatAccBias(line_, sizeof line_, calib_.accBias));
+  send(protocol::formatAccVariance(line_, sizeof line_, calib_.accVariance));
+}
+
+void VrduinoApp::streamLines() {
+  switch (mode_) {
+    case protocol::StreamMode::Flat:
+      send(protocol::formatFlat(line_, sizeof line_, tracker_.getFlatlandRollGyr(), tracker_.getFlatlandRollAcc(),
+                                tracker_.getFlatlandRollComp()));
+      break;
+    case protocol::StreamMode::ThreeD:
+      send(protocol::formatQuaternionGyr(line_, sizeof line_, tracker_.getQuaternionGyr()));
+      send(protocol::formatEulerAcc(line_, sizeof line_, tracker_.getEulerAcc()));
+      send(protocol::formatQuaternionComp(line_, sizeof line_, tracker_.getQuaternionComp()));
+      send(protocol::formatQuaternionHead(line_, sizeof line_, headOrientation()));
+      break;
+    case protocol::StreamMode::Gyr:
+      send(protocol::formatGyr(line_, sizeof line_, tracker_.getGyr()));
+      break;
+    case protocol::StreamMode::Acc:
+      send(protocol::formatAcc(line_, sizeof line_, tracker_.getAcc()));
+      break;
+    case protocol::StreamMode::Qc:
+      send(protocol::formatQuaternionComp(line_, sizeof line_, tracker_.getQuaternionComp()));
+      break;
+    case protocol::StreamMode::Head: {
+      Scalar rate[3];
+#if VRDUINO_APP_HAS_HEAD_TRACKER
+      Scalar bias[3];
+      head_.gyroBias(bias);
+      for (int i = 0; i < 3; ++i) rate[i] = tee_.last.gyr[i] - bias[i];
+#else
+      for (int i = 0; i < 3; ++i) rate[i] = tracker_.getGyr()[i];
+#endif
+      send(protocol::formatHead(line_, sizeof line_, tracker_.getPreviousTimeImu(), headOrientation(),
+                                tracker_.getQuaternionComp(), rate));
+      break;
+    }
+    case protocol::StreamMode::Info:
+    case protocol::StreamMode::Raw:
+      break;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Calibration
+
+void VrduinoApp::applyCalibration(const CalibrationValues& values) {
+  calib_ = values;
+  tracker_.setImuBias(values.gyrBias);
+#if VRDUINO_APP_HAS_HEAD_TRACKER
+  head_.setGyroBias(values.gyrBias);
+#endif
+}
+
+void VrduinoApp::resetEstimates() {
+  tracker_.resetOrientation();
+#if VRDUINO_APP_HAS_HEAD_TRACKER
+  head_.reset();
+#endif
+}
+
+void VrduinoApp::finishCalibration() {
+  const RestCalibrationSettings& limits = calibration_.settings();
+  LineWriter w(line_, sizeof line_);
+  switch (calibration_.state()) {
+    case RestCalibration::Accepted: {
+      const CalibrationValues& v = calibration_.values();
+      applyCalibration(v);
+      const bool stored = saveCalibration(storage_, v, settings_.eepromAddress);
+      w.text(stored ? "# calibration done: gyro bias" : "# WARNING: calibration done: gyro bias");
+      for (int i = 0; i < 3; ++i) w.space().fixed(v.gyrBias[i], 3);
+      w.text(stored ? " deg/s; stored in EEPROM" : " deg/s; could not be stored in EEPROM");
+      if (startupCalibration_) resetEstimates();  // start from the identity with the right bias
+      break;
+    }
+    case RestCalibration::RejectedGyrMotion:
+      w.text("# WARNING: board moved during calibration (gyro std ").fixed(calibration_.gyrStdMax(), 3);
+      w.text(" deg/s, limit ").fixed(limits.maxGyrStdDps, 3).text(")");
+      break;
+    case RestCalibration::RejectedAccMotion:
+      w.text("# WARNING: board moved during calibration (accelerometer std ").fixed(calibration_.accStdMax(), 3);
+      w.text(" m/s^2, limit ").fixed(limits.maxAccStdMps2, 3).text(")");
+      break;
+    case RestCalibration::RejectedGravity:
+      w.text("# WARNING: accelerometer reads ").fixed(calibration_.gravity(), 3);
+      w.text(" m/s^2 at rest, expected about 9.8");
+      break;
+    case RestCalibration::Idle:
+    case RestCalibration::Running:
+      return;
+  }
+  if (!calibration_.accepted()) w.text("; keeping the previous calibration; send b to try again");
+  startupCalibration_ = false;
+  send(w.finishLine());
+}

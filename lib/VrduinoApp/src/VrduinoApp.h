@@ -1,0 +1,136 @@
+// All of the VRduino sketch's logic, free of hardware. The sketch only creates the adapters:
+//
+//   VrduinoApp app(imuDevice, clock, serial, eeprom, settings);   // optional 6th: a SelfTestRunner
+//   void setup() { app.setup(); }
+//   void loop()  { app.loop(); }    // call as often as possible: never blocks, never delay()s
+//
+// Each loop() handles every waiting command byte, then reads at most one IMU sample; every sample
+// runs every filter (course filters in OrientationTracker, the recommended HeadTracker) and feeds a
+// running calibration. Lines go out as docs/protocol.md says: RAW for every sample, INFO once a
+// second of sample time, the other modes at settings.streamRateHz.
+//
+// Start-up: a banner; the self-tests if settings.test; with measureImuBias the last good
+// calibration from EEPROM (if valid), then a fresh rest calibration that replaces it when the board
+// was still (and is stored) or is rejected with a warning when it moved; without measureImuBias
+// the gyrBiasSet values. A missing IMU gives "# ERROR: ..." and a retry every imuRetryUs, never a
+// line of made-up data; an IMU that goes silent mid-run likewise. Commands work throughout, also
+// during a calibration ('b' restarts it, 'r' resets the estimates, mode changes apply at once).
+#ifndef VRDUINO_APP_H
+#define VRDUINO_APP_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "ByteStorage.h"
+#include "ByteStream.h"
+#include "CalibrationValues.h"
+#include "Clock.h"
+#include "ImuDevice.h"
+#include "OrientationTracker.h"
+#include "RestCalibration.h"
+#include "SelfTestRunner.h"
+#include "SerialProtocol.h"
+#include "VrduinoSettings.h"
+
+// The recommended tracker (lib/HeadTracker). Without it, QH and HEAD fall back to the course's
+// complementary filter so that the protocol stays complete.
+#if defined(__has_include)
+#if __has_include("HeadTracker.h")
+#define VRDUINO_APP_HAS_HEAD_TRACKER 1
+#endif
+#endif
+#ifndef VRDUINO_APP_HAS_HEAD_TRACKER
+#define VRDUINO_APP_HAS_HEAD_TRACKER 0
+#endif
+#if VRDUINO_APP_HAS_HEAD_TRACKER
+#include "HeadTracker.h"
+#endif
+
+class VrduinoApp {
+ public:
+  VrduinoApp(ImuDevice& imu, Clock& clock, ByteStream& serial, ByteStorage& storage,
+             const VrduinoSettings& settings = VrduinoSettings(), SelfTestRunner* selfTest = nullptr);
+
+  void setup();
+  void loop();
+
+  // Observers, for tests and the virtual board.
+  protocol::StreamMode streamMode() const { return mode_; }
+  bool imuReady() const { return imuState_ == ImuRunning; }
+  bool calibrating() const { return calibration_.running(); }
+  const CalibrationValues& calibration() const { return calib_; }  // the values in use
+  const OrientationTracker& tracker() const { return tracker_; }
+  const Quaternion& headOrientation() const;                    // QH
+  uint32_t readsPerSecond() const { return readsPerSecond_; }   // the latest nReads/sec
+  uint32_t samplesFiltered() const { return samplesFiltered_; } // since setup()
+  uint32_t selfTestPasses() const { return testPassed_; }
+  uint32_t selfTestTotal() const { return testTotal_; }
+  const VrduinoSettings& settings() const { return settings_; }
+
+ private:
+  // Reads the device and keeps a copy of the raw sample (before bias removal) for RAW lines and
+  // the calibration, while OrientationTracker reads through it.
+  class TeeImu : public ImuSource {
+   public:
+    explicit TeeImu(ImuDevice& device) : device_(device) {}
+    bool read(ImuSample& s) override {
+      if (!device_.read(s)) return false;
+      last = s;
+      return true;
+    }
+    ImuSample last{};
+
+   private:
+    ImuDevice& device_;
+  };
+
+  enum ImuState : uint8_t { ImuMissing, ImuRunning };
+
+  void handleByte(int byte);
+  void startImu();
+  void imuFailed(const char* what);
+  void onSample();
+  void finishCalibration();
+  void applyCalibration(const CalibrationValues& values);
+  void resetEstimates();
+  void streamLines();
+  void streamInfo();
+
+  void send(size_t n);  // writes line_[0..n) when n > 0
+  void sendText(const char* text);
+
+  ImuDevice& imu_;
+  Clock& clock_;
+  ByteStream& serial_;
+  ByteStorage& storage_;
+  VrduinoSettings settings_;
+  SelfTestRunner* selfTest_;
+
+  TeeImu tee_;
+  OrientationTracker tracker_;
+#if VRDUINO_APP_HAS_HEAD_TRACKER
+  HeadTracker head_;
+#endif
+  RestCalibration calibration_;
+  CalibrationValues calib_;
+  bool startupCalibration_ = false;
+
+  protocol::StreamMode mode_;
+  ImuState imuState_ = ImuMissing;
+  uint32_t lastAttemptUs_ = 0;    // clock time of the latest begin()
+  uint32_t lastSampleUs_ = 0;     // clock time of the latest sample
+
+  uint32_t outputPeriodUs_;
+  bool haveOutputTime_ = false;
+  uint32_t nextOutputUs_ = 0;     // sample time of the next paced line
+  bool haveRateWindow_ = false;
+  uint32_t rateWindowStartUs_ = 0;
+  uint32_t rateCount_ = 0;
+  uint32_t readsPerSecond_ = 0;
+  uint32_t samplesFiltered_ = 0;
+  uint32_t testPassed_ = 0, testTotal_ = 0;
+
+  char line_[protocol::kMaxLineChars];
+};
+
+#endif

@@ -1,0 +1,146 @@
+// Small fakes for the VrduinoApp tests: a serial link, EEPROM in RAM, a settable clock and an
+// IMU device paced by that clock. Host-only.
+#ifndef VRDUINO_TEST_APP_FAKES_H
+#define VRDUINO_TEST_APP_FAKES_H
+
+#include <cmath>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "ByteStorage.h"
+#include "ByteStream.h"
+#include "Clock.h"
+#include "ImuDevice.h"
+
+class FakeSerial : public ByteStream {
+ public:
+  int read() override {
+    if (in.empty()) return -1;
+    const int b = in.front();
+    in.pop_front();
+    return b;
+  }
+  void write(const char* data, size_t n) override { out.append(data, n); }
+  void send(const std::string& s) {
+    for (unsigned char c : s) in.push_back(c);
+  }
+  // Complete lines written so far (without '\n'), and clears them from out.
+  std::vector<std::string> takeLines() {
+    std::vector<std::string> lines;
+    size_t start = 0;
+    for (size_t nl; (nl = out.find('\n', start)) != std::string::npos; start = nl + 1)
+      lines.push_back(out.substr(start, nl - start));
+    out.erase(0, start);
+    return lines;
+  }
+  std::deque<int> in;
+  std::string out;
+};
+
+class RamEeprom : public ByteStorage {
+ public:
+  explicit RamEeprom(size_t n = 2048) : bytes(n, 0xFF) {}
+  size_t size() const override { return bytes.size(); }
+  uint8_t read(size_t a) const override { return bytes.at(a); }
+  void write(size_t a, uint8_t v) override {
+    bytes.at(a) = v;
+    ++writes;
+  }
+  std::vector<uint8_t> bytes;
+  int writes = 0;
+};
+
+// Time only moves when the test says so.
+class ManualClock : public Clock {
+ public:
+  explicit ManualClock(uint32_t start = 0) : now(start) {}
+  uint32_t micros() override { return now; }
+  uint32_t now;
+};
+
+// An IMU that delivers a sample whenever periodUs has passed on the clock, like data-ready.
+// motion(tSeconds, sample) fills the physical values; the device adds its gyro bias and a small
+// deterministic noise.
+class FakeImuDevice : public ImuDevice {
+ public:
+  explicit FakeImuDevice(ManualClock& c, uint32_t period = 1000) : clock(c), periodUs(period) {}
+
+  bool begin() override {
+    ++begins;
+    if (!present) return false;
+    started = true;
+    haveLast = false;
+    return true;
+  }
+  bool failed() const override { return false; }
+  const char* errorText() const override { return "fake IMU not found"; }
+
+  bool read(ImuSample& s) override {
+    if (!started || !present || silent) return false;
+    const uint32_t now = clock.micros();
+    if (!haveLast) {
+      haveLast = true;
+      lastUs = now;
+    } else if (now - lastUs >= periodUs) {
+      lastUs += periodUs;
+    } else {
+      return false;
+    }
+    const double t = elapsedS;
+    elapsedS += periodUs * 1e-6;
+    for (int i = 0; i < 3; ++i) {
+      s.gyr[i] = 0.0f;
+      s.acc[i] = 0.0f;
+    }
+    s.acc[1] = 9.81f;
+    if (motion) motion(t, s);
+    for (int i = 0; i < 3; ++i) {
+      s.gyr[i] += bias[i] + noiseAmp * nextNoise();
+      s.acc[i] += 0.2f * noiseAmp * nextNoise();
+    }
+    last = s;
+    ++delivered;
+    return true;
+  }
+
+  float nextNoise() {  // uniform in [-1, 1)
+    rng = rng * 1664525u + 1013904223u;
+    return static_cast<float>(rng >> 8) / 8388608.0f - 1.0f;
+  }
+
+  ManualClock& clock;
+  uint32_t periodUs;
+  bool present = true;
+  bool silent = false;
+  bool started = false;
+  bool haveLast = false;
+  uint32_t lastUs = 0;
+  double elapsedS = 0.0;
+  float bias[3] = {1.5f, -2.25f, 0.75f};
+  float noiseAmp = 0.2f;
+  std::function<void(double, ImuSample&)> motion;
+  ImuSample last{};
+  uint32_t rng = 12345;
+  int begins = 0;
+  uint64_t delivered = 0;
+};
+
+inline bool startsWith(const std::string& s, const std::string& p) { return s.compare(0, p.size(), p) == 0; }
+
+inline int countPrefix(const std::vector<std::string>& lines, const std::string& p) {
+  int n = 0;
+  for (const auto& l : lines) n += startsWith(l, p) ? 1 : 0;
+  return n;
+}
+
+inline bool containsLine(const std::vector<std::string>& lines, const std::string& part) {
+  for (const auto& l : lines)
+    if (l.find(part) != std::string::npos) return true;
+  return false;
+}
+
+#endif

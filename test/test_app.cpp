@@ -1,0 +1,499 @@
+// VrduinoApp: the sketch's whole behaviour on the host, with fake IMU, clock, serial and EEPROM.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "CalibrationStore.h"
+#include "SerialProtocol.h"
+#include "VrduinoApp.h"
+#include "app_fakes.h"
+
+using protocol::StreamMode;
+
+namespace {
+
+struct Rig {
+  explicit Rig(VrduinoSettings s = VrduinoSettings(), uint32_t startUs = 5000, uint32_t imuPeriodUs = 1000)
+      : clock(startUs), imu(clock, imuPeriodUs), settings(s) {}
+
+  void start(SelfTestRunner* runner = nullptr) {
+    app.reset(new VrduinoApp(imu, clock, serial, eeprom, settings, runner));
+    app->setup();
+  }
+  // Runs for ms milliseconds: the clock advances 500 µs per loop() (two loops per 1 kHz sample).
+  std::vector<std::string> runMs(uint32_t ms) {
+    for (uint32_t i = 0; i < 2 * ms; ++i) {
+      clock.now += 500;
+      app->loop();
+    }
+    return serial.takeLines();
+  }
+  std::vector<std::string> command(const std::string& bytes) {
+    serial.send(bytes);
+    app->loop();
+    return serial.takeLines();
+  }
+
+  ManualClock clock;
+  FakeImuDevice imu;
+  FakeSerial serial;
+  RamEeprom eeprom;
+  VrduinoSettings settings;
+  std::unique_ptr<VrduinoApp> app;
+};
+
+VrduinoSettings withMode(StreamMode m) {
+  VrduinoSettings s;
+  s.streamMode = m;
+  return s;
+}
+
+CalibrationValues storedValues() {
+  CalibrationValues v;
+  const float gb[3] = {1.25f, -2.5f, 0.5f};
+  for (int i = 0; i < 3; ++i) {
+    v.gyrBias[i] = gb[i];
+    v.gyrVariance[i] = 0.01f;
+    v.accBias[i] = i == 1 ? 9.8f : 0.0f;
+    v.accVariance[i] = 0.001f;
+  }
+  return v;
+}
+
+void shake(double t, ImuSample& s) {  // hand-held: 5 Hz wobble of 20 deg/s
+  s.gyr[0] = static_cast<float>(20.0 * std::sin(2.0 * 3.14159265 * 5.0 * t));
+}
+
+std::vector<std::string> dataLines(const std::vector<std::string>& lines) {
+  std::vector<std::string> d;
+  for (const auto& l : lines)
+    if (!startsWith(l, "#")) d.push_back(l);
+  return d;
+}
+
+}  // namespace
+
+TEST(App, PowerUpWithBlankEepromCalibratesAndStores) {
+  Rig rig;
+  rig.start();
+  std::vector<std::string> lines = rig.serial.takeLines();
+  EXPECT_TRUE(containsLine(lines, "send ? for"));
+  EXPECT_TRUE(containsLine(lines, "# no stored calibration (EEPROM blank)"));
+  EXPECT_TRUE(containsLine(lines, "# calibrating: hold the board still (1000 samples)"));
+  EXPECT_TRUE(containsLine(lines, "# IMU ready"));
+  EXPECT_TRUE(rig.app->calibrating());
+  lines = rig.runMs(1100);
+  EXPECT_FALSE(rig.app->calibrating());
+  ASSERT_TRUE(containsLine(lines, "# calibration done: gyro bias 1.50")) << lines.size();
+  EXPECT_TRUE(containsLine(lines, "stored in EEPROM"));
+  CalibrationValues stored;
+  ASSERT_EQ(loadCalibration(rig.eeprom, stored), CalibrationLoad::Loaded);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(stored.gyrBias[i], rig.imu.bias[i], 0.02f);
+    EXPECT_EQ(rig.app->tracker().getGyrBias()[i], stored.gyrBias[i]);
+    EXPECT_EQ(rig.app->calibration().gyrBias[i], stored.gyrBias[i]);
+  }
+  EXPECT_NEAR(stored.accBias[1], 9.81f, 0.01f);
+  // After the start-up calibration the estimates start from the identity with the right bias:
+  // at rest the gyro quaternion stays there.
+  rig.runMs(2000);
+  EXPECT_GT(rig.app->tracker().getQuaternionGyr().q[0], 0.99999f);
+}
+
+TEST(App, StoredCalibrationIsUsedAndKeptWhenTheStartUpCalibrationSeesMotion) {
+  Rig rig;
+  ASSERT_TRUE(saveCalibration(rig.eeprom, storedValues()));
+  rig.imu.motion = shake;
+  rig.start();
+  std::vector<std::string> lines = rig.serial.takeLines();
+  EXPECT_TRUE(containsLine(lines, "# calibration loaded from EEPROM: gyro bias 1.250 -2.500 0.500 deg/s"));
+  EXPECT_EQ(rig.app->tracker().getGyrBias()[0], 1.25f);
+  const int writesBefore = rig.eeprom.writes;
+  lines = rig.runMs(1100);
+  ASSERT_TRUE(containsLine(lines, "# WARNING: board moved during calibration (gyro std "));
+  EXPECT_TRUE(containsLine(lines, "limit 1.000); keeping the previous calibration; send b to try again"));
+  EXPECT_EQ(rig.app->tracker().getGyrBias()[0], 1.25f);
+  EXPECT_EQ(rig.app->calibration().gyrVariance[0], 0.01f);
+  EXPECT_EQ(rig.eeprom.writes, writesBefore) << "a rejected calibration must not be stored";
+  // INFO shows the values in use.
+  lines = rig.runMs(1000);
+  EXPECT_TRUE(containsLine(lines, "GYR_BIAS: 1.250 -2.500 0.500"));
+  EXPECT_TRUE(containsLine(lines, "GYR_VAR: 0.01000 0.01000 0.01000"));
+}
+
+TEST(App, CorruptedEepromRecordsAreNotUsed) {
+  struct Case {
+    const char* name;
+    std::function<void(RamEeprom&)> damage;
+    const char* message;
+  };
+  const std::vector<Case> cases = {
+      {"bad checksum", [](RamEeprom& e) { e.bytes[20] ^= 0x10; }, "(checksum mismatch)"},
+      {"wrong version", [](RamEeprom& e) { e.bytes[2] = 7; }, "(record of another format version)"},
+      {"blank", [](RamEeprom& e) { std::fill(e.bytes.begin(), e.bytes.end(), 0xFF); }, "(EEPROM blank)"},
+      {"zeros", [](RamEeprom& e) { std::fill(e.bytes.begin(), e.bytes.end(), 0x00); }, "(no calibration record)"},
+  };
+  for (const Case& c : cases) {
+    Rig rig;
+    ASSERT_TRUE(saveCalibration(rig.eeprom, storedValues()));
+    c.damage(rig.eeprom);
+    rig.imu.motion = shake;  // and the start-up calibration fails, so nothing replaces the record
+    rig.start();
+    std::vector<std::string> lines = rig.serial.takeLines();
+    EXPECT_TRUE(containsLine(lines, std::string("# no stored calibration ") + c.message)) << c.name;
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(rig.app->tracker().getGyrBias()[i], 0.0f) << c.name;
+    rig.runMs(1100);
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(rig.app->tracker().getGyrBias()[i], 0.0f) << c.name;
+  }
+}
+
+TEST(App, ManualBiasWhenMeasureImuBiasIsOff) {
+  VrduinoSettings s;
+  s.measureImuBias = false;
+  s.gyrBiasSet[0] = 1.5f;
+  s.gyrBiasSet[1] = -2.25f;
+  s.gyrBiasSet[2] = 0.75f;
+  Rig rig(s);
+  ASSERT_TRUE(saveCalibration(rig.eeprom, storedValues()));
+  const int writes = rig.eeprom.writes;
+  rig.start();
+  std::vector<std::string> lines = rig.serial.takeLines();
+  EXPECT_TRUE(containsLine(lines, "# measureImuBias = false: using gyrBiasSet 1.500 -2.250 0.750 deg/s"));
+  EXPECT_FALSE(rig.app->calibrating());
+  EXPECT_EQ(rig.app->tracker().getGyrBias()[1], -2.25f);
+  rig.runMs(1500);
+  EXPECT_EQ(rig.eeprom.writes, writes);
+  EXPECT_EQ(rig.app->tracker().getGyrBias()[1], -2.25f);
+}
+
+TEST(App, EveryCommandByte) {
+  Rig rig(withMode(StreamMode::Info));
+  rig.start();
+  rig.runMs(1200);  // start-up calibration done
+  for (int byte = 0; byte < 256; ++byte) {
+    const StreamMode before = rig.app->streamMode();
+    const bool calibratingBefore = rig.app->calibrating();
+    const std::vector<std::string> lines = rig.command(std::string(1, static_cast<char>(byte)));
+    if (byte >= '0' && byte <= '7') {
+      ASSERT_EQ(lines.size(), 1u);
+      EXPECT_EQ(lines[0], std::string("# mode ") + static_cast<char>(byte) + " " +
+                              protocol::streamModeName(static_cast<StreamMode>(byte - '0')));
+      EXPECT_EQ(static_cast<int>(rig.app->streamMode()), byte - '0');
+      rig.command("0");
+    } else if (byte == 'r') {
+      EXPECT_EQ(lines, std::vector<std::string>{"# orientation reset"});
+    } else if (byte == 'b') {
+      EXPECT_EQ(lines, std::vector<std::string>{"# calibrating: hold the board still (1000 samples)"});
+      EXPECT_TRUE(rig.app->calibrating());
+      rig.runMs(1100);
+      EXPECT_FALSE(rig.app->calibrating());
+    } else if (byte == '?') {
+      EXPECT_GE(lines.size(), 4u);
+      for (const auto& l : lines) EXPECT_TRUE(startsWith(l, "# ")) << l;
+    } else {
+      EXPECT_TRUE(lines.empty()) << "byte " << byte << " printed " << lines[0];
+      EXPECT_EQ(rig.app->streamMode(), before) << byte;
+      EXPECT_EQ(rig.app->calibrating(), calibratingBefore) << byte;
+    }
+  }
+}
+
+TEST(App, GarbageBytesBetweenSamplesChangeNothing) {
+  Rig rig(withMode(StreamMode::Qc));
+  rig.start();
+  rig.runMs(1500);
+  const Quaternion before = rig.app->tracker().getQuaternionComp();
+  const uint32_t filtered = rig.app->samplesFiltered();
+  std::string garbage = "\r\n\r\nxyzRB89 \t\x01\x7f\xff\xfe";
+  for (int i = 0; i < 200; ++i) garbage += static_cast<char>((i * 97 + 13) % 256 == '?' ? 'x' : (i * 97 + 13) % 256);
+  for (char& c : garbage)
+    if ((c >= '0' && c <= '7') || c == 'r' || c == 'b' || c == '?') c = 'x';
+  rig.serial.send(garbage);
+  for (int i = 0; i < 10; ++i) rig.app->loop();  // no time passes: no sample, just the bytes
+  EXPECT_TRUE(rig.serial.takeLines().empty());
+  EXPECT_TRUE(rig.serial.in.empty());
+  EXPECT_EQ(rig.app->streamMode(), StreamMode::Qc);
+  EXPECT_EQ(rig.app->samplesFiltered(), filtered);
+  EXPECT_EQ(std::memcmp(before.q, rig.app->tracker().getQuaternionComp().q, sizeof before.q), 0);
+}
+
+TEST(App, CommandsDuringCalibration) {
+  Rig rig(withMode(StreamMode::Info));
+  rig.start();
+  rig.runMs(1200);
+  rig.imu.motion = [](double t, ImuSample& s) { s.gyr[1] = t < 1.7 ? 30.0f : 0.0f; };  // a turn, then rest
+  rig.runMs(400);
+  rig.command("b");
+  rig.runMs(300);
+  ASSERT_TRUE(rig.app->calibrating());
+  // A mode change applies at once, while the calibration keeps running.
+  std::vector<std::string> lines = rig.command("3");
+  EXPECT_EQ(lines, std::vector<std::string>{"# mode 3 GYR"});
+  lines = rig.runMs(100);
+  EXPECT_GE(countPrefix(lines, "GYR: "), 9);
+  EXPECT_TRUE(rig.app->calibrating());
+  // 'r' works during a calibration.
+  EXPECT_LT(rig.app->tracker().getQuaternionGyr().q[0], 0.9999f);
+  EXPECT_EQ(rig.command("r"), std::vector<std::string>{"# orientation reset"});
+  EXPECT_EQ(rig.app->tracker().getQuaternionGyr().q[0], 1.0f);
+  EXPECT_TRUE(rig.app->calibrating());
+  // 'b' restarts it: the result comes 1000 samples after the second 'b', not the first.
+  rig.command("b");
+  lines = rig.runMs(800);
+  EXPECT_TRUE(rig.app->calibrating()) << "finished before 1000 samples after the restart";
+  EXPECT_FALSE(containsLine(lines, "calibration done"));
+  lines = rig.runMs(300);
+  EXPECT_FALSE(rig.app->calibrating());
+  EXPECT_TRUE(containsLine(lines, "# calibration done"));
+}
+
+TEST(App, CalibrationRejectedUnderMotionKeepsThePreviousValues) {
+  Rig rig(withMode(StreamMode::Qc));
+  rig.start();
+  rig.runMs(1200);
+  const CalibrationValues good = rig.app->calibration();
+  const std::vector<uint8_t> eepromBefore = rig.eeprom.bytes;
+  rig.imu.motion = shake;
+  rig.command("b");
+  std::vector<std::string> lines = rig.runMs(1100);
+  ASSERT_TRUE(containsLine(lines, "# WARNING: board moved during calibration"));
+  EXPECT_EQ(std::memcmp(&good, &rig.app->calibration(), sizeof good), 0);
+  EXPECT_EQ(rig.app->tracker().getGyrBias()[2], good.gyrBias[2]);
+  EXPECT_EQ(rig.eeprom.bytes, eepromBefore);
+  // Data kept flowing during the calibration.
+  EXPECT_GE(countPrefix(lines, "QC "), 100);
+}
+
+TEST(App, EveryModeLineHasTheDocumentedFormat) {
+  const std::string n3 = "-?\\d+\\.\\d{3}", n4 = "-?\\d+\\.\\d{4}", n5 = "-?\\d+\\.\\d{5}", n2 = "-?\\d+\\.\\d{2}";
+  const std::string v3 = " " + n3 + " " + n3 + " " + n3;
+  struct M {
+    StreamMode mode;
+    std::vector<std::string> patterns;  // the lines of one output, in order
+  };
+  const std::vector<M> modes = {
+      {StreamMode::Info,
+       {"nReads/sec: \\d+", "GYR_BIAS:" + v3, "GYR_VAR: " + n5 + " " + n5 + " " + n5, "ACC_BIAS:" + v3,
+        "ACC_VAR: " + n5 + " " + n5 + " " + n5}},
+      {StreamMode::Flat, {"FLAT gyr:" + n3 + " acc:" + n3 + " comp:" + n3}},
+      {StreamMode::ThreeD, {"QG" + v3 + " " + n3, "EA" + v3, "QC" + v3 + " " + n3, "QH" + v3 + " " + n3}},
+      {StreamMode::Gyr, {"GYR:" + v3}},
+      {StreamMode::Acc, {"ACC:" + v3}},
+      {StreamMode::Qc, {"QC" + v3 + " " + n3}},
+      {StreamMode::Raw, {"RAW \\d+ " + n3 + " " + n3 + " " + n3 + " " + n4 + " " + n4 + " " + n4}},
+      {StreamMode::Head, {"HEAD \\d+( " + n4 + "){8}( " + n2 + "){3}"}},
+  };
+  for (const M& m : modes) {
+    Rig rig(withMode(m.mode));
+    rig.imu.motion = [](double t, ImuSample& s) {
+      if (t > 1.5) s.gyr[2] = -45.0f;  // turning after the calibration
+    };
+    rig.start();
+    rig.runMs(1200);
+    const std::vector<std::string> lines = dataLines(rig.runMs(2000));
+    ASSERT_GE(lines.size(), m.patterns.size()) << protocol::streamModeName(m.mode);
+    for (size_t i = 0; i < lines.size(); ++i) {
+      const std::string& pattern = m.patterns[i % m.patterns.size()];
+      EXPECT_TRUE(std::regex_match(lines[i], std::regex(pattern)))
+          << protocol::streamModeName(m.mode) << ": '" << lines[i] << "' !~ " << pattern;
+    }
+  }
+}
+
+TEST(App, LinesCarryTheLatestSample) {
+  Rig rig(withMode(StreamMode::Raw));
+  rig.imu.motion = [](double t, ImuSample& s) { s.gyr[0] = t > 1.2 ? static_cast<float>(10.0 * t) : 0.0f; };
+  rig.start();
+  rig.runMs(1500);
+  ASSERT_NEAR(rig.app->tracker().getGyrBias()[1], -2.25f, 0.05f);
+  // RAW: time of the sample, gyro BEFORE bias removal, accelerometer, for every sample.
+  rig.clock.now += 1000;
+  rig.app->loop();
+  std::vector<std::string> lines = rig.serial.takeLines();
+  ASSERT_EQ(lines.size(), 1u);
+  char expected[protocol::kMaxLineChars];
+  protocol::formatRaw(expected, sizeof expected, rig.app->tracker().getPreviousTimeImu(), rig.imu.last.gyr,
+                      rig.imu.last.acc);
+  EXPECT_EQ(lines[0] + "\n", expected);
+  EXPECT_EQ(rig.app->tracker().getPreviousTimeImu(), rig.clock.now);
+  // GYR: bias removed.
+  rig.command("3");
+  rig.runMs(20);
+  rig.clock.now += 10000;
+  rig.app->loop();
+  lines = rig.serial.takeLines();
+  ASSERT_EQ(lines.size(), 1u);
+  protocol::formatGyr(expected, sizeof expected, rig.app->tracker().getGyr());
+  EXPECT_EQ(lines[0] + "\n", expected);
+  EXPECT_NEAR(rig.app->tracker().getGyr()[1], 0.0f, 0.3f);
+  // HEAD: sample time, both quaternions, rate.
+  rig.command("7");
+  rig.runMs(20);
+  rig.clock.now += 10000;
+  rig.app->loop();
+  lines = rig.serial.takeLines();
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_TRUE(startsWith(lines[0], "HEAD " + std::to_string(rig.clock.now) + " ")) << lines[0];
+}
+
+TEST(App, OutputRateIsDecoupledFromTheSampleRate) {
+  struct Case {
+    StreamMode mode;
+    uint32_t rateHz;
+    uint32_t imuPeriodUs;
+    const char* prefix;
+    int perSecond;
+  };
+  const Case cases[] = {
+      {StreamMode::Qc, 100, 1000, "QC ", 100},   {StreamMode::Qc, 50, 1000, "QC ", 50},
+      {StreamMode::Flat, 100, 1000, "FLAT ", 100}, {StreamMode::ThreeD, 100, 1000, "QH ", 100},
+      {StreamMode::Head, 250, 1000, "HEAD ", 250}, {StreamMode::Raw, 100, 1000, "RAW ", 1000},
+      {StreamMode::Qc, 0, 1000, "QC ", 1000},    {StreamMode::Qc, 100, 2000, "QC ", 100},
+      {StreamMode::Info, 100, 1000, "nReads/sec: 1000", 1}, {StreamMode::Info, 100, 2000, "nReads/sec: 500", 1},
+  };
+  for (const Case& c : cases) {
+    VrduinoSettings s = withMode(c.mode);
+    s.streamRateHz = c.rateHz;
+    Rig rig(s, 5000, c.imuPeriodUs);
+    rig.start();
+    rig.runMs(2500);
+    const std::vector<std::string> lines = rig.runMs(10000);
+    const int n = countPrefix(lines, c.prefix);
+    EXPECT_NEAR(n, 10 * c.perSecond, 1) << c.prefix << " at " << c.rateHz << " Hz";
+  }
+  // The filters ran on every sample all the while.
+  Rig rig(withMode(StreamMode::Qc));
+  rig.start();
+  rig.runMs(3000);
+  EXPECT_NEAR(static_cast<double>(rig.app->samplesFiltered()), 3000.0, 2.0);
+  EXPECT_EQ(rig.app->readsPerSecond(), 1000u);
+}
+
+TEST(App, MissingImuGivesErrorsOncePerSecondAndNoData) {
+  Rig rig(withMode(StreamMode::Qc));
+  rig.imu.present = false;
+  rig.start();
+  std::vector<std::string> lines = rig.serial.takeLines();
+  EXPECT_TRUE(containsLine(lines, "# ERROR: fake IMU not found; retrying every 1000 ms"));
+  lines = rig.runMs(5000);
+  EXPECT_TRUE(dataLines(lines).empty()) << "made-up data from a missing IMU: " << dataLines(lines)[0];
+  EXPECT_EQ(countPrefix(lines, "# ERROR: fake IMU not found"), 5);
+  EXPECT_FALSE(rig.app->imuReady());
+  EXPECT_TRUE(rig.app->calibrating()) << "the calibration waits for the IMU";
+  // Commands still work.
+  const std::string help = protocol::kHelpText;
+  EXPECT_EQ(rig.command("?").size(), static_cast<size_t>(std::count(help.begin(), help.end(), '\n')));
+  // The IMU appears: it is found on the next retry and everything starts.
+  rig.imu.present = true;
+  lines = rig.runMs(1000);
+  EXPECT_TRUE(containsLine(lines, "# IMU ready"));
+  lines = rig.runMs(1500);
+  EXPECT_TRUE(containsLine(lines, "# calibration done"));
+  EXPECT_GE(countPrefix(lines, "QC "), 140);
+}
+
+TEST(App, ImuGoingSilentMidRunIsReportedAndRecovers) {
+  Rig rig(withMode(StreamMode::Qc));
+  rig.start();
+  rig.runMs(2000);
+  rig.imu.silent = true;
+  std::vector<std::string> lines = rig.runMs(240);
+  EXPECT_FALSE(containsLine(lines, "# ERROR"));
+  lines = rig.runMs(20);
+  EXPECT_TRUE(containsLine(lines, "# ERROR: IMU silent: no sample for 250 ms; retrying every 1000 ms"));
+  lines = rig.runMs(3000);
+  EXPECT_TRUE(dataLines(lines).empty());
+  EXPECT_GE(countPrefix(lines, "# ERROR: IMU silent"), 2);
+  rig.imu.silent = false;
+  lines = rig.runMs(1300);
+  EXPECT_TRUE(containsLine(lines, "# IMU ready"));
+  EXPECT_GE(countPrefix(lines, "QC "), 20);
+  EXPECT_LE(rig.app->tracker().getDeltaT(), 0.0011f);
+}
+
+TEST(App, SampleClockWrapOverA72MinuteRun) {
+  // 73 minutes at 1 kHz from micros() = 0: the 32-bit sample clock wraps at 71.58 min.
+  VrduinoSettings s = withMode(StreamMode::Info);
+  Rig rig(s, 0);
+  rig.imu.noiseAmp = 0.0f;
+  rig.start();
+  rig.serial.takeLines();
+  const uint64_t totalMs = 73ull * 60ull * 1000ull;
+  bool wrapped = false;
+  uint32_t previousT = 0;
+  int badDeltaT = 0, infoSets = 0, badRates = 0;
+  for (uint64_t ms = 0; ms < totalMs; ++ms) {
+    rig.clock.now += 1000;
+    rig.app->loop();
+    const uint32_t t = rig.app->tracker().getPreviousTimeImu();
+    if (t < previousT) wrapped = true;
+    previousT = t;
+    if (ms > 0 && std::fabs(rig.app->tracker().getDeltaT() - 0.001f) > 1e-6f) ++badDeltaT;
+    if (ms % 1000 == 999) {
+      for (const std::string& l : rig.serial.takeLines()) {
+        if (!startsWith(l, "nReads/sec: ")) continue;
+        ++infoSets;
+        if (l != "nReads/sec: 1000") ++badRates;
+      }
+    }
+  }
+  EXPECT_TRUE(wrapped);
+  EXPECT_EQ(badDeltaT, 0);
+  EXPECT_EQ(badRates, 0);
+  EXPECT_NEAR(infoSets, 73 * 60, 2);
+  EXPECT_EQ(rig.app->samplesFiltered(), totalMs);
+  EXPECT_TRUE(rig.app->imuReady()) << "the wrap must not look like a silent IMU";
+  // At rest all the while: the course filter is still level.
+  EXPECT_GT(std::fabs(rig.app->tracker().getQuaternionComp().q[0]), 0.999f);
+}
+
+TEST(App, SelfTestsPrintTotalPasses) {
+  struct Runner : SelfTestRunner {
+    void run(ByteStream& out, uint32_t& passed, uint32_t& total) override {
+      out.write("# test A ok\n", 12);
+      passed = 5;
+      total = 7;
+    }
+  } runner;
+  VrduinoSettings s;
+  s.test = true;
+  Rig rig(s);
+  rig.start(&runner);
+  std::vector<std::string> lines = rig.serial.takeLines();
+  EXPECT_TRUE(containsLine(lines, "# test A ok"));
+  EXPECT_TRUE(containsLine(lines, "total passes: 5/7"));
+  EXPECT_EQ(rig.app->selfTestPasses(), 5u);
+  Rig none(s);
+  none.start();
+  lines = none.serial.takeLines();
+  EXPECT_TRUE(containsLine(lines, "total passes: 0/0"));
+  // Without test = true nothing runs.
+  Rig off;
+  off.start(&runner);
+  EXPECT_FALSE(containsLine(off.serial.takeLines(), "total passes"));
+}
+
+TEST(App, QhIsTheRecommendedTrackerNotTheCourseFilter) {
+  ASSERT_EQ(VRDUINO_APP_HAS_HEAD_TRACKER, 1) << "lib/HeadTracker missing: QH falls back to the course filter";
+  Rig rig(withMode(StreamMode::ThreeD));
+  rig.imu.motion = [](double t, ImuSample& s) {
+    // A 90 degree nod about x after the calibration, gravity turning with the board.
+    const double theta = t < 1.5 ? 0.0 : t < 2.5 ? (t - 1.5) * 3.14159265 / 2.0 : 3.14159265 / 2.0;
+    if (t >= 1.5 && t < 2.5) s.gyr[0] = 90.0f;
+    s.acc[1] = static_cast<float>(9.81 * std::cos(theta));
+    s.acc[2] = static_cast<float>(-9.81 * std::sin(theta));
+  };
+  rig.start();
+  rig.runMs(4000);
+  const Quaternion& qh = rig.app->headOrientation();
+  const Quaternion& qc = rig.app->tracker().getQuaternionComp();
+  EXPECT_NE(&qh, &qc);
+  EXPECT_NEAR(std::fabs(qh.q[0]), std::cos(3.14159265f / 4.0f), 0.05f);
+  EXPECT_NEAR(std::fabs(qh.q[1]), std::sin(3.14159265f / 4.0f), 0.05f);
+}
