@@ -22,4 +22,8 @@ vrduino_eval_test(eval_unknown_option 2 "-DARGS=--frobnicate|${recordings}/turn_
 vrduino_eval_test(eval_bad_spec 2 "-DARGS=--filter|comp:beta=1|${recordings}/turn_tilted.csv" "-DSTDERR_REGEX=has no option 'beta'")
 vrduino_eval_test(eval_no_truth 1 "-DARGS=--quiet|${recordings}/bad_missing_column.csv" "-DSTDERR_REGEX=missing required column")
 vrduino_eval_test(eval_plot 0 "-DARGS=--quiet|--filter|gyro,comp|--plot|${CMAKE_CURRENT_BINARY_DIR}/eval_plot_test.html|${recordings}/turn_tilted.csv"
-                  "-DSTDOUT_REGEX=summary")
+                  "-DSTDOUT_REGEX=summary" "-DFILE_CHECK=${CMAKE_CURRENT_BINARY_DIR}/eval_plot_test.html"
+                  "-DFILE_REGEX=<h2>turn_tilted</h2>.*<svg .*inclination error.*<polyline .*stroke=.#d62728.*<polyline .*stroke=.#1f77b4.*angular rate.*</svg>.*</html>"
+                  "-DFILE_NOT_REGEX=<script|<link|<img|src=")
+vrduino_eval_test(eval_plot_unwritable 1 "-DARGS=--quiet|--filter|gyro|--plot|/nonexistent-dir/x.html|${recordings}/turn_tilted.csv"
+                  "-DSTDERR_REGEX=cannot write the HTML report")
