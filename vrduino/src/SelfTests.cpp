@@ -1,0 +1,3 @@
+#include "SelfTests.h"
+
+SelfTestRunner* sketchSelfTests() { return nullptr; }

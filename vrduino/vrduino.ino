@@ -1,0 +1,96 @@
+// The VRduino head-tracking sketch: Teensy 3.2 (or 4.0) with an MPU-9250, for the Arduino IDE with
+// Teensyduino. Before the first build make the toolkit's libraries visible to the IDE:
+//   scripts/arduino-ide-setup.sh        (links every lib/* folder into the sketchbook's libraries/)
+// Open the Serial Monitor at 115200 baud, any line ending, and send ? for the list of commands.
+//
+// This file only holds the settings and connects the hardware; everything else (IMU start-up and
+// retries, calibration and its EEPROM copy, the filters, commands and streaming) is in
+// lib/VrduinoApp, which the host tests run with simulated hardware. Serial protocol: docs/protocol.md.
+#include <Arduino.h>
+#include <EEPROM.h>
+#include <Wire.h>
+
+#include "Mpu9250.h"
+#include "Mpu9250Device.h"
+#include "SimulatedImu.h"
+#include "VrduinoApp.h"
+#include "src/ArduinoClock.h"
+#include "src/EepromStorage.h"
+#include "src/SelfTests.h"
+#include "src/SerialByteStream.h"
+#include "src/TeensyWireBus.h"
+
+// ------------------------------------------------------------------------------------------------
+// Settings
+
+// Complementary filter weight of the gyro per sample (0..1), for FLAT comp and QC: 0.9 as in the
+// course; 0 follows the accelerometer only, 1 the gyro only. (The recommended tracker, QH/HEAD, is
+// tuned by time constants instead and does not use it.)
+const float alphaImuFilter = 0.9f;
+
+// true: replay the built-in recording of synthetic head motion instead of reading the IMU.
+const bool simulateImu = false;
+
+// true: at start-up load the last good calibration from EEPROM, then measure bias and variance
+// again from 1000 samples (keep the board still for 1 s after reset); a measurement disturbed by
+// motion is rejected and the stored one kept. false: use gyrBiasSet below (deg/s, x y z).
+const bool measureImuBias = true;
+const float gyrBiasSet[3] = {0.0f, 0.0f, 0.0f};
+
+// true: run the quaternion and math self-tests at start-up and print "total passes: N/M".
+const bool test = false;
+
+// Stream mode at start-up; send 0..7 to change it: 0 INFO, 1 FLAT, 2 THREED, 3 GYR, 4 ACC, 5 QC,
+// 6 RAW (every sample, for recording), 7 HEAD (for the render page).
+const protocol::StreamMode streamMode = protocol::StreamMode::Info;
+
+// Lines per second of the FLAT, THREED, GYR, ACC, QC and HEAD modes; the filters still run at the
+// IMU's 1 kHz. INFO comes once a second, RAW with every sample.
+const uint32_t streamRateHz = 100;
+
+// Serial Monitor speed (the Teensy's USB serial ignores it).
+const uint32_t baud = 115200;
+
+// ------------------------------------------------------------------------------------------------
+// Hardware
+
+VrduinoSettings makeSettings() {
+  VrduinoSettings s;
+  s.alphaImuFilter = alphaImuFilter;
+  s.simulateImu = simulateImu;
+  s.measureImuBias = measureImuBias;
+  for (int i = 0; i < 3; ++i) s.gyrBiasSet[i] = gyrBiasSet[i];
+  s.test = test;
+  s.streamMode = streamMode;
+  s.streamRateHz = streamRateHz;
+  s.baud = baud;
+  return s;
+}
+
+ArduinoClock sampleClock;
+TeensyWireBus wireBus(400000);
+Mpu9250 imuDriver(wireBus, sampleClock);
+Mpu9250Device realImu(imuDriver);
+SimulatedImu simulatedSource(sampleClock);
+ImuSourceDevice simulatedImu(simulatedSource);
+SerialByteStream serialStream(Serial);
+EepromStorage eepromStorage;
+
+ImuDevice& chosenImu() {
+  if (simulateImu) return simulatedImu;
+  return realImu;
+}
+
+VrduinoApp app(chosenImu(), sampleClock, serialStream, eepromStorage, makeSettings(), sketchSelfTests());
+
+void setup() {
+  Serial.begin(baud);
+  // Give the computer up to 2 s to open the USB port, so the start-up messages are not lost.
+  const uint32_t startMs = millis();
+  while (!Serial && millis() - startMs < 2000u) {
+  }
+  if (!simulateImu) wireBus.begin();
+  app.setup();
+}
+
+void loop() { app.loop(); }
