@@ -31,7 +31,12 @@ async function main() {
   let portPath = options.port;
   if (options.sim) {
     sim = new SimLauncher({ bin: options.simBin, args: options.simArgs });
-    sim.on('stderr', (text) => process.stderr.write(text.replace(/^/gm, 'vrduino-sim: ')));
+    let partial = '';
+    sim.on('stderr', (text) => {
+      const lines = (partial + text).split('\n');
+      partial = lines.pop();
+      for (const line of lines) process.stderr.write(line.startsWith('vrduino-sim') ? `${line}\n` : `vrduino-sim: ${line}\n`);
+    });
     try {
       portPath = await sim.start();
     } catch (err) {
@@ -66,6 +71,7 @@ async function main() {
     if (quitting) return;
     quitting = true;
     log(bridge.statsText());
+    bridge.log = () => {};
     detach();
     bridge.stop();
     if (sim) sim.stop();

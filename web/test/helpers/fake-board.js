@@ -1,10 +1,11 @@
 // A stand-in for the VRduino on the board end of a pty: answers the mode commands like the sketch
-// (acknowledging `# mode N NAME`) and streams protocol lines of a constant-rate turn about the
-// sensor y axis. Its sample time `t` is the wall clock in µs (mod 2³²), so a page can measure the
+// (acknowledging `# mode N NAME`) and streams protocol lines of a head swinging left and right
+// with a small nod. Its sample time `t` is the wall clock in µs (mod 2³²), so a page can measure the
 // absolute delay. Used by the bridge tests, the e2e test until the virtual board is built, and the
 // benchmark (`--fake`).
 import { SerialPort } from 'serialport';
 import { STREAM_MODES } from '../../shared/protocol.js';
+import { multiply, conjugate } from '../../shared/quaternion.js';
 
 const DEG = Math.PI / 180;
 
@@ -13,11 +14,11 @@ export function wallMicros() {
 }
 
 export class FakeBoard {
-  constructor({ path, rateHz = 100, mode = 2, yawRateDegS = 30 }) {
+  constructor({ path, rateHz = 100, mode = 2, yawAmplitudeDeg = 35 }) {
     this.path = path;
     this.rateHz = rateHz;
     this.mode = mode;
-    this.yawRateDegS = yawRateDegS;
+    this.yawAmplitudeDeg = yawAmplitudeDeg;
     this.received = [];
     this.sent = 0;
     this.port = null;
@@ -50,27 +51,52 @@ export class FakeBoard {
     if (this.port && this.port.isOpen) this.port.write(text);
   }
 
-  /** Orientation at time s: a turn about sensor y at the yaw rate, with a slow nod about x. */
+  /** Head tracker orientation at time s: a yaw swing (±yawAmplitude, period 10 s) and a small nod. */
   orientationAt(s) {
-    const yaw = this.yawRateDegS * DEG * s;
+    const yaw = this.yawAmplitudeDeg * DEG * Math.sin((2 * Math.PI * s) / 10);
+    const pitch = 8 * DEG * Math.sin((2 * Math.PI * s) / 7);
     const qy = [Math.cos(yaw / 2), 0, Math.sin(yaw / 2), 0];
-    return qy;
+    const qx = [Math.cos(pitch / 2), Math.sin(pitch / 2), 0, 0];
+    return multiply(qy, qx);
+  }
+
+  /** Angular rate in sensor axes, deg/s, from ω = 2 q* ⊗ dq/dt (central difference). */
+  rateAt(s) {
+    const h = 1e-4;
+    const a = this.orientationAt(s - h);
+    const b = this.orientationAt(s + h);
+    const dq = [0, 1, 2, 3].map((i) => (b[i] - a[i]) / (2 * h));
+    const w = multiply(conjugate(this.orientationAt(s)), dq);
+    return [2 * w[1] / DEG, 2 * w[2] / DEG, 2 * w[3] / DEG];
+  }
+
+  /** The "course filter" differs from the head tracker by a 10° tilt about x, so pages can tell them apart. */
+  courseOrientationAt(s) {
+    return multiply(this.orientationAt(s), [Math.cos(5 * DEG), Math.sin(5 * DEG), 0, 0]);
   }
 
   linesFor(s) {
     const q = this.orientationAt(s);
+    const qc = this.courseOrientationAt(s);
     const f3 = (v) => v.toFixed(3);
     const f4 = (v) => v.toFixed(4);
     const t = wallMicros();
     switch (this.mode) {
-      case 1: return [`FLAT gyr:${f3(this.yawRateDegS * s % 360)} acc:${f3(10 * Math.sin(s))} comp:${f3(5 * Math.sin(s))}`];
-      case 2: {
-        const yawDeg = (2 * Math.atan2(q[2], q[0])) / DEG;
-        return [`QG ${q.map(f3).join(' ')}`, `EA 0.000 ${f3(yawDeg)} 0.000`, `QC ${q.map(f3).join(' ')}`, `QH ${q.map(f3).join(' ')}`];
+      case 1: {
+        const roll = 30 * Math.sin((2 * Math.PI * s) / 6);
+        return [`FLAT gyr:${f3(roll + 0.5 * s)} acc:${f3(roll + 3 * Math.sin(40 * s))} comp:${f3(roll)}`];
       }
-      case 5: return [`QC ${q.map(f3).join(' ')}`];
-      case 6: return [`RAW ${t} 0.100 ${f3(this.yawRateDegS)} -0.100 0.0100 9.8100 0.0200`];
-      case 7: return [`HEAD ${t} ${q.map(f4).join(' ')} ${q.map(f4).join(' ')} 0.00 ${this.yawRateDegS.toFixed(2)} 0.00`];
+      case 2: {
+        const yawDeg = this.yawAmplitudeDeg * Math.sin((2 * Math.PI * s) / 10);
+        const pitchDeg = 8 * Math.sin((2 * Math.PI * s) / 7);
+        return [`QG ${q.map(f3).join(' ')}`, `EA ${f3(pitchDeg)} ${f3(yawDeg)} 0.000`, `QC ${qc.map(f3).join(' ')}`, `QH ${q.map(f3).join(' ')}`];
+      }
+      case 5: return [`QC ${qc.map(f3).join(' ')}`];
+      case 6: return [`RAW ${t} 0.100 30.000 -0.100 0.0100 9.8100 0.0200`];
+      case 7: {
+        const rate = this.rateAt(s).map((v) => v.toFixed(2)).join(' ');
+        return [`HEAD ${t} ${q.map(f4).join(' ')} ${qc.map(f4).join(' ')} ${rate}`];
+      }
       case 0: return ['nReads/sec: 1000'];
       default: return [];
     }

@@ -1,0 +1,99 @@
+// The pages' link to the bridge: a WebSocket to /ws on the page's own host, reconnecting when the
+// bridge restarts; every message is parsed with the shared protocol parser and handed on with its
+// arrival time. Keeps what the status line shows: connection, board state, line rate, stream mode.
+// With `?probe=N` in the page URL it also keeps the arrival of the last N timestamped lines
+// (HEAD/RAW: board µs, local ms) for the latency benchmark.
+
+import { parseLine, modeOfKind, isCommandByte, STREAM_MODES } from '/shared/protocol.js';
+
+export class BridgeConnection {
+  constructor({ url = defaultUrl(), onLine = () => {}, onOpen = () => {}, retryMs = 1000 } = {}) {
+    this.url = url;
+    this.onLine = onLine;
+    this.onOpen = onOpen;
+    this.retryMs = retryMs;
+    this.socket = null;
+    this.open = false;
+    this.board = 'unknown';      // from the bridge's status lines
+    this.bridgeStatus = {};
+    this.mode = null;            // stream mode number, from acknowledgements or the line kinds
+    this.lines = 0;              // protocol data lines received
+    this.rate = 0;               // data lines per second, counted in the page
+    this.lastMessage = '';
+    this.linesAtTick = 0;
+    const probe = Number(new URLSearchParams(location.search).get('probe') ?? 0);
+    this.probe = probe > 0 ? { capacity: probe, boardUs: [], arrivalMs: [], total: 0 } : null;
+    setInterval(() => {
+      this.rate = this.lines - this.linesAtTick;
+      this.linesAtTick = this.lines;
+    }, 1000);
+    this.connect();
+  }
+
+  connect() {
+    const socket = new WebSocket(this.url);
+    this.socket = socket;
+    socket.onopen = () => {
+      this.open = true;
+      this.onOpen();
+    };
+    socket.onclose = () => {
+      this.open = false;
+      this.board = 'unknown';
+      setTimeout(() => this.connect(), this.retryMs);
+    };
+    socket.onerror = () => {};
+    socket.onmessage = (event) => this.receive(event.data);
+  }
+
+  receive(text) {
+    const arrivalMs = performance.now();
+    const parsed = parseLine(text);
+    if (!parsed) return;
+    if (parsed.kind === 'MESSAGE') {
+      if (parsed.text.startsWith('bridge: ')) {
+        for (const m of parsed.text.matchAll(/(\w+)=(\S+)/g)) this.bridgeStatus[m[1]] = m[2];
+        if (this.bridgeStatus.board) this.board = this.bridgeStatus.board;
+      } else {
+        this.lastMessage = parsed.text;
+        if (parsed.mode) this.mode = parsed.mode.number;
+      }
+      this.onLine(parsed, arrivalMs);
+      return;
+    }
+    this.lines += 1;
+    const mode = modeOfKind(parsed.kind);
+    if (mode !== null) this.mode = mode;
+    else if (parsed.kind === 'QC' && this.mode !== 2) this.mode = 5;
+    if (this.probe && (parsed.kind === 'HEAD' || parsed.kind === 'RAW')) {
+      const p = this.probe;
+      p.boardUs.push(parsed.values[0]);
+      p.arrivalMs.push(performance.timeOrigin + arrivalMs);
+      p.total += 1;
+      if (p.boardUs.length > p.capacity) { p.boardUs.shift(); p.arrivalMs.shift(); }
+    }
+    this.onLine(parsed, arrivalMs);
+  }
+
+  /** Sends one protocol command byte to the board (others are not sent). */
+  send(byte) {
+    if (!isCommandByte(byte) || !this.open) return false;
+    this.socket.send(byte);
+    return true;
+  }
+
+  /** One line for the status bar. */
+  statusText() {
+    if (!this.open) return 'bridge: not connected (retrying)';
+    const mode = this.mode === null ? '?' : `${this.mode} ${STREAM_MODES[this.mode]}`;
+    const s = this.bridgeStatus;
+    const dropped = Number(s.garbage ?? 0) + Number(s.overlong ?? 0);
+    return `board: ${this.board} · ${this.rate} lines/s · mode ${mode}`
+      + (dropped > 0 ? ` · dropped ${dropped}` : '') + (this.lastMessage ? ` · “${this.lastMessage}”` : '');
+  }
+}
+
+function defaultUrl() {
+  const scheme = location.protocol === 'https:' ? 'wss:' : 'ws:';
+  return `${scheme}//${location.host}/ws`;
+}

@@ -1,0 +1,130 @@
+// Render page: the stereo teapot scene seen from the tracked head. The view matrices come from
+// the streamed quaternion (QH, the recommended tracker, by default; QC on request), predicted to
+// the frame time from the HEAD line's angular rate, and — with the head-and-neck model — rotate
+// the eyes about a neck pivot. Plain side-by-side stereo or lens pre-distortion per eye.
+//
+// Keys: r re-centre · h neck model · l lens distortion · [ ] K1 −/+ · ; ' K2 −/+ · s source QH/QC ·
+//       p prediction · - = extra prediction horizon −/+ 5 ms · u hide the toolbar
+// URL:  ?source=QC ?predict=0 ?horizon=MS (extra, added to the sample's age) ?neck=1 ?lens=1
+//       ?k1=K ?k2=K ?mode=none (do not ask the board for HEAD lines) ?ui=0 ?probe=N (benchmark)
+
+import { BridgeConnection } from './connection.js';
+import { createTeapotScene, VIEWER_POSITION_MM } from './teapot-scene.js';
+import { StereoView } from './stereo-view.js';
+import { displayParameters as P } from '/shared/display-parameters.js';
+import {
+  computeViewTransformFromQuaternion, computeViewTransformFromQuaternionWithHeadNeckModel,
+  computeEyeFrustum, perspectiveFromFrustum, eyeOffset, eyePositionFromView,
+} from '/shared/view-transform.js';
+import { HeadPose } from '/shared/head-pose.js';
+
+const params = new URLSearchParams(location.search);
+const number = (name, fallback) => {
+  const v = Number(params.get(name));
+  return params.has(name) && Number.isFinite(v) ? v : fallback;
+};
+
+const settings = {
+  neck: params.get('neck') === '1',
+  lens: params.get('lens') === '1',
+  k1: number('k1', P.distortionK1),
+  k2: number('k2', P.distortionK2),
+};
+const pose = new HeadPose({
+  source: params.get('source') === 'QC' ? 'QC' : 'QH',
+  predict: params.get('predict') !== '0',
+  extraHorizonMs: number('horizon', 0),
+});
+
+const scene = createTeapotScene();
+const stereo = new StereoView(document.getElementById('stage'), P);
+const projections = { left: perspectiveFromFrustum(computeEyeFrustum('left', P)), right: perspectiveFromFrustum(computeEyeFrustum('right', P)) };
+
+const connection = new BridgeConnection({
+  onOpen: () => {
+    const wanted = params.get('mode') ?? '7';
+    if (wanted !== 'none') connection.send(wanted);
+  },
+  onLine: (line, arrivalMs) => {
+    if (pose.update(line, arrivalMs)) {
+      state.lastLine = line.line;
+      state.samples += 1;
+    }
+  },
+});
+
+// State for the HUD and for the end-to-end test / benchmark.
+const state = {
+  settings, pose, connection, lastLine: null, samples: 0, frames: 0,
+  views: { left: null, right: null }, eyes: { left: null, right: null }, orientation: null,
+  appliedAgeMs: [], // per frame: age of the shown sample (frame time − sample time), with ?probe
+};
+window.vrduinoRender = state;
+
+const actions = {
+  recenter: () => pose.recenter(),
+  neck: () => { settings.neck = !settings.neck; },
+  lens: () => { settings.lens = !settings.lens; },
+  source: () => pose.setSource(pose.source === 'QH' ? 'QC' : 'QH'),
+  predict: () => { pose.predict = !pose.predict; },
+};
+const keys = {
+  r: actions.recenter, h: actions.neck, l: actions.lens, s: actions.source, p: actions.predict,
+  '[': () => { settings.k1 = round2(settings.k1 - 0.02); }, ']': () => { settings.k1 = round2(settings.k1 + 0.02); },
+  ';': () => { settings.k2 = round2(settings.k2 - 0.02); }, "'": () => { settings.k2 = round2(settings.k2 + 0.02); },
+  '-': () => { pose.extraHorizonMs = Math.max(0, pose.extraHorizonMs - 5); },
+  '=': () => { pose.extraHorizonMs = Math.min(pose.maxHorizonMs, pose.extraHorizonMs + 5); },
+  u: () => document.getElementById('toolbar').classList.toggle('hidden'),
+};
+function round2(v) { return Math.round(v * 100) / 100; }
+window.addEventListener('keydown', (e) => {
+  if (e.ctrlKey || e.metaKey || e.altKey) return;
+  const action = keys[e.key];
+  if (action) { action(); e.preventDefault(); }
+});
+for (const id of Object.keys(actions)) document.getElementById(id).addEventListener('click', actions[id]);
+for (const b of document.querySelectorAll('button[data-cmd]')) b.addEventListener('click', () => connection.send(b.dataset.cmd));
+if (params.get('ui') === '0') document.getElementById('toolbar').classList.add('hidden');
+
+function resize() { stereo.setSize(window.innerWidth, window.innerHeight); }
+window.addEventListener('resize', resize);
+resize();
+
+const hud = document.getElementById('hud');
+const statusEl = document.getElementById('status');
+const probe = connection.probe;
+
+function frame() {
+  requestAnimationFrame(frame);
+  const now = performance.now();
+  const q = pose.orientationAt(now);
+  state.orientation = q;
+  for (const eye of ['left', 'right']) {
+    const offset = eyeOffset(eye, P);
+    const view = settings.neck
+      ? computeViewTransformFromQuaternionWithHeadNeckModel(q, offset, VIEWER_POSITION_MM, P.neckLengthMm, P.headLengthMm)
+      : computeViewTransformFromQuaternion(q, offset, VIEWER_POSITION_MM);
+    stereo.setEye(eye, view, projections[eye]);
+    state.views[eye] = view;
+    state.eyes[eye] = eyePositionFromView(view);
+  }
+  stereo.render(scene, settings);
+  state.frames += 1;
+  if (probe && pose.sample && pose.sample.boardUs !== null) {
+    state.appliedAgeMs.push(now - pose.clock.toLocalMs(pose.sample.boardUs));
+    if (state.appliedAgeMs.length > probe.capacity) state.appliedAgeMs.shift();
+  }
+  statusEl.textContent = connection.statusText();
+  statusEl.classList.toggle('offline', !connection.open || connection.board !== 'connected');
+  document.getElementById('neck').classList.toggle('on', settings.neck);
+  document.getElementById('lens').classList.toggle('on', settings.lens);
+  document.getElementById('predict').classList.toggle('on', pose.predict);
+  document.getElementById('source').textContent = `source: ${pose.source} (s)`;
+  const horizon = pose.horizonS(now) * 1000;
+  hud.textContent = `following ${pose.source}${pose.sample ? '' : ' (no data yet)'} · neck model ${settings.neck ? 'on' : 'off'}`
+    + ` · ${settings.lens ? `lens distortion K1 ${settings.k1.toFixed(2)} K2 ${settings.k2.toFixed(2)}` : 'plain stereo'}\n`
+    + `prediction ${pose.predict ? `on, ${horizon.toFixed(1)} ms (+${pose.extraHorizonMs} ms extra)` : 'off'}`
+    + (pose.sample && !pose.sample.rate ? ' — needs HEAD lines (mode 7)' : '')
+    + ` · ${connection.rate} lines/s`;
+}
+frame();

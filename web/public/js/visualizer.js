@@ -1,0 +1,114 @@
+// Visualizer page: digital twins driven by QG (gyro only), EA (accelerometer only, Euler 'YXZ'),
+// QC (course complementary filter) and QH (recommended head tracker, also from HEAD lines), a live
+// flatland plot of the FLAT angles, a status line and buttons for the board's commands.
+
+import * as THREE from 'three';
+import { BridgeConnection } from './connection.js';
+import { createTwin, setTwinQuaternion, setTwinEuler } from './twin.js';
+import { FlatPlot } from './flat-plot.js';
+
+const params = new URLSearchParams(location.search);
+const view = document.getElementById('view');
+const statusEl = document.getElementById('status');
+
+const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+renderer.setPixelRatio(devicePixelRatio);
+view.prepend(renderer.domElement);
+const scene = new THREE.Scene();
+scene.background = new THREE.Color(0x1b2129);
+const camera = new THREE.PerspectiveCamera(70, 1, 1, 1000);
+camera.position.set(0, 0, 120);
+scene.add(new THREE.AmbientLight(0xffffff, 0.6));
+const sun = new THREE.DirectionalLight(0xffffff, 1.6);
+sun.position.set(40, 80, 120);
+scene.add(sun);
+
+// Course layout: gyro, accelerometer, complementary at x = −50, 0, 50; the head tracker below.
+const twins = {
+  QG: createTwin({ scale: 4.5, color: 0x8e5a2b }),
+  EA: createTwin({ scale: 4.5, color: 0x6a3d9a }),
+  QC: createTwin({ scale: 4.5, color: 0x2e7d32 }),
+  QH: createTwin({ scale: 4.5, color: 0x1565c0 }),
+};
+const layout = { QG: [-50, 16, 0], EA: [0, 16, 0], QC: [50, 16, 0], QH: [0, -36, 0] };
+const names = {
+  QG: 'gyro · QG', EA: 'accel · EA', QC: 'comp · QC', QH: 'head tracker · QH',
+};
+const labels = {};
+for (const [key, twin] of Object.entries(twins)) {
+  twin.position.set(...layout[key]);
+  scene.add(twin);
+  const span = document.createElement('span');
+  span.textContent = names[key];
+  document.getElementById('labels').append(span);
+  labels[key] = span;
+}
+
+const plot = new FlatPlot(document.getElementById('plot'));
+
+const connection = new BridgeConnection({
+  onOpen: () => {
+    // Ask for the 3D mode unless told not to (?mode=none) or told another one (?mode=7).
+    const wanted = params.get('mode') ?? '2';
+    if (wanted !== 'none') connection.send(wanted);
+  },
+  onLine: (line, arrivalMs) => {
+    const v = line.values;
+    switch (line.kind) {
+      case 'QG': case 'QC': case 'QH': setTwinQuaternion(twins[line.kind], v); break;
+      case 'EA': if (v.every(Number.isFinite)) setTwinEuler(twins.EA, v[0], v[1], v[2]); break;
+      case 'HEAD': setTwinQuaternion(twins.QH, v.slice(1, 5)); setTwinQuaternion(twins.QC, v.slice(5, 9)); break;
+      case 'FLAT': plot.add(arrivalMs, v); break;
+      default: break;
+    }
+    if (line.kind !== 'MESSAGE') state.lastLine = line.line;
+    if (line.kind === 'QC') state.lastQC = line.line;
+  },
+});
+
+for (const button of document.querySelectorAll('button[data-cmd]')) {
+  button.addEventListener('click', () => connection.send(button.dataset.cmd));
+}
+
+// State for people (status line) and for the end-to-end test.
+const state = {
+  lastLine: null,
+  lastQC: null,
+  frames: 0,
+  flatSamples: () => plot.samples.length,
+  twins: () => Object.fromEntries(Object.entries(twins).map(([k, t]) => [k, {
+    streamed: t.userData.streamed, displayed: [t.quaternion.w, t.quaternion.x, t.quaternion.y, t.quaternion.z],
+    updates: t.userData.updates,
+  }])),
+  connection,
+};
+window.vrduinoVisualizer = state;
+
+function resize() {
+  const w = view.clientWidth;
+  const h = view.clientHeight;
+  renderer.setSize(w, h, false);
+  camera.aspect = w / h;
+  camera.updateProjectionMatrix();
+}
+window.addEventListener('resize', resize);
+resize();
+
+const projected = new THREE.Vector3();
+function frame() {
+  requestAnimationFrame(frame);
+  renderer.render(scene, camera);
+  for (const [key, twin] of Object.entries(twins)) {
+    projected.copy(twin.position).add(new THREE.Vector3(0, -16, 0)).project(camera);
+    labels[key].style.left = `${((projected.x + 1) / 2) * view.clientWidth}px`;
+    labels[key].style.top = `${((1 - projected.y) / 2) * view.clientHeight}px`;
+  }
+  plot.draw(performance.now());
+  statusEl.textContent = connection.statusText();
+  statusEl.classList.toggle('offline', !connection.open || connection.board !== 'connected');
+  for (const b of document.querySelectorAll('button[data-cmd]')) {
+    b.classList.toggle('on', /^\d$/.test(b.dataset.cmd) && Number(b.dataset.cmd) === connection.mode);
+  }
+  state.frames += 1;
+}
+frame();

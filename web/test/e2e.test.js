@@ -1,0 +1,214 @@
+// End to end in headless Chromium: board on a pty → bridge (web/server.js) → WebSocket → each page.
+// The board is the virtual VRduino (build/vrduino-sim, or $VRDUINO_SIM_BIN) when it is built,
+// otherwise the fake board of helpers/ on a socat pty; VRDUINO_E2E_BOARD=fake|sim forces one.
+// Checks that the pages apply the streamed orientations, that the render page's view follows the
+// board and its keys work, and saves the screenshots of docs/screenshots/ after pixel checks.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { existsSync, mkdirSync, mkdtempSync, rmSync, statSync } from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { startPtyPair } from './helpers/pty-pair.js';
+import { FakeBoard } from './helpers/fake-board.js';
+import { startServer } from './helpers/server-process.js';
+import { launchBrowser } from './helpers/browser.js';
+import { connectClient } from './helpers/ws-client.js';
+import { angleBetween, multiply, normalize } from '../shared/quaternion.js';
+
+const REPO = fileURLToPath(new URL('../../', import.meta.url));
+const SHOTS = path.join(REPO, 'docs', 'screenshots');
+const SIM_BIN = process.env.VRDUINO_SIM_BIN ?? path.join(REPO, 'build', 'vrduino-sim');
+const choice = process.env.VRDUINO_E2E_BOARD ?? 'auto';
+const useSim = choice === 'sim' || (choice === 'auto' && existsSync(SIM_BIN));
+const DEG = Math.PI / 180;
+
+let dir; let pty; let board; let server; let browser; let tap;
+
+before(async () => {
+  dir = mkdtempSync(path.join(os.tmpdir(), 'vrduino-e2e-'));
+  if (useSim) {
+    server = await startServer(['--sim', '--sim-bin', SIM_BIN]);
+  } else {
+    pty = await startPtyPair(dir);
+    board = new FakeBoard({ path: pty.boardPath, rateHz: 100, mode: 2 });
+    await board.open();
+    board.start();
+    server = await startServer(['--port', pty.hostPath]);
+  }
+  tap = await connectClient(server.wsUrl); // sees the same stream as the pages
+  browser = await launchBrowser({ width: 960, height: 540 });
+  mkdirSync(SHOTS, { recursive: true });
+});
+
+after(async () => {
+  await tap?.close();
+  await browser?.close();
+  await server?.stop();
+  await board?.stop();
+  await pty?.stop();
+  rmSync(dir, { recursive: true, force: true });
+});
+
+// Polls fn in the page until it returns a truthy value.
+async function until(page, fn, arg, what, ms = 20000) {
+  try {
+    return await (await page.waitForFunction(fn, arg, { timeout: ms, polling: 100 })).jsonValue();
+  } catch (e) {
+    throw new Error(`${what}: ${e.message}\nserver: ${server.stderr.slice(-2000)}\npage errors: ${page.errors}`);
+  }
+}
+
+// Counts canvas pixels that differ from the background colour (read back from the WebGL canvas).
+function countForeground(page, selector, background) {
+  return page.evaluate(([sel, bg]) => {
+    const src = document.querySelector(sel);
+    const c = document.createElement('canvas');
+    c.width = src.width; c.height = src.height;
+    const ctx = c.getContext('2d');
+    ctx.drawImage(src, 0, 0);
+    const d = ctx.getImageData(0, 0, c.width, c.height).data;
+    let n = 0; const colours = new Set();
+    for (let i = 0; i < d.length; i += 4) {
+      const diff = Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]);
+      if (diff > 30) { n += 1; colours.add((d[i] >> 4) * 256 + (d[i + 1] >> 4) * 16 + (d[i + 2] >> 4)); }
+    }
+    return { foreground: n, total: c.width * c.height, colours: colours.size };
+  }, [selector, background]);
+}
+
+const parseQuat = (text) => normalize(text.trim().split(' ').slice(1, 5).map(Number));
+
+test('visualizer: twins follow the streamed quaternions, buttons change the mode, screenshot', async () => {
+  const page = await browser.newPage();
+  await page.goto(`${server.base}/visualizer.html`);
+  await until(page, () => window.vrduinoVisualizer?.twins().QC.updates > 20, null, 'QC lines applied');
+  // Atomically: the page's last QC line and its complementary twin.
+  const snap = await page.evaluate(() => {
+    const s = window.vrduinoVisualizer;
+    return { last: s.lastQC, twins: s.twins(), status: document.getElementById('status').textContent };
+  });
+  assert.ok(snap.last, 'the page saw a QC line');
+  assert.ok(tap.messages.includes(snap.last), 'the page\'s last QC line came from the board stream');
+  const lineQ = parseQuat(snap.last);
+  assert.ok(angleBetween(snap.twins.QC.streamed, lineQ) < 1e-6, `twin QC ${snap.twins.QC.streamed} == line ${lineQ}`);
+  // Displayed turned 180° about y: R_y(180°) ⊗ q.
+  assert.ok(angleBetween(snap.twins.QC.displayed, multiply([0, 0, 1, 0], lineQ)) < 1e-6, 'shown turned 180° about y');
+  for (const k of ['QG', 'EA', 'QH']) assert.ok(snap.twins[k].updates > 5, `${k} twin driven`);
+  assert.match(snap.status, /board: connected · \d+ lines\/s · mode 2 THREED/);
+
+  const flatAck = tap.next((m) => m === '# mode 1 FLAT', 5000, 'FLAT acknowledged');
+  await page.click('button[data-cmd="1"]');
+  await flatAck;
+  await until(page, () => window.vrduinoVisualizer.connection.mode === 1 && window.vrduinoVisualizer.flatSamples() > 20,
+    null, 'FLAT lines plotted');
+  const threedAck = tap.next((m) => m === '# mode 2 THREED', 5000, 'THREED acknowledged');
+  await page.click('button[data-cmd="2"]');
+  await threedAck;
+  await until(page, () => window.vrduinoVisualizer.connection.mode === 2, null, 'back in THREED');
+  await page.waitForTimeout(500);
+
+  const pixels = await countForeground(page, '#view canvas', [0x1b, 0x21, 0x29]);
+  assert.ok(pixels.foreground > 0.01 * pixels.total, `twins drawn: ${JSON.stringify(pixels)}`);
+  assert.ok(pixels.colours > 8, `several colours (boards, axes): ${pixels.colours}`);
+  const file = path.join(SHOTS, 'visualizer.png');
+  await page.screenshot({ path: file });
+  assert.ok(statSync(file).size < 300 * 1024, 'screenshot below 300 KB');
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});
+
+test('render page: view follows the board (QH by default, QC on s), h moves the eyes, lens mode, screenshots', async () => {
+  const page = await browser.newPage();
+  const headAck = tap.next((m) => m === '# mode 7 HEAD', 10000, 'the page asked for HEAD lines');
+  await page.goto(`${server.base}/render.html`);
+  await headAck;
+  await until(page, () => window.vrduinoRender?.samples > 20 && window.vrduinoRender.frames > 3, null, 'HEAD lines applied');
+
+  // The view matrix changes when the board turns.
+  const first = await page.evaluate(() => window.vrduinoRender.views.left.slice());
+  const turned = await until(page, (v0) => {
+    const v = window.vrduinoRender.views.left;
+    // rotation difference from the upper 3×3 blocks: trace of R0ᵀ R
+    let tr = 0;
+    for (let c = 0; c < 3; c++) for (let r = 0; r < 3; r++) tr += v0[c * 4 + r] * v[c * 4 + r];
+    const angle = Math.acos(Math.max(-1, Math.min(1, (tr - 1) / 2))) * 180 / Math.PI;
+    return angle > 3 ? angle : false;
+  }, first, 'the view turned with the board', 30000);
+  assert.ok(turned > 3);
+
+  // Without prediction the view shows exactly the last line's QH, then after 's' its QC.
+  await page.keyboard.press('p');
+  for (const [source, slice] of [['QH', [2, 6]], ['QC', [6, 10]]]) { // after 'HEAD' and t
+    if (source === 'QC') await page.keyboard.press('s');
+    await page.waitForTimeout(300);
+    const s = await page.evaluate(() => {
+      const r = window.vrduinoRender;
+      return { source: r.pose.source, line: r.lastLine, q: r.pose.orientationAt(performance.now()) };
+    });
+    assert.equal(s.source, source);
+    const v = s.line.split(' ').map(Number);
+    assert.ok(angleBetween(s.q, normalize(v.slice(...slice))) < 1e-6, `${source} followed: ${s.q} vs ${s.line}: ${angleBetween(s.q, normalize(v.slice(...slice)))} ${JSON.stringify(s)}`);
+  }
+  await page.keyboard.press('s');
+  await page.keyboard.press('p');
+
+  // Without the neck model the eye centre stays at the viewer; with it (h), it swings with the head.
+  const eyes = async () => page.evaluate(() => {
+    const r = window.vrduinoRender;
+    const c = [0, 1, 2].map((i) => (r.eyes.left[i] + r.eyes.right[i]) / 2);
+    return { centre: c, angle: 2 * Math.acos(Math.min(1, Math.abs(r.orientation[0]))) * 180 / Math.PI, neck: r.settings.neck };
+  });
+  await until(page, () => 2 * Math.acos(Math.min(1, Math.abs(window.vrduinoRender.orientation[0]))) > 20 * Math.PI / 180,
+    null, 'the head turned by more than 20°', 60000);
+  const plain = await eyes();
+  await page.keyboard.press('h');
+  await page.waitForTimeout(300);
+  const neck = await eyes();
+  const viewer = [0, 0, 600];
+  const dist = (a) => Math.hypot(a[0] - viewer[0], a[1] - viewer[1], a[2] - viewer[2]);
+  assert.equal(plain.neck, false);
+  assert.equal(neck.neck, true);
+  assert.ok(dist(plain.centre) < 1e-6, `no neck model: eye centre at the viewer (${plain.centre})`);
+  assert.ok(dist(neck.centre) > 20, `neck model: the eyes moved by ${dist(neck.centre)} mm at ${neck.angle}°`);
+  // Bounded by the neck model's reach: |eye − viewer| ≤ 2·|(0, neck, −head)|.
+  assert.ok(dist(neck.centre) < 2 * Math.hypot(200, 200) + 1e-6);
+
+  // Re-centre (prediction off, so the shown orientation is the last sample's): the teapots are then
+  // straight ahead; the board keeps moving, by at most its turn rate times the time since the key.
+  await page.keyboard.press('p');
+  const pressedAt = Date.now();
+  await page.keyboard.press('r');
+  const centred = await page.evaluate(() => window.vrduinoRender.orientation);
+  const bound = 3 + 60 * (Date.now() - pressedAt) / 1000;
+  const offCentre = angleBetween(centred, [1, 0, 0, 0]) / DEG;
+  assert.ok(offCentre < bound, `re-centred (${offCentre}° < ${bound}°)`);
+  const bg = [0x15, 0x19, 0x1e];
+  const plainPixels = await countForeground(page, '#stage canvas', bg);
+  assert.ok(plainPixels.foreground > 0.03 * plainPixels.total, `teapots drawn: ${JSON.stringify(plainPixels)}`);
+  await page.screenshot({ path: path.join(SHOTS, 'render.png') });
+
+  await page.keyboard.press('l');
+  await page.keyboard.press(']');
+  await page.waitForTimeout(400);
+  const lens = await page.evaluate(() => window.vrduinoRender.settings);
+  assert.equal(lens.lens, true);
+  assert.ok(Math.abs(lens.k1 - 0.36) < 1e-9, `K1 raised by ] (${lens.k1})`);
+  // Pre-distortion shrinks the image toward each lens centre and blacks out the corners.
+  const corners = await page.evaluate(() => {
+    const src = document.querySelector('#stage canvas');
+    const c = document.createElement('canvas');
+    c.width = src.width; c.height = src.height;
+    const ctx = c.getContext('2d');
+    ctx.drawImage(src, 0, 0);
+    const px = (x, y) => Array.from(ctx.getImageData(x, y, 1, 1).data.slice(0, 3));
+    return [px(2, 2), px(c.width - 3, c.height - 3), px(c.width / 2 - 3, 2)];
+  });
+  for (const p of corners) assert.deepEqual(p, [0, 0, 0], 'corner outside the warped image is black');
+  const lensPixels = await countForeground(page, '#stage canvas', [0, 0, 0]);
+  assert.ok(lensPixels.foreground > 0.2 * lensPixels.total, `warped eyes drawn: ${JSON.stringify(lensPixels)}`);
+  await page.screenshot({ path: path.join(SHOTS, 'render-lens.png') });
+  for (const f of ['render.png', 'render-lens.png']) assert.ok(statSync(path.join(SHOTS, f)).size < 300 * 1024, f);
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});
