@@ -11,6 +11,9 @@ FilterInfo gyroFilterInfo();           // GyroFilter.cpp
 FilterInfo recommendedFilterInfo();    // RecommendedFilter.cpp (built when lib/HeadTracker is)
 #endif
 FilterInfo complementaryFilterInfo();  // ComplementaryFilter.cpp
+#ifdef VRDUINO_HAVE_MADGWICK
+FilterInfo madgwickFilterInfo();       // MadgwickFilter.cpp (built when bench/reference is)
+#endif
 
 // The shortest rotation taking the measured up (acc, sensor axes) to the y-up world's +y: a level
 // start with heading 0. The identity for a zero or non-finite acc (GyroFilter.cpp).

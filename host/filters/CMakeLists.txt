@@ -9,3 +9,14 @@ if(TARGET HeadTracker)
 endif()
 vrduino_warnings(vr_filters)
 set_property(GLOBAL APPEND PROPERTY VRDUINO_HOST_LIBRARIES vr_filters)
+
+# The Madgwick reference (bench/reference, target BenchReference) is defined after host/, so it is
+# looked for once the whole project is configured.
+function(vrduino_filters_add_madgwick)
+  if(TARGET BenchReference)
+    target_sources(vr_filters PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/MadgwickFilter.cpp)
+    target_compile_definitions(vr_filters PRIVATE VRDUINO_HAVE_MADGWICK)
+    target_link_libraries(vr_filters PUBLIC BenchReference)
+  endif()
+endfunction()
+cmake_language(DEFER DIRECTORY ${CMAKE_SOURCE_DIR} CALL vrduino_filters_add_madgwick)

@@ -16,6 +16,9 @@ const std::vector<FilterInfo>& filterRegistry() {
 #endif
       complementaryFilterInfo(),
       gyroFilterInfo(),
+#ifdef VRDUINO_HAVE_MADGWICK
+      madgwickFilterInfo(),
+#endif
   };
   return filters;
 }
