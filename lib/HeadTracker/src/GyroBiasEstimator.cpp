@@ -14,6 +14,17 @@ GyroBiasEstimator::GyroBiasEstimator(const HeadTrackerSettings& s)
       motionGainDegPerRad_(s.tauBiasMotionS > 0.0f ? vrmath::kDegPerRad / s.tauBiasMotionS : 0.0f),
       clip_(s.biasClipDps > 0.0f ? s.biasClipDps : 0.0f) {
   set3(bias_, 0.0f, 0.0f, 0.0f);
+  for (int i = 0; i < 6; ++i) rows1_[i] = rows2_[i] = 0.0f;
+}
+
+void GyroBiasEstimator::trackOrientation(const Quaternion& q, Scalar gain) {
+  const Scalar w = q.q[0], x = q.q[1], y = q.q[2], z = q.q[3];
+  const Scalar rows[6] = {1.0f - 2.0f * (y * y + z * z), 2.0f * (x * y - w * z), 2.0f * (x * z + w * y),
+                          2.0f * (x * z - w * y),        2.0f * (y * z + w * x), 1.0f - 2.0f * (x * x + y * y)};
+  for (int i = 0; i < 6; ++i) {
+    rows1_[i] += gain * (rows[i] - rows1_[i]);
+    rows2_[i] += gain * (rows1_[i] - rows2_[i]);
+  }
 }
 
 void GyroBiasEstimator::set(const Scalar biasDps[3]) {
@@ -45,10 +56,12 @@ void GyroBiasEstimator::updateAtRest(const Scalar blockMeanDps[3], const Scalar 
   clip();
 }
 
-void GyroBiasEstimator::updateInMotion(const Scalar correctionSensorRad[3], Scalar blockS) {
+void GyroBiasEstimator::updateInMotion(const Scalar correctionWorldRad[3], Scalar blockS) {
   resting_ = false;
   weightS_ -= weightS_ * lowPassGain(blockS, invMaxWeight_);
-  for (int i = 0; i < 3; ++i) bias_[i] -= motionGainDegPerRad_ * correctionSensorRad[i];
+  // −correction = LP(R)·Δb on the world x and z axes: step along LP(R)ᵀ·(−correction).
+  const Scalar cx = motionGainDegPerRad_ * correctionWorldRad[0], cz = motionGainDegPerRad_ * correctionWorldRad[2];
+  for (int i = 0; i < 3; ++i) bias_[i] -= rows2_[i] * cx + rows2_[3 + i] * cz;
   clip();
 }
 

@@ -5,15 +5,19 @@
 // changing bias is followed); in motion that weight fades with the same time constant, so the
 // next rest counts for more the longer the motion lasted.
 //
-// In motion a bias error makes the integrated orientation tilt away from gravity, and the tilt
-// corrector rotates it back: the correction, taken into sensor coordinates, is minus the bias error
-// times the time. The estimate follows it with time constant tauBiasMotionS (an integral term).
-// Only the bias components perpendicular to gravity show up at any instant; as the board turns,
-// they sweep through the sensor axes.
+// In motion a bias error Δb makes the integrated orientation R drift away from gravity at the
+// world-frame rate R·Δb, and the tilt corrector rotates it back. Because the corrector works on
+// low-pass-filtered gravity, its correction rate is the low-pass-filtered drift, LP(R·Δb) =
+// LP(R)·Δb for a constant bias: so the estimator keeps the same low-pass filter of the two
+// horizontal rows of R, and moves the estimate along LP(R)ᵀ·(−correction) with time constant
+// tauBiasMotionS. Using LP(R) instead of R matters under fast rotation: the correction lags the
+// drift, and R would map it onto the wrong sensor axes. Only the bias components perpendicular to
+// gravity show up at any instant; as the board turns, they sweep through the sensor axes.
 #ifndef VRDUINO_HEAD_TRACKER_GYRO_BIAS_ESTIMATOR_H
 #define VRDUINO_HEAD_TRACKER_GYRO_BIAS_ESTIMATOR_H
 
 #include "HeadTrackerSettings.h"
+#include "Quaternion.h"
 
 namespace headtracker {
 
@@ -28,9 +32,13 @@ class GyroBiasEstimator {
   // gyro (used when a rest begins), blockS the block's length.
   void updateAtRest(const Scalar blockMeanDps[3], const Scalar lowPassDps[3], Scalar blockS);
 
-  // A block in motion: correctionSensorRad the tilt correction applied over the block, in sensor
-  // coordinates (rad), blockS its length.
-  void updateInMotion(const Scalar correctionSensorRad[3], Scalar blockS);
+  // Every block: feeds the orientation into the low-pass filter of its horizontal rows; gain is
+  // the tilt corrector's per-stage gain for a step of the block's length.
+  void trackOrientation(const Quaternion& q, Scalar gain);
+
+  // A block in motion: correctionWorldRad the tilt correction applied over the block, in world
+  // coordinates (rad; the y component is 0), blockS its length.
+  void updateInMotion(const Scalar correctionWorldRad[3], Scalar blockS);
 
   const Scalar* bias() const { return bias_; }
 
@@ -38,6 +46,8 @@ class GyroBiasEstimator {
   void clip();
   Scalar bias_[3];
   Scalar weightS_;  // seconds of rest behind the estimate
+  // Two-stage low-pass filter of rows x and z of the rotation matrix (sensor → world).
+  Scalar rows1_[6], rows2_[6];
   bool resting_;
   Scalar restTauS_, maxWeightS_, invMaxWeight_, motionGainDegPerRad_, clip_;
 };

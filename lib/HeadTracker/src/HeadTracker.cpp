@@ -13,7 +13,8 @@ using headtracker::lowPassGain;
 using headtracker::set3;
 
 namespace {
-const Scalar kMinAccSquared = 1e-6f;  // (1 mm/s²)²: below this the accelerometer gives no direction
+const Scalar kMinAccSquared = 1e-6f;
+const Scalar kStartupMinS = 0.005f;  // shortest tilt time constant of the start-up ramp, s  // (1 mm/s²)²: below this the accelerometer gives no direction
 
 bool anyAtOrBeyond(const Scalar v[3], Scalar limit) {
   return fabsf(v[0]) >= limit || fabsf(v[1]) >= limit || fabsf(v[2]) >= limit;
@@ -40,6 +41,7 @@ void HeadTracker::reset() {
   blockS_ = 0.0f;
   set3(correctionSumRad_, 0.0f, 0.0f, 0.0f);
   recoveryLeftS_ = 0.0f;
+  sinceStartS_ = 0.0f;
 }
 
 void HeadTracker::setGyroBias(const Scalar biasDps[3]) { bias_.set(biasDps); }
@@ -82,6 +84,18 @@ void HeadTracker::renormalise() {
   }
 }
 
+Scalar HeadTracker::tiltInverseTau() const {
+  Scalar invTau = rest_.atRest() ? invTauAccRest_ : invTauAcc_;
+  if (recoveryLeftS_ > 0.0f) invTau = invTauAccRecovery_;
+  // Start-up ramp: until tauAccS has passed, the time constant is the time since the start, so the
+  // first seconds average all samples so far evenly (the first sample alone is noisy).
+  if (sinceStartS_ < settings_.tauAccS) {
+    const Scalar rampInvTau = 1.0f / (sinceStartS_ + kStartupMinS);
+    if (rampInvTau > invTau) invTau = rampInvTau;
+  }
+  return invTau;
+}
+
 void HeadTracker::update(const Scalar gyrDps[3], const Scalar accMps2[3], Scalar deltaT) {
   if (!isFinite(deltaT) || deltaT < 0.0f) return;
   if (deltaT > settings_.maxDeltaTS) deltaT = settings_.maxDeltaTS;
@@ -96,6 +110,7 @@ void HeadTracker::update(const Scalar gyrDps[3], const Scalar accMps2[3], Scalar
     if (!accOk || !(acc2 > kMinAccSquared) || !isFinite(acc2)) return;
     levelFromAccelerometer(accMps2);
     initialised_ = true;
+    sinceStartS_ = 0.0f;
     return;
   }
 
@@ -106,12 +121,11 @@ void HeadTracker::update(const Scalar gyrDps[3], const Scalar accMps2[3], Scalar
   if (accUsable) {
     Scalar accWorld[3], correction[3];
     headtracker::rotate3(q_, accMps2, accWorld);
-    Scalar invTau = rest_.atRest() ? invTauAccRest_ : invTauAcc_;
-    if (recoveryLeftS_ > 0.0f) invTau = invTauAccRecovery_;
-    tilt_.update(q_, accWorld, lowPassGain(deltaT, invTau), correction);
+    tilt_.update(q_, accWorld, lowPassGain(deltaT, tiltInverseTau()), correction);
     for (int i = 0; i < 3; ++i) correctionSumRad_[i] += correction[i];
   }
   if (recoveryLeftS_ > 0.0f) recoveryLeftS_ -= deltaT;
+  if (sinceStartS_ < settings_.tauAccS) sinceStartS_ += deltaT;
   renormalise();
 
   // Slow part: rest detection and bias, once per block.
@@ -122,13 +136,12 @@ void HeadTracker::update(const Scalar gyrDps[3], const Scalar accMps2[3], Scalar
 
 void HeadTracker::slowStep() {
   rest_.endBlock(blockS_);
+  bias_.trackOrientation(q_, lowPassGain(blockS_, tiltInverseTau()));
   if (rest_.blockCount() > 0) {
     if (rest_.atRest()) {
       bias_.updateAtRest(rest_.blockGyroMean(), rest_.gyroLowPass(), blockS_);
     } else {
-      Scalar correctionSensor[3];
-      headtracker::rotateInverse3(q_, correctionSumRad_, correctionSensor);
-      bias_.updateInMotion(correctionSensor, blockS_);
+      bias_.updateInMotion(correctionSumRad_, blockS_);
     }
   }
   blockS_ = 0.0f;

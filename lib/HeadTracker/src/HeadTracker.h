@@ -55,6 +55,7 @@ class HeadTracker {
   void integrateGyro(const Scalar gyrDps[3], Scalar deltaT);
   void renormalise();
   void slowStep();
+  Scalar tiltInverseTau() const;
 
   HeadTrackerSettings settings_;
   headtracker::TiltCorrector tilt_;
@@ -69,6 +70,7 @@ class HeadTracker {
   Scalar blockS_;
   Scalar correctionSumRad_[3];
   Scalar recoveryLeftS_;
+  Scalar sinceStartS_;  // time since the first sample, up to tauAccS (start-up ramp)
 };
 
 #endif

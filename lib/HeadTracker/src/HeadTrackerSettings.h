@@ -11,9 +11,9 @@ struct HeadTrackerSettings {
   // --- tilt correction -----------------------------------------------------------------------
   // Time constant of the low-pass filter on the world-frame accelerometer, in motion (s). The tilt
   // follows gravity with this time constant; linear acceleration shorter than it is averaged out.
-  Scalar tauAccS = 2.0f;
+  Scalar tauAccS = 1.5f;
   // The same while the board is at rest (s): no linear acceleration, so gravity can be trusted more.
-  Scalar tauAccRestS = 2.0f;
+  Scalar tauAccRestS = 1.5f;
   // Expected magnitude of gravity (m/s²) and the largest deviation of |acc| from it that a sample
   // may have to be used for tilt (m/s²); samples further off (impacts, strong linear acceleration,
   // free fall) are not used for tilt.
@@ -44,7 +44,7 @@ struct HeadTrackerSettings {
   // In motion the bias follows what the tilt correction says with this time constant (s); only the
   // components perpendicular to gravity are seen at any instant, the rest as the board turns.
   // 0 disables the estimation in motion.
-  Scalar tauBiasMotionS = 100.0f;
+  Scalar tauBiasMotionS = 300.0f;
   // Largest bias the estimator accepts (deg/s per axis); rest is not detected while the
   // low-pass-filtered gyro exceeds it on some axis.
   Scalar biasClipDps = 5.0f;

@@ -1,0 +1,378 @@
+// HeadTracker on synthetic motion with known truth: level start, convergence with the time
+// constant, turns, gyro bias at rest and in motion, rejection of linear acceleration and taps,
+// sample-rate independence, and degenerate input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "HeadTracker.h"
+#include "support/SeededRandom.h"
+
+namespace {
+
+const double kPi = 3.14159265358979323846;
+const double kDeg = 180.0 / kPi;
+const double kGravity = 9.81;
+double D(Scalar v) { return static_cast<double>(v); }
+
+// Minimal double-precision quaternion for the truth (w, x, y, z), Hamilton product.
+struct Q {
+  double w = 1, x = 0, y = 0, z = 0;
+};
+Q mul(const Q& a, const Q& b) {
+  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+}
+Q conj(const Q& q) { return {q.w, -q.x, -q.y, -q.z}; }
+Q fromAxisAngle(double angleDeg, double x, double y, double z) {
+  const double n = std::sqrt(x * x + y * y + z * z), h = 0.5 * angleDeg / kDeg, s = std::sin(h) / n;
+  return {std::cos(h), x * s, y * s, z * s};
+}
+Q fromTracker(const Quaternion& q) { return {q.q[0], q.q[1], q.q[2], q.q[3]}; }
+// v rotated by q (q v q⁻¹).
+void rotate(const Q& q, const double v[3], double out[3]) {
+  const Q r = mul(mul(q, Q{0, v[0], v[1], v[2]}), conj(q));
+  out[0] = r.x;
+  out[1] = r.y;
+  out[2] = r.z;
+}
+double angleDeg(const Q& e) { return 2.0 * std::acos(std::min(1.0, std::fabs(e.w))) * kDeg; }
+
+// Angle between the estimated and the true up direction seen from the sensor: the tilt error.
+double tiltErrorDeg(const Quaternion& estimate, const Q& truth) {
+  const double up[3] = {0, 1, 0};
+  double a[3], b[3];
+  rotate(conj(fromTracker(estimate)), up, a);
+  rotate(conj(truth), up, b);
+  const double c = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  const double s = std::sqrt(std::pow(a[1] * b[2] - a[2] * b[1], 2) + std::pow(a[2] * b[0] - a[0] * b[2], 2) +
+                             std::pow(a[0] * b[1] - a[1] * b[0], 2));
+  return std::atan2(s, c) * kDeg;
+}
+
+// A board moved along a known path: integrates the true orientation from the commanded body
+// rate and makes the gyro (rate + bias + noise) and accelerometer (specific force in sensor
+// axes, + noise) samples the tracker sees.
+class Board {
+ public:
+  Board(double rateHz, std::uint32_t seed = 1) : dt(1.0 / rateHz), rng(seed) {}
+  double dt;
+  double t = 0;
+  Q truth;
+  double biasDps[3] = {0, 0, 0};
+  double gyroNoiseDps = 0.0, accNoiseMps2 = 0.0;
+
+  // One step with body rate rateDps (sensor frame, deg/s) and linear acceleration (world, m/s²).
+  void step(HeadTracker& tracker, const double rateDps[3], const double linAccWorld[3] = nullptr) {
+    // Exact truth step for a rate constant over the step.
+    const double r = std::sqrt(rateDps[0] * rateDps[0] + rateDps[1] * rateDps[1] + rateDps[2] * rateDps[2]);
+    if (r > 0) truth = mul(truth, fromAxisAngle(r * dt, rateDps[0], rateDps[1], rateDps[2]));
+    t += dt;
+    const double f[3] = {linAccWorld ? linAccWorld[0] : 0.0, kGravity + (linAccWorld ? linAccWorld[1] : 0.0),
+                         linAccWorld ? linAccWorld[2] : 0.0};
+    double fs[3];
+    rotate(conj(truth), f, fs);
+    Scalar gyr[3], acc[3];
+    for (int i = 0; i < 3; ++i) {
+      gyr[i] = static_cast<Scalar>(rateDps[i] + biasDps[i] + gyroNoiseDps * noise());
+      acc[i] = static_cast<Scalar>(fs[i] + accNoiseMps2 * noise());
+    }
+    tracker.update(gyr, acc, static_cast<Scalar>(dt));
+  }
+  void rest(HeadTracker& tracker, double seconds) {
+    const double zero[3] = {0, 0, 0};
+    const int n = static_cast<int>(std::lround(seconds / dt));
+    for (int i = 0; i < n; ++i) step(tracker, zero);
+  }
+
+ private:
+  double noise() { return rng.uniform(-1.7320508, 1.7320508); }  // unit variance
+  SeededRandom rng;
+};
+
+HeadTrackerSettings testSettings() {
+  HeadTrackerSettings s;
+  s.tauAccRestS = s.tauAccS;  // one time constant, so the convergence test knows what to expect
+  return s;
+}
+
+TEST(HeadTracker, StartsLevelFromTheFirstAccelerometerSample) {
+  HeadTracker tracker;
+  Board board(285.714);
+  board.truth = fromAxisAngle(35.0, 1.0, 0.0, 0.4);  // tilted by 35°
+  EXPECT_FALSE(tracker.initialised());
+  const double zero[3] = {0, 0, 0};
+  board.step(tracker, zero);
+  EXPECT_TRUE(tracker.initialised());
+  EXPECT_LT(tiltErrorDeg(tracker.orientation(), board.truth), 0.01);
+}
+
+TEST(HeadTracker, ConvergesFromAWrongTiltWithItsTimeConstant) {
+  // The board is tilted by 20° without the gyro seeing it (as after a wrong start). The tilt
+  // error of the two-stage world-frame low-pass decays as e0 (1 + t/τ) exp(−t/τ).
+  const HeadTrackerSettings s = testSettings();
+  const double tau = D(s.tauAccS);
+  HeadTracker tracker(s);
+  Board board(500.0);
+  board.rest(tracker, 1.0);
+  board.truth = fromAxisAngle(20.0, 0.0, 0.0, 1.0);
+  auto expected = [&](double t) { return 20.0 * (1.0 + t / tau) * std::exp(-t / tau); };
+  board.rest(tracker, 0.2 * tau);
+  const double early = tiltErrorDeg(tracker.orientation(), board.truth);
+  EXPECT_GT(early, 0.9 * 20.0) << "a sudden change of the accelerometer must not pass straight through";
+  EXPECT_NEAR(early, expected(0.2 * tau), 0.5);
+  board.rest(tracker, 2.8 * tau);
+  EXPECT_NEAR(tiltErrorDeg(tracker.orientation(), board.truth), expected(3.0 * tau), 0.6);
+  board.rest(tracker, 5.0 * tau);
+  EXPECT_LT(tiltErrorDeg(tracker.orientation(), board.truth), 0.1);
+}
+
+TEST(HeadTracker, ConvergesFromUpsideDown) {
+  HeadTracker tracker(testSettings());
+  Board board(200.0);
+  board.rest(tracker, 0.5);
+  board.truth = fromAxisAngle(179.0, 1.0, 0.0, 0.0);
+  board.rest(tracker, 15.0 * D(tracker.settings().tauAccS));
+  EXPECT_LT(tiltErrorDeg(tracker.orientation(), board.truth), 0.2);
+}
+
+// Orientation error with the heading offset at the reference time removed: the tracker's heading
+// starts at 0, the truth may not.
+double errorDeg(const HeadTracker& tracker, const Q& truth) {
+  return angleDeg(mul(fromTracker(tracker.orientation()), conj(truth)));
+}
+
+TEST(HeadTracker, TracksTurnsAboutEveryAxis) {
+  HeadTracker tracker;
+  Board board(1000.0, 7);
+  board.gyroNoiseDps = 0.1;
+  board.accNoiseMps2 = 0.08;
+  board.rest(tracker, 2.0);
+  const double turns[][3] = {{0, 90, 0}, {90, 0, 0}, {0, 0, -120}, {60, 60, 60}, {0, -300, 0}};
+  double worst = 0;
+  for (const auto& rate : turns) {
+    for (int i = 0; i < 1000; ++i) {
+      board.step(tracker, rate);
+      worst = std::max(worst, errorDeg(tracker, board.truth));
+    }
+    board.rest(tracker, 0.5);
+  }
+  EXPECT_LT(worst, 0.5);
+  EXPECT_GT(angleDeg(board.truth), 30.0);  // the board really went somewhere
+}
+
+TEST(HeadTracker, LearnsAnInjectedGyroBiasAtRestQuickly) {
+  HeadTrackerSettings s;
+  HeadTracker tracker(s);
+  Board board(1000.0, 3);
+  board.gyroNoiseDps = 0.1;
+  board.accNoiseMps2 = 0.08;
+  const double bias[3] = {0.6, -0.4, 1.1};
+  for (int i = 0; i < 3; ++i) board.biasDps[i] = bias[i];
+  board.rest(tracker, 0.5 * D(s.restMinS));
+  Scalar b[3];
+  tracker.gyroBias(b);
+  EXPECT_FALSE(tracker.atRest());
+  EXPECT_LT(std::fabs(D(b[2])), 0.01) << "no rest yet: (almost) nothing learnt";
+  board.rest(tracker, 0.5 * D(s.restMinS) + 3.0);
+  EXPECT_TRUE(tracker.atRest());
+  tracker.gyroBias(b);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(b[i], bias[i], 0.01) << "axis " << i;
+  // With the bias learnt, the heading stays put: the world-frame change has no rotation about y.
+  const Quaternion before = tracker.orientation();
+  board.rest(tracker, 30.0);
+  const Q change = mul(fromTracker(tracker.orientation()), conj(fromTracker(before)));
+  EXPECT_LT(2.0 * std::fabs(std::atan2(change.y, change.w)) * kDeg, 0.05);
+}
+
+TEST(HeadTracker, LearnsAnInjectedGyroBiasInMotionSlowly) {
+  HeadTrackerSettings s;
+  s.tauBiasMotionS = 20.0;
+  HeadTracker tracker(s);
+  Board board(285.714, 5);
+  board.gyroNoiseDps = 0.1;
+  board.accNoiseMps2 = 0.08;
+  const double bias[3] = {0.5, -0.3, 0.4};
+  for (int i = 0; i < 3; ++i) board.biasDps[i] = bias[i];
+  // Never at rest: the rate sweeps its direction, so every sensor axis is horizontal at times.
+  auto move = [&](double seconds) {
+    const int n = static_cast<int>(seconds / board.dt);
+    for (int i = 0; i < n; ++i) {
+      const double t = board.t;
+      const double rate[3] = {40.0 * std::sin(0.7 * t), 35.0 * std::sin(0.45 * t + 1.0), 30.0 * std::cos(0.3 * t)};
+      board.step(tracker, rate);
+    }
+  };
+  auto biasError = [&]() {
+    Scalar b[3];
+    tracker.gyroBias(b);
+    return std::sqrt(std::pow(D(b[0]) - bias[0], 2) + std::pow(D(b[1]) - bias[1], 2) + std::pow(D(b[2]) - bias[2], 2));
+  };
+  const double initial = std::sqrt(0.5 * 0.5 + 0.3 * 0.3 + 0.4 * 0.4);
+  move(0.1 * D(s.tauBiasMotionS));
+  EXPECT_FALSE(tracker.atRest());
+  EXPECT_GT(biasError(), 0.6 * initial) << "in motion the bias is learnt slowly";
+  move(8.0 * D(s.tauBiasMotionS));
+  EXPECT_LT(biasError(), 0.1 * initial);
+}
+
+TEST(HeadTracker, RejectsALinearAccelerationBurst) {
+  // A 0.4 s push of 6 m/s² sideways, then the braking; the raw accelerometer leans by 31°.
+  HeadTracker tracker;
+  Board board(1000.0, 9);
+  board.accNoiseMps2 = 0.08;
+  board.rest(tracker, 3.0);
+  const double zero[3] = {0, 0, 0};
+  double worst = 0;
+  for (int phase = 0; phase < 2; ++phase) {
+    const double a[3] = {phase == 0 ? 6.0 : -6.0, 0.0, 0.0};
+    for (int i = 0; i < 400; ++i) {
+      board.step(tracker, zero, a);
+      worst = std::max(worst, tiltErrorDeg(tracker.orientation(), board.truth));
+    }
+  }
+  for (int i = 0; i < 5000; ++i) {
+    board.step(tracker, zero);
+    worst = std::max(worst, tiltErrorDeg(tracker.orientation(), board.truth));
+  }
+  EXPECT_LT(worst, 2.0);  // the raw accelerometer: 31°
+}
+
+TEST(HeadTracker, RejectsTaps) {
+  // Taps on a board that stays put: a 3 ms spike of 60 m/s² and its 3 ms rebound every half
+  // second. The raw accelerometer leans by up to 80°.
+  HeadTracker tracker;
+  Board board(1000.0, 11);
+  board.rest(tracker, 3.0);
+  const double zero[3] = {0, 0, 0};
+  double worst = 0;
+  for (int i = 0; i < 5000; ++i) {
+    const double spike[3] = {60.0, -30.0, 45.0}, rebound[3] = {-60.0, 30.0, -45.0};
+    const int phase = i % 500;
+    board.step(tracker, zero, phase < 3 ? spike : (phase < 6 ? rebound : nullptr));
+    worst = std::max(worst, tiltErrorDeg(tracker.orientation(), board.truth));
+  }
+  EXPECT_LT(worst, 0.3);
+}
+
+TEST(HeadTracker, IgnoresSaturatedAccelerometerSamples) {
+  HeadTrackerSettings s;
+  HeadTracker tracker(s);
+  const Scalar gyr[3] = {0.0f, 0.0f, 0.0f}, level[3] = {0.0f, 9.81f, 0.0f};
+  for (int i = 0; i < 1000; ++i) tracker.update(gyr, level, 0.001f);
+  const Scalar saturated[3] = {s.accSaturationMps2, 9.81f, 0.0f};
+  for (int i = 0; i < 2000; ++i) tracker.update(gyr, saturated, 0.001f);
+  EXPECT_LT(tiltErrorDeg(tracker.orientation(), Q()), 1e-3);
+  // The same force just below saturation does tilt it (it is a plausible, if strong, force).
+  const Scalar strong[3] = {0.5f * s.accSaturationMps2, 9.81f, 0.0f};
+  for (int i = 0; i < 2000; ++i) tracker.update(gyr, strong, 0.001f);
+  EXPECT_GT(tiltErrorDeg(tracker.orientation(), Q()), 1.0);
+}
+
+// Runs the same motion (turns, a bias, a push) at a given rate; returns the final orientation
+// and the worst tilt error.
+struct RunResult {
+  Q finalError;  // estimate · truth⁻¹ at the end
+  double worstTilt;
+  Scalar bias[3];
+};
+RunResult runScenario(double rateHz) {
+  HeadTracker tracker;
+  Board board(rateHz, 13);
+  board.biasDps[0] = 0.3;
+  board.biasDps[2] = -0.5;
+  board.rest(tracker, 4.0);
+  double worst = 0;
+  const int n = static_cast<int>(std::lround(20.0 * rateHz));
+  for (int i = 0; i < n; ++i) {
+    const double t = board.t;
+    const double rate[3] = {50.0 * std::sin(1.3 * t), 80.0 * std::sin(0.5 * t), 30.0 * std::cos(0.9 * t)};
+    const double push[3] = {1.5 * std::sin(2.0 * t), 0.0, 1.0 * std::cos(3.0 * t)};
+    board.step(tracker, rate, push);
+    worst = std::max(worst, tiltErrorDeg(tracker.orientation(), board.truth));
+  }
+  RunResult r;
+  r.finalError = mul(fromTracker(tracker.orientation()), conj(board.truth));
+  r.worstTilt = worst;
+  tracker.gyroBias(r.bias);
+  return r;
+}
+
+TEST(HeadTracker, GivesNearlyTheSameResultAtEverySampleRate) {
+  const RunResult slow = runScenario(285.714), fast = runScenario(1000.0);
+  // The truth paths differ slightly (the rate is sampled at different instants); the errors
+  // against them must not.
+  EXPECT_LT(angleDeg(mul(slow.finalError, conj(fast.finalError))), 0.1);
+  EXPECT_NEAR(slow.worstTilt, fast.worstTilt, 0.1);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(slow.bias[i], fast.bias[i], 0.01);
+  EXPECT_LT(fast.worstTilt, 2.0);
+  EXPECT_GT(fast.worstTilt, 0.1);  // the pushes do show: the comparison is not between two zeros
+}
+
+bool finiteUnit(const Quaternion& q) {
+  double n2 = 0;
+  for (Scalar c : q.q) {
+    if (!std::isfinite(c)) return false;
+    n2 += D(c) * D(c);
+  }
+  return std::fabs(n2 - 1.0) < 1e-4;
+}
+
+TEST(HeadTracker, DegenerateInputNeverGivesNaN) {
+  const Scalar nan = std::nanf(""), inf = INFINITY;
+  HeadTracker tracker;
+  const Scalar gyr[3] = {10.0f, -5.0f, 3.0f}, acc[3] = {0.5f, 9.7f, -1.0f}, zero[3] = {0.0f, 0.0f, 0.0f};
+  // Before the first usable accelerometer sample: identity, not initialised.
+  tracker.update(gyr, zero, 0.01f);
+  EXPECT_FALSE(tracker.initialised());
+  EXPECT_EQ(tracker.orientation().q[0], 1.0f);
+  const Scalar bad[][3] = {{nan, 0.0f, 0.0f}, {inf, 1.0f, 1.0f}, {0.0f, -inf, 0.0f}, {0.0f, 0.0f, 0.0f},
+                           {1e30f, 1e30f, 1e30f}, {1e-30f, 0.0f, 0.0f}};
+  const Scalar steps[] = {0.0f, 0.001f, -0.01f, nan, inf, 1e6f, 1e-30f};
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const auto& b : bad) {
+      for (Scalar dt : steps) {
+        tracker.update(b, acc, dt);
+        tracker.update(gyr, b, dt);
+        tracker.update(b, b, dt);
+        tracker.update(gyr, acc, dt);
+        ASSERT_TRUE(finiteUnit(tracker.orientation()));
+        Scalar bias[3];
+        tracker.gyroBias(bias);
+        for (Scalar v : bias) ASSERT_TRUE(std::isfinite(v));
+      }
+    }
+    tracker.reset();
+  }
+  // Still tracks normally afterwards.
+  for (int i = 0; i < 20000; ++i) tracker.update(zero, acc, 0.002f);
+  const double up[3] = {0.5, 9.7, -1.0};
+  double upWorld[3];
+  rotate(fromTracker(tracker.orientation()), up, upWorld);
+  EXPECT_NEAR(std::atan2(std::hypot(upWorld[0], upWorld[2]), upWorld[1]) * kDeg, 0.0, 0.05);
+}
+
+TEST(HeadTracker, SetGyroBiasIsUsedAndKeptByReset) {
+  HeadTracker tracker;
+  const Scalar bias[3] = {1.5f, -2.0f, 0.25f};
+  tracker.setGyroBias(bias);
+  Scalar out[3];
+  tracker.gyroBias(out);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(out[i], bias[i]);
+  // A gyro reading exactly the bias is no rotation.
+  const Scalar acc[3] = {0.0f, 9.81f, 0.0f};
+  for (int i = 0; i < 1000; ++i) tracker.update(bias, acc, 0.001f);
+  EXPECT_LT(angleDeg(fromTracker(tracker.orientation())), 1e-3);
+  tracker.reset();
+  tracker.gyroBias(out);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(out[i], bias[i], 0.01f);
+  // A bias beyond the clip is clipped.
+  const Scalar huge[3] = {100.0f, -100.0f, 0.0f};
+  tracker.setGyroBias(huge);
+  tracker.gyroBias(out);
+  EXPECT_EQ(out[0], tracker.settings().biasClipDps);
+  EXPECT_EQ(out[1], -tracker.settings().biasClipDps);
+}
+
+}  // namespace
