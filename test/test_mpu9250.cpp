@@ -1,0 +1,378 @@
+// The MPU-9250 driver against the register-level simulated chip.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "Mpu9250.h"
+#include "SimClock.h"
+#include "SimulatedMpu9250.h"
+
+namespace {
+
+const float kG = 9.80665f;
+
+// Always the same physical values (optionally with a changing x rate, so frames differ).
+class ConstantSource : public SampleSource {
+ public:
+  PhysicalSample value;
+  bool vary = true;
+  int calls = 0;
+  PhysicalSample sampleAt(double) override {
+    ++calls;
+    PhysicalSample p = value;
+    if (vary) p.gyr_dps[0] += 0.1 * (calls % 7);
+    return p;
+  }
+};
+
+struct Rig {
+  SimClock clock{1000};
+  ConstantSource source;
+  SimulatedMpu9250 chip{clock, &source};
+  Mpu9250Settings settings;
+  Rig() {
+    clock.setAutoAdvanceUs(3);  // every micros() call takes 3 µs: busy-waits end
+    source.value.gyr_dps[0] = 10;
+    source.value.gyr_dps[1] = -250.5;
+    source.value.gyr_dps[2] = 1000;
+    source.value.acc_mps2[0] = 0;
+    source.value.acc_mps2[1] = 9.80665;
+    source.value.acc_mps2[2] = -19.6133;
+    source.value.temperature_c = 31;
+  }
+};
+
+// Reads until a sample arrives or maxUs of simulated time pass.
+bool readWithin(Mpu9250& imu, SimClock& clock, ImuSample& s, uint32_t maxUs) {
+  const uint64_t end = clock.elapsedUs() + maxUs;
+  while (clock.elapsedUs() < end) {
+    if (imu.read(s)) return true;
+    clock.advanceUs(50);
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST(Mpu9250, InitSequenceResetsSelectsPllAndConfiguresForHeadMotion) {
+  Rig rig;
+  Mpu9250 imu(rig.chip, rig.clock);
+  ASSERT_EQ(imu.begin(), Mpu9250::kOk) << imu.lastError();
+  EXPECT_FALSE(imu.failed());
+  EXPECT_STREQ(imu.lastError(), "");
+  EXPECT_EQ(imu.whoAmI(), 0x71);
+
+  const auto& w = rig.chip.writes();
+  const uint8_t expected[][2] = {{0x6B, 0x80}, {0x6B, 0x01}, {0x6C, 0x00}, {0x1A, 0x01},
+                                 {0x19, 0x00}, {0x1B, 0x18}, {0x1C, 0x10}, {0x1D, 0x02},
+                                 {0x38, 0x01}};
+  ASSERT_EQ(w.size(), sizeof expected / sizeof expected[0]);
+  for (size_t i = 0; i < w.size(); ++i) {
+    EXPECT_EQ(w[i].address, 0x68) << i;
+    EXPECT_EQ(w[i].reg, expected[i][0]) << i;
+    EXPECT_EQ(w[i].value, expected[i][1]) << i;
+  }
+  // The chip was given its 100 ms after the reset before it was spoken to again.
+  EXPECT_GE(static_cast<uint32_t>(w[1].timeUs - w[0].timeUs), 100000u);
+  // 1 kHz output.
+  EXPECT_DOUBLE_EQ(rig.chip.samplePeriodUs(), 1000.0);
+  EXPECT_EQ(rig.chip.registerValue(0x1B), 0x18);
+}
+
+TEST(Mpu9250, SettingsChooseOtherRangesFiltersAndAddress) {
+  SimClock clock;
+  clock.setAutoAdvanceUs(3);
+  ConstantSource source;
+  SimulatedMpu9250 chip(clock, &source, 0x69);
+  Mpu9250Settings s;
+  s.address = 0x69;
+  s.gyroRange = mpu9250::kGyro1000Dps;
+  s.accelRange = mpu9250::kAccel16G;
+  s.gyroDlpf = mpu9250::kGyroDlpf92Hz;
+  s.accelDlpf = mpu9250::kAccelDlpf45Hz;
+  s.sampleRateDivider = 1;
+  Mpu9250 imu(chip, clock, s);
+  ASSERT_EQ(imu.begin(), Mpu9250::kOk) << imu.lastError();
+  EXPECT_EQ(chip.registerValue(0x1B), 0x10);
+  EXPECT_EQ(chip.registerValue(0x1C), 0x18);
+  EXPECT_EQ(chip.registerValue(0x1A), 0x02);
+  EXPECT_EQ(chip.registerValue(0x1D), 0x03);
+  EXPECT_DOUBLE_EQ(chip.samplePeriodUs(), 2000.0);
+}
+
+class WrongWhoAmI : public ::testing::TestWithParam<int> {};
+
+TEST_P(WrongWhoAmI, IsRefusedWithTheValueInTheMessageAndNoWrites) {
+  Rig rig;
+  rig.chip.setWhoAmI(static_cast<uint8_t>(GetParam()));
+  Mpu9250 imu(rig.chip, rig.clock);
+  EXPECT_EQ(imu.begin(), Mpu9250::kWrongId);
+  EXPECT_TRUE(imu.failed());
+  EXPECT_EQ(imu.error(), Mpu9250::kWrongId);
+  char hex[8];
+  std::snprintf(hex, sizeof hex, "0x%02X", GetParam());
+  EXPECT_NE(std::string(imu.lastError()).find(hex), std::string::npos) << imu.lastError();
+  EXPECT_NE(std::string(imu.lastError()).find("0x71"), std::string::npos);
+  EXPECT_TRUE(rig.chip.writes().empty());  // an unknown chip is not reset or configured
+  rig.clock.advanceUs(5000);
+  ImuSample s{};
+  EXPECT_FALSE(imu.read(s));
+}
+
+INSTANTIATE_TEST_SUITE_P(Values, WrongWhoAmI, ::testing::Values(0x00, 0xFF, 0x70, 0x68, 0x48, 0x72));
+
+TEST(Mpu9250, AcceptsTheMpu9255) {
+  Rig rig;
+  rig.chip.setWhoAmI(0x73);
+  Mpu9250 imu(rig.chip, rig.clock);
+  EXPECT_EQ(imu.begin(), Mpu9250::kOk) << imu.lastError();
+  EXPECT_EQ(imu.whoAmI(), 0x73);
+}
+
+TEST(Mpu9250, ReadReturnsFalseAndLeavesTheSampleAloneUntilDataIsReady) {
+  Rig rig;
+  Mpu9250 imu(rig.chip, rig.clock);
+  ASSERT_EQ(imu.begin(), Mpu9250::kOk);
+  rig.clock.setAutoAdvanceUs(0);  // time stands still: no new sample can be due
+  ImuSample s;
+  for (int i = 0; i < 3; ++i) s.gyr[i] = s.acc[i] = 123.0f;
+  const uint32_t transactionsBefore = rig.chip.transactionCount();
+  EXPECT_FALSE(imu.read(s));
+  EXPECT_EQ(rig.chip.transactionCount(), transactionsBefore + 1);  // only INT_STATUS was read
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(s.gyr[i], 123.0f);
+    EXPECT_EQ(s.acc[i], 123.0f);
+  }
+  rig.clock.advanceUs(1000);
+  EXPECT_TRUE(imu.read(s));
+  EXPECT_FALSE(imu.read(s));  // INT_STATUS read cleared data-ready
+  rig.clock.advanceUs(1000);
+  EXPECT_TRUE(imu.read(s));
+  EXPECT_EQ(imu.sampleCount(), 2u);
+  EXPECT_FALSE(imu.failed());
+}
+
+TEST(Mpu9250, ConvertsKnownRawWords) {
+  // accel x y z, temperature, gyro x y z, big-endian
+  const uint8_t data[14] = {0x10, 0x00,   // +4096
+                            0xF8, 0x00,   // −2048
+                            0x80, 0x00,   // −32768
+                            0x0D, 0x0B,   // 3339
+                            0x00, 0xA4,   // +164
+                            0x80, 0x00,   // −32768
+                            0x7F, 0xFF};  // +32767
+  ImuSample s{};
+  float temperature = 0;
+  Mpu9250::convert(data, 16.4f, 4096.0f, s, temperature);
+  EXPECT_NEAR(s.acc[0], kG, 1e-5f);
+  EXPECT_NEAR(s.acc[1], -0.5f * kG, 1e-5f);
+  EXPECT_NEAR(s.acc[2], -8.0f * kG, 1e-4f);
+  EXPECT_NEAR(s.gyr[0], 10.0f, 1e-5f);
+  EXPECT_NEAR(s.gyr[1], -32768.0f / 16.4f, 1e-3f);
+  EXPECT_NEAR(s.gyr[2], 32767.0f / 16.4f, 1e-3f);
+  EXPECT_NEAR(temperature, 3339.0f / 333.87f + 21.0f, 1e-4f);
+  Mpu9250::convert(data, 131.0f, 16384.0f, s, temperature);
+  EXPECT_NEAR(s.acc[0], 0.25f * kG, 1e-5f);
+  EXPECT_NEAR(s.gyr[0], 164.0f / 131.0f, 1e-5f);
+}
+
+TEST(Mpu9250, DeliversThePhysicalValuesThroughTheChip) {
+  Rig rig;
+  rig.source.vary = false;
+  Mpu9250 imu(rig.chip, rig.clock);
+  ASSERT_EQ(imu.begin(), Mpu9250::kOk);
+  ImuSample s{};
+  ASSERT_TRUE(readWithin(imu, rig.clock, s, 5000));
+  const float gyrLsb = 1.0f / 16.4f, accLsb = kG / 4096.0f;
+  EXPECT_NEAR(s.gyr[0], 10.0f, gyrLsb);
+  EXPECT_NEAR(s.gyr[1], -250.5f, gyrLsb);
+  EXPECT_NEAR(s.gyr[2], 1000.0f, gyrLsb);
+  EXPECT_NEAR(s.acc[0], 0.0f, accLsb);
+  EXPECT_NEAR(s.acc[1], kG, accLsb);
+  EXPECT_NEAR(s.acc[2], -2.0f * kG, accLsb);
+  EXPECT_NEAR(imu.temperatureC(), 31.0f, 0.01f);
+}
+
+TEST(Mpu9250, ValuesBeyondTheRangeSaturate) {
+  Rig rig;
+  rig.source.vary = false;
+  rig.source.value.gyr_dps[0] = 300;  // beyond ±250 °/s
+  rig.source.value.acc_mps2[2] = -30;  // beyond ±2 g
+  Mpu9250Settings settings;
+  settings.gyroRange = mpu9250::kGyro250Dps;
+  settings.accelRange = mpu9250::kAccel2G;
+  Mpu9250 imu(rig.chip, rig.clock, settings);
+  ASSERT_EQ(imu.begin(), Mpu9250::kOk);
+  ImuSample s{};
+  ASSERT_TRUE(readWithin(imu, rig.clock, s, 5000));
+  EXPECT_NEAR(s.gyr[0], 32767.0f / 131.0f, 1e-3f);
+  EXPECT_NEAR(s.acc[2], -2.0f * kG, 1e-3f);
+  EXPECT_NEAR(s.acc[1], kG, kG / 16384.0f);
+}
+
+TEST(Mpu9250, MissingImuGivesABusErrorAfterTryingToRecover) {
+  Rig rig;
+  rig.chip.setFault(SimulatedMpu9250::Fault::kAbsent);
+  Mpu9250 imu(rig.chip, rig.clock);
+  EXPECT_EQ(imu.begin(), Mpu9250::kBusError);
+  const std::string message = imu.lastError();
+  EXPECT_NE(message.find("does not answer"), std::string::npos) << message;
+  EXPECT_NE(message.find("0x68"), std::string::npos) << message;
+  EXPECT_GE(rig.chip.recoverCount(), 1u);
+  EXPECT_EQ(imu.recoverCount(), rig.chip.recoverCount());
+  ImuSample s{};
+  rig.clock.advanceUs(2000);
+  EXPECT_FALSE(imu.read(s));
+  // The IMU is plugged in: the retry succeeds.
+  rig.chip.setFault(SimulatedMpu9250::Fault::kNone);
+  EXPECT_EQ(imu.begin(), Mpu9250::kOk) << imu.lastError();
+  EXPECT_TRUE(readWithin(imu, rig.clock, s, 5000));
+}
+
+TEST(Mpu9250, SilentImuIsReportedWithinTheTimeout) {
+  Rig rig;
+  rig.chip.setFault(SimulatedMpu9250::Fault::kSilent);
+  Mpu9250 imu(rig.chip, rig.clock);
+  const uint64_t start = rig.clock.elapsedUs();
+  EXPECT_EQ(imu.begin(), Mpu9250::kSilent);
+  EXPECT_NE(std::string(imu.lastError()).find("no data"), std::string::npos) << imu.lastError();
+  EXPECT_NE(std::string(imu.lastError()).find("50 ms"), std::string::npos) << imu.lastError();
+  // reset wait + clock wait + timeout, not a hang
+  EXPECT_LT(rig.clock.elapsedUs() - start, 200000u);
+}
+
+TEST(Mpu9250, StuckBusIsRecovered) {
+  Rig rig;
+  rig.chip.setFault(SimulatedMpu9250::Fault::kStuckBus);
+  Mpu9250 imu(rig.chip, rig.clock);
+  EXPECT_EQ(imu.begin(), Mpu9250::kOk) << imu.lastError();
+  EXPECT_EQ(rig.chip.recoverCount(), 1u);
+  EXPECT_EQ(imu.busErrorCount(), 1u);
+}
+
+TEST(Mpu9250, ChipThatIsStillResettingIsReportedNotAwaitedForever) {
+  Rig rig;
+  rig.chip.setResetBusyUs(300000);  // longer than the driver's 100 ms wait
+  Mpu9250 imu(rig.chip, rig.clock);
+  EXPECT_EQ(imu.begin(), Mpu9250::kBusError);
+  EXPECT_NE(std::string(imu.lastError()).find("after its reset"), std::string::npos)
+      << imu.lastError();
+}
+
+TEST(Mpu9250, BusErrorsWhileRunningAreRecoveredThenReportedWhenPersistent) {
+  Rig rig;
+  Mpu9250 imu(rig.chip, rig.clock);
+  ASSERT_EQ(imu.begin(), Mpu9250::kOk);
+  ImuSample s{};
+  const uint32_t recoveriesBefore = rig.chip.recoverCount();
+  rig.chip.failNextTransactions(2);
+  rig.clock.advanceUs(1000);
+  EXPECT_FALSE(imu.read(s));
+  EXPECT_FALSE(imu.read(s));
+  EXPECT_FALSE(imu.failed());
+  EXPECT_EQ(rig.chip.recoverCount(), recoveriesBefore + 2);
+  EXPECT_TRUE(readWithin(imu, rig.clock, s, 3000));
+
+  rig.chip.failNextTransactions(1000);
+  for (int i = 0; i < 4; ++i) EXPECT_FALSE(imu.read(s));
+  EXPECT_FALSE(imu.failed());
+  EXPECT_FALSE(imu.read(s));  // the fifth in a row
+  EXPECT_TRUE(imu.failed());
+  EXPECT_EQ(imu.error(), Mpu9250::kBusError);
+  EXPECT_NE(std::string(imu.lastError()).find("5 failed reads"), std::string::npos)
+      << imu.lastError();
+  rig.chip.failNextTransactions(0);
+  rig.clock.advanceUs(2000);
+  EXPECT_FALSE(imu.read(s));  // stays failed until begin()
+  EXPECT_EQ(imu.begin(), Mpu9250::kOk);
+  EXPECT_TRUE(readWithin(imu, rig.clock, s, 3000));
+}
+
+TEST(Mpu9250, ImuThatGoesSilentWhileRunningIsDetected) {
+  Rig rig;
+  Mpu9250 imu(rig.chip, rig.clock);
+  ASSERT_EQ(imu.begin(), Mpu9250::kOk);
+  ImuSample s{};
+  ASSERT_TRUE(readWithin(imu, rig.clock, s, 3000));
+  rig.chip.setFault(SimulatedMpu9250::Fault::kSilent);
+  uint64_t start = rig.clock.elapsedUs();
+  while (!imu.failed() && rig.clock.elapsedUs() - start < 1000000) {
+    EXPECT_FALSE(imu.read(s));
+    rig.clock.advanceUs(500);
+  }
+  EXPECT_EQ(imu.error(), Mpu9250::kSilent);
+  EXPECT_GE(rig.clock.elapsedUs() - start, 49000u);
+  EXPECT_LE(rig.clock.elapsedUs() - start, 52000u);
+  EXPECT_NE(std::string(imu.lastError()).find("stopped giving data"), std::string::npos);
+  rig.chip.setFault(SimulatedMpu9250::Fault::kNone);
+  EXPECT_EQ(imu.begin(), Mpu9250::kOk);
+}
+
+TEST(Mpu9250, FrozenDataIsDetected) {
+  Rig rig;
+  rig.source.vary = false;  // a noise-free constant: every frame identical
+  Mpu9250Settings settings;
+  settings.frozenFrameLimit = 20;
+  Mpu9250 imu(rig.chip, rig.clock, settings);
+  ASSERT_EQ(imu.begin(), Mpu9250::kOk);
+  ImuSample s{};
+  int delivered = 0;
+  for (int i = 0; i < 100 && !imu.failed(); ++i) {
+    rig.clock.advanceUs(1000);
+    if (imu.read(s)) ++delivered;
+  }
+  EXPECT_EQ(imu.error(), Mpu9250::kFrozen);
+  EXPECT_EQ(delivered, 20);  // the first frame and 19 identical ones
+  EXPECT_NE(std::string(imu.lastError()).find("frozen"), std::string::npos);
+}
+
+TEST(Mpu9250, AllZeroFramesAreNeverDeliveredAndReportedAfterTheTimeout) {
+  Rig rig;
+  rig.source.vary = false;
+  rig.source.value = PhysicalSample();
+  rig.source.value.temperature_c = 21.0;  // raw temperature 0 too
+  Mpu9250 imu(rig.chip, rig.clock);
+  ASSERT_EQ(imu.begin(), Mpu9250::kOk);
+  ImuSample s{};
+  int delivered = 0;
+  for (int i = 0; i < 200 && !imu.failed(); ++i) {
+    rig.clock.advanceUs(1000);
+    if (imu.read(s)) ++delivered;
+  }
+  EXPECT_EQ(delivered, 0);
+  EXPECT_EQ(imu.error(), Mpu9250::kFrozen);
+  EXPECT_NE(std::string(imu.lastError()).find("all-zero"), std::string::npos) << imu.lastError();
+}
+
+TEST(Mpu9250, RunsAcrossTheWrapOfTheMicrosecondCounter) {
+  SimClock clock(0xFFFFFFFFu - 150000u);  // wraps during begin() and soon after
+  clock.setAutoAdvanceUs(3);
+  ConstantSource source;
+  source.value.acc_mps2[1] = 9.81;
+  SimulatedMpu9250 chip(clock, &source);
+  Mpu9250 imu(chip, clock);
+  ASSERT_EQ(imu.begin(), Mpu9250::kOk) << imu.lastError();
+  clock.setAutoAdvanceUs(0);  // from here on only the steps below pass time
+  ImuSample s{};
+  int delivered = 0;
+  for (int i = 0; i < 400; ++i) {
+    clock.advanceUs(500);
+    if (imu.read(s)) ++delivered;
+  }
+  EXPECT_FALSE(imu.failed()) << imu.lastError();
+  EXPECT_NEAR(delivered, 200, 1);
+  EXPECT_LT(clock.nowUs(), 400000u);  // the counter did wrap
+}
+
+TEST(Mpu9250, NotStartedReadsNothing) {
+  Rig rig;
+  Mpu9250 imu(rig.chip, rig.clock);
+  EXPECT_EQ(imu.error(), Mpu9250::kNotStarted);
+  EXPECT_STRNE(imu.lastError(), "");
+  rig.clock.advanceUs(5000);
+  ImuSample s{};
+  EXPECT_FALSE(imu.read(s));
+  EXPECT_EQ(rig.chip.transactionCount(), 0u);
+}

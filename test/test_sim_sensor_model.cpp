@@ -1,0 +1,163 @@
+// The MPU-9250 sensor model: noise, bias, random walk, scale, quantisation, saturation, seeds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "SensorModel.h"
+
+namespace {
+
+struct Stats {
+  double mean = 0, std = 0;
+};
+
+Stats stats(const std::vector<double>& v) {
+  Stats s;
+  for (double x : v) s.mean += x;
+  s.mean /= static_cast<double>(v.size());
+  for (double x : v) s.std += (x - s.mean) * (x - s.mean);
+  s.std = std::sqrt(s.std / static_cast<double>(v.size() - 1));
+  return s;
+}
+
+SensorModelSettings noiseOnly() {
+  SensorModelSettings s = SensorModelSettings::ideal();
+  s.gyroNoiseDensityDpsPerSqrtHz = 0.01;
+  s.accelNoiseDensityUgPerSqrtHz = 300;
+  return s;
+}
+
+const double kZero[3] = {0, 0, 0};
+const double kGravityY[3] = {0, 9.80665, 0};
+
+}  // namespace
+
+TEST(SensorModel, NoiseStandardDeviationIsDensityTimesRootBandwidth) {
+  SensorModel model(noiseOnly());
+  EXPECT_NEAR(model.gyroNoiseStdDps(), 0.01 * std::sqrt(184.0), 1e-12);
+  EXPECT_NEAR(model.accelNoiseStdMps2(), 300e-6 * 9.80665 * std::sqrt(99.0), 1e-12);
+  std::vector<double> g[3], a[3];
+  for (int i = 0; i < 100000; ++i) {
+    const PhysicalSample p = model.measure(i * 0.001, kZero, kGravityY);
+    for (int k = 0; k < 3; ++k) {
+      g[k].push_back(p.gyr_dps[k]);
+      a[k].push_back(p.acc_mps2[k]);
+    }
+  }
+  for (int k = 0; k < 3; ++k) {
+    const Stats sg = stats(g[k]), sa = stats(a[k]);
+    EXPECT_NEAR(sg.std, 0.1356, 0.1356 * 0.02) << k;  // 0.01 °/s/√Hz · √184 Hz
+    EXPECT_NEAR(sa.std, 0.02927, 0.02927 * 0.02) << k;  // 300 µg/√Hz · √99 Hz
+    EXPECT_NEAR(sg.mean, 0.0, 0.002);
+    EXPECT_NEAR(sa.mean, kGravityY[k], 0.0005);
+  }
+}
+
+TEST(SensorModel, ConstantBiasAndScaleWithoutNoise) {
+  SensorModelSettings s = SensorModelSettings::ideal();
+  s.gyroBiasDps[0] = 1.5;
+  s.gyroBiasDps[2] = -0.7;
+  s.accelBiasMps2[1] = 0.2;
+  s.gyroScale[0] = 1.01;
+  s.accelScale[1] = 0.98;
+  SensorModel model(s);
+  const double g[3] = {100, 0, 20};
+  const PhysicalSample p = model.measure(0.0, g, kGravityY);
+  EXPECT_NEAR(p.gyr_dps[0], 1.01 * 100 + 1.5, 1e-12);
+  EXPECT_NEAR(p.gyr_dps[1], 0.0, 1e-12);
+  EXPECT_NEAR(p.gyr_dps[2], 20 - 0.7, 1e-12);
+  EXPECT_NEAR(p.acc_mps2[1], 0.98 * 9.80665 + 0.2, 1e-12);
+  double bias[3];
+  model.gyroBiasDps(bias);
+  EXPECT_EQ(bias[0], 1.5);
+}
+
+TEST(SensorModel, DefaultBiasIsWithinTheDatasheetOffsets) {
+  const SensorModelSettings s;
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_LE(std::fabs(s.gyroBiasDps[k]), 5.0);
+    EXPECT_LE(std::fabs(s.accelBiasMps2[k]), 0.08 * 9.80665);
+    EXPECT_GT(std::fabs(s.gyroBiasDps[k]), 0.0);  // a bias to calibrate away
+  }
+}
+
+TEST(SensorModel, BiasRandomWalkGrowsWithTheRootOfTime) {
+  SensorModelSettings s = SensorModelSettings::ideal();
+  s.gyroBiasRandomWalkDpsPerSqrtS = 0.01;
+  std::vector<double> end;
+  for (uint32_t seed = 1; seed <= 400; ++seed) {
+    s.seed = seed;
+    SensorModel model(s);
+    for (int i = 0; i <= 100; ++i) model.measure(i * 1.0, kZero, kGravityY);  // 100 s
+    double b[3];
+    model.gyroBiasDps(b);
+    end.push_back(b[0]);
+    end.push_back(b[1]);
+  }
+  const Stats st = stats(end);
+  EXPECT_NEAR(st.std, 0.01 * std::sqrt(100.0), 0.1 * 0.1);
+  EXPECT_NEAR(st.mean, 0.0, 0.02);
+}
+
+TEST(SensorModel, QuantisesToTheRangesLsb) {
+  SensorModelSettings s = noiseOnly();
+  s.quantize = true;
+  s.saturate = true;
+  SensorModel model(s);
+  EXPECT_NEAR(model.gyroLsbDps(), 1.0 / 16.4, 1e-8);
+  EXPECT_NEAR(model.accelLsbMps2(), 9.80665 / 4096.0, 1e-8);
+  for (int i = 0; i < 1000; ++i) {
+    const double g[3] = {0.37 * i, -0.011 * i, 3.3};
+    const PhysicalSample p = model.measure(i * 0.001, g, kGravityY);
+    for (int k = 0; k < 3; ++k) {
+      const double wg = p.gyr_dps[k] / model.gyroLsbDps(), wa = p.acc_mps2[k] / model.accelLsbMps2();
+      EXPECT_NEAR(wg, std::round(wg), 1e-6);
+      EXPECT_NEAR(wa, std::round(wa), 1e-6);
+    }
+  }
+  s.gyroRange = mpu9250::kGyro250Dps;
+  s.accelRange = mpu9250::kAccel2G;
+  SensorModel fine(s);
+  EXPECT_NEAR(fine.gyroLsbDps(), 1.0 / 131.0, 1e-8);
+  EXPECT_NEAR(fine.accelLsbMps2(), 9.80665 / 16384.0, 1e-8);
+}
+
+TEST(SensorModel, SaturatesAtTheRange) {
+  SensorModelSettings s = SensorModelSettings::ideal();
+  s.quantize = true;
+  s.saturate = true;
+  SensorModel model(s);
+  const double g[3] = {3000, -3000, 1500};
+  const double a[3] = {100, -100, 50};
+  const PhysicalSample p = model.measure(0, g, a);
+  EXPECT_NEAR(p.gyr_dps[0], 32767 / 16.4, 1e-4);
+  EXPECT_NEAR(p.gyr_dps[1], -32768 / 16.4, 1e-4);
+  EXPECT_NEAR(p.gyr_dps[2], std::round(1500 * 16.4) / 16.4, 1e-4);
+  EXPECT_NEAR(p.acc_mps2[0], 32767 * 9.80665 / 4096, 1e-6);
+  EXPECT_NEAR(p.acc_mps2[1], -32768 * 9.80665 / 4096, 1e-6);
+  EXPECT_NEAR(p.acc_mps2[2], std::round(50 / 9.80665 * 4096) * 9.80665 / 4096, 1e-6);
+}
+
+TEST(SensorModel, SameSeedSameNumbersAndResetReplays) {
+  SensorModel a{SensorModelSettings()}, b{SensorModelSettings()};
+  SensorModelSettings other;
+  other.seed = 2;
+  SensorModel c(other);
+  std::vector<double> first;
+  bool differs = false;
+  for (int i = 0; i < 100; ++i) {
+    const PhysicalSample pa = a.measure(i * 0.001, kZero, kGravityY);
+    const PhysicalSample pb = b.measure(i * 0.001, kZero, kGravityY);
+    const PhysicalSample pc = c.measure(i * 0.001, kZero, kGravityY);
+    EXPECT_EQ(pa.gyr_dps[0], pb.gyr_dps[0]);
+    EXPECT_EQ(pa.acc_mps2[2], pb.acc_mps2[2]);
+    if (pa.gyr_dps[0] != pc.gyr_dps[0]) differs = true;
+    first.push_back(pa.gyr_dps[1]);
+  }
+  EXPECT_TRUE(differs);
+  a.reset();
+  for (int i = 0; i < 100; ++i) {
+    EXPECT_EQ(a.measure(i * 0.001, kZero, kGravityY).gyr_dps[1], first[static_cast<size_t>(i)]);
+  }
+}
