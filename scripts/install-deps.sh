@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
 # Installs what the VRduino toolkit needs on a Debian 12 machine, and nothing that is already there.
-# Usage: scripts/install-deps.sh [host|firmware|web|all]   (default: all)
+# Usage: scripts/install-deps.sh [host|firmware|web|run|all]   (default: all)
 #   host      compilers, CMake, GoogleTest, Google Benchmark, Eigen, GLM
 #   firmware  the arm-none-eabi cross toolchain and qemu-system-arm (target builds and benchmarks)
 #   web       Node.js packages of web/ (npm ci), Chromium and socat (browser tests)
+#   run       what scripts/start.sh needs: host plus the Node.js packages
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 want=${1:-all}
-case "$want" in host|firmware|web|all) ;; -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
-  *) echo "install-deps: unknown part '$want' (host, firmware, web or all)" >&2; exit 2 ;; esac
+case "$want" in host|firmware|web|run|all) ;; -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
+  *) echo "install-deps: unknown part '$want' (host, firmware, web, run or all)" >&2; exit 2 ;; esac
 
 host_pkgs="cmake g++ make libgtest-dev libgmock-dev libbenchmark-dev libeigen3-dev libglm-dev"
 firmware_pkgs="gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm"
@@ -20,6 +21,7 @@ case "$want" in
   host) pkgs="$host_pkgs" ;;
   firmware) pkgs="$host_pkgs $firmware_pkgs" ;;
   web) pkgs="$web_pkgs" ;;
+  run) pkgs="$host_pkgs" ;;
   all) pkgs="$host_pkgs $firmware_pkgs $web_pkgs" ;;
 esac
 command -v node >/dev/null 2>&1 || pkgs="$pkgs nodejs"
@@ -60,7 +62,7 @@ elif [ "$node_major" -lt 20 ]; then
   echo "install-deps: note: Node.js $(node --version) is older than serialport 13 asks for (20); it usually works, Node.js 20 is what CI uses" >&2
 fi
 
-if [ "$want" = web ] || [ "$want" = all ]; then
+if [ "$want" = web ] || [ "$want" = run ] || [ "$want" = all ]; then
   if [ ! -d web/node_modules ] || [ web/package-lock.json -nt web/node_modules/.package-lock.json ]; then
     echo "install-deps: npm ci in web/"
     n=0

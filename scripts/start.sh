@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Sets up and runs the VRduino toolkit: builds the virtual board, starts the serial-to-WebSocket
+# bridge and prints the URLs of the pages. A VRduino plugged in over USB (Teensy 16c0:0483) is used
+# instead of the virtual board.
+# Usage: scripts/start.sh [--sim | --board] [options of web/server.js ...]
+#   --sim     use the virtual board even when a Teensy is plugged in
+#   --board   wait for a real board (do not start the virtual one)
+#   anything else is passed to web/server.js (see: node web/server.js --help), e.g. --http-port 9000
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+choice=auto
+pass=()
+for arg in "$@"; do
+  case "$arg" in
+    --sim) choice=sim ;;
+    --board) choice=board ;;
+    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    *) pass+=("$arg") ;;
+  esac
+done
+
+echo "start: checking dependencies"
+scripts/install-deps.sh run
+
+echo "start: building the virtual board"
+cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+cmake --build build --target vrduino-sim -j"$(nproc 2>/dev/null || echo 2)" >/dev/null
+
+if [ "$choice" = auto ]; then
+  teensy=$(cd web && node --input-type=module -e \
+    "import { findTeensy } from './lib/port-finder.js'; console.log((await findTeensy()) ?? '')")
+  if [ -n "$teensy" ]; then
+    echo "start: found a VRduino at $teensy (use --sim for the virtual board instead)"
+    choice=board
+  else
+    echo "start: no VRduino plugged in: starting the virtual board (plug one in and run with --board to use it)"
+    choice=sim
+  fi
+fi
+
+if [ "$choice" = sim ]; then
+  exec node web/server.js --sim ${pass[@]+"${pass[@]}"}
+else
+  exec node web/server.js ${pass[@]+"${pass[@]}"}
+fi
