@@ -18,3 +18,9 @@ ExternalProject_Add(firmware
   EXCLUDE_FROM_ALL TRUE
   USES_TERMINAL_CONFIGURE TRUE
   USES_TERMINAL_BUILD TRUE)
+
+# ctest firmware_double_check: check-image.sh must catch a double-precision call in a project object
+# and pass the same program in float. Skipped (status 77) without the ARM toolchain.
+add_test(NAME firmware_double_check
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/check-image-selftest.sh ${CMAKE_CURRENT_BINARY_DIR}/check-selftest)
+set_tests_properties(firmware_double_check PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)

@@ -67,7 +67,7 @@ for o in "${objects[@]}"; do
   undef=$("${prefix}nm" -u "$o" | awk -v re="$double_re" '$2 ~ re { print $2 }')
   [ -n "$undef" ] || continue
   refs=$("${prefix}objdump" -r "$o" | awk -v re="$double_re" '
-    /^RELOCATION RECORDS FOR \[/ { sec = $4; gsub(/[\[\]:]/, "", sec); sub(/^\.text\./, "", sec) }
+    /^RELOCATION RECORDS FOR \[/ { sec = $4; gsub(/[\[\]:]/, "", sec); sub(/^\.text\./, "", sec); sub(/^(startup|hot|unlikely)\./, "", sec) }
     NF >= 3 && $3 ~ re { print sec " -> " $3 }' | sort -u | "${prefix}c++filt")
   offenders+="  $(basename "$o"):"$'\n'"$(printf '%s\n' "$refs" | sed 's/^/    /')"$'\n'
 done
@@ -89,12 +89,15 @@ if [ -n "$doubles_in_image" ]; then
   while read -r routine; do
     [ -n "$routine" ] || continue
     line="  ${routine}:"
+    found=0
     while read -r target caller; do
       [ "$target" = "$routine" ] || continue
       mark=""
       if grep -qxF -- "$caller" <<<"$project_syms"; then mark=" [PROJECT CODE]"; status=1; fi
       line+=" $(echo "$caller" | "${prefix}c++filt")${mark};"
+      found=1
     done <<<"$callers"
+    [ "$found" = 1 ] || line+=" (no direct caller: linked as part of a library module listed above)"
     echo "$line"
   done <<<"$doubles_in_image"
 else

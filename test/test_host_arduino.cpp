@@ -335,27 +335,40 @@ TEST_F(HostArduinoTest, WireBurstReadsTheMpusDataRegistersWithDataReady) {
   EXPECT_EQ(Wire.read(), mpu.registerValue(0x49));
 }
 
-TEST_F(HostArduinoTest, NineSclPulsesThenWireBeginClearAStuckBus) {
+TEST_F(HostArduinoTest, AStuckDeviceHoldsSdaLowUntilNineSclPulses) {
   SimulatedMpu9250 mpu(hostarduino::boardClock());
-  hostarduino::attachI2cDevice(0x68, &mpu);
+  hostarduino::attachI2cDevice(0x68, &mpu, [&mpu]() { return mpu.fault() == SimulatedMpu9250::Fault::kStuckBus; });
   Wire.begin();
+  pinMode(SDA, INPUT_PULLUP);
+  EXPECT_EQ(digitalRead(SDA), HIGH);
   mpu.setFault(SimulatedMpu9250::Fault::kStuckBus);
   EXPECT_EQ(writeRegister(0x68, 0x6B, 0x01), 2);
-  // Re-initialising without the clock pulses does not clear it.
-  Wire.begin();
-  EXPECT_EQ(mpu.recoverCount(), 0u);
-  EXPECT_EQ(writeRegister(0x68, 0x6B, 0x01), 2);
-  // The Teensy adapter's sequence: SCL as output, nine pulses, then Wire.begin().
+  EXPECT_EQ(digitalRead(SDA), LOW);
+  // Re-initialising Wire alone does not clear it.
   Wire.end();
-  pinMode(SCL, OUTPUT);
-  for (int i = 0; i < 9; ++i) {
+  Wire.begin();
+  EXPECT_EQ(writeRegister(0x68, 0x6B, 0x01), 2);
+  // The clearing sequence: clock SCL by hand while SDA is low.
+  Wire.end();
+  pinMode(SCL, OUTPUT_OPENDRAIN);
+  digitalWrite(SCL, HIGH);
+  int pulses = 0;
+  while (digitalRead(SDA) == LOW && pulses < 20) {
+    digitalWrite(SCL, LOW);
+    digitalWrite(SCL, HIGH);
+    ++pulses;
+  }
+  EXPECT_EQ(pulses, static_cast<int>(hostarduino::kStuckBusPulses));
+  EXPECT_EQ(mpu.recoverCount(), 1u);
+  EXPECT_EQ(hostarduino::wireRecoverCount(), 1u);
+  Wire.begin();
+  EXPECT_EQ(writeRegister(0x68, 0x6B, 0x01), 0);
+  // Pulses on a healthy bus recover nothing.
+  for (int i = 0; i < 20; ++i) {
     digitalWrite(SCL, LOW);
     digitalWrite(SCL, HIGH);
   }
-  Wire.begin();
   EXPECT_EQ(mpu.recoverCount(), 1u);
-  EXPECT_EQ(hostarduino::wireRecoverCount(), 1u);
-  EXPECT_EQ(writeRegister(0x68, 0x6B, 0x01), 0);
 }
 
 // ----- EEPROM -----------------------------------------------------------------------------------

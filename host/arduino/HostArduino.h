@@ -15,8 +15,10 @@
 //   addresses. A write transaction [reg, data...] becomes writeRegisters(addr, reg, data, n); a
 //   lone [reg] sets the device's register pointer (checked with a zero-length write, so a missing
 //   device is not acknowledged: code 2); requestFrom(addr, n) becomes readRegisters(addr, pointer,
-//   n) and advances the pointer. Nine or more SCL pulses made with digitalWrite(SCL, ...) followed
-//   by Wire.begin() call the devices' recover() (the stuck-bus clearing of the Teensy adapter).
+//   n) and advances the pointer. A stuck bus: while a device says it holds SDA low, digitalRead(SDA)
+//   reads LOW; nine SCL clock pulses made by hand (digitalWrite(SCL, LOW/HIGH)) let it finish its
+//   byte, so the host Wire calls its recover() and SDA reads HIGH again (the clearing sequence of
+//   the Teensy adapter).
 // - EEPROM: E2END + 1 bytes, 0xFF when new; with a file attached every write goes through to it,
 //   so a second run (or a power cycle) finds what the sketch stored.
 #ifndef VRDUINO_HOST_ARDUINO_H
@@ -74,7 +76,12 @@ void resetSerial();
 
 // ----- Wire -----
 // Attaches a register-level device (not owned) at a 7-bit address; nullptr detaches it.
-void attachI2cDevice(uint8_t address, I2cBus* device);
+// holdsSdaLow (optional) tells whether the device currently holds SDA low (a stuck bus).
+void attachI2cDevice(uint8_t address, I2cBus* device, std::function<bool()> holdsSdaLow = nullptr);
+// SCL pulses a device that holds SDA low needs before it lets go.
+const uint32_t kStuckBusPulses = 9;
+// Whether any attached device holds SDA low now.
+bool wireSdaHeldLow();
 // Detaches every device, clears buffers and counters, clock back to 100 kHz.
 void resetWire();
 uint32_t wireClockHz();
@@ -82,7 +89,7 @@ bool wireBegun();
 // Transactions seen on the bus (write and read), and how many were not acknowledged.
 uint32_t wireTransactionCount();
 uint32_t wireNackCount();
-// recover() calls made on the devices after an SCL pulse train.
+// recover() calls made on the devices after a pulse train on SCL.
 uint32_t wireRecoverCount();
 // Simulated µs one transaction of n data bytes takes at the current clock: start, address byte,
 // the bytes (9 bit times each), stop.
@@ -95,7 +102,7 @@ const size_t kEepromSize = 0x7FF + 1;
 bool openEepromFile(const std::string& path, std::string* error);
 // Detaches the file (contents stay in memory); all 0xFF and no file when erase is true.
 void closeEepromFile(bool erase = false);
-// Byte writes that changed the memory (wear counter).
+// Byte writes so far (EEPROM.update() skips bytes that already hold the value).
 uint32_t eepromWriteCount();
 
 }  // namespace hostarduino

@@ -17,6 +17,12 @@ bool inPump = false;
 
 uint8_t modes[VRDUINO_NUM_DIGITAL_PINS];
 uint8_t levels[VRDUINO_NUM_DIGITAL_PINS];
+// The I2C lines idle high (pull-ups), so the first digitalWrite(SCL, HIGH) is not a clock pulse.
+const bool linesIdleHigh = [] {
+  levels[SDA] = HIGH;
+  levels[SCL] = HIGH;
+  return true;
+}();
 
 class BoardClock : public Clock {
  public:
@@ -105,8 +111,10 @@ void digitalWrite(uint8_t pin, uint8_t val) {
 
 uint8_t digitalRead(uint8_t pin) {
   if (pin >= VRDUINO_NUM_DIGITAL_PINS) return LOW;
-  // The I2C lines have pull-ups and nothing holds them low in the simulation.
-  if ((pin == SDA || pin == SCL) && hostarduino::modes[pin] != OUTPUT) return HIGH;
+  // The I2C lines have pull-ups; only a stuck device holds SDA low.
+  if (pin == SDA && hostarduino::wireSdaHeldLow()) return LOW;
+  if ((pin == SDA || pin == SCL) && hostarduino::modes[pin] != OUTPUT && hostarduino::modes[pin] != OUTPUT_OPENDRAIN)
+    return HIGH;
   return hostarduino::levels[pin];
 }
 

@@ -12,6 +12,8 @@ namespace {
 struct Device {
   I2cBus* bus = nullptr;
   uint8_t pointer = 0;  // register address for the next read
+  std::function<bool()> holdsSdaLow;
+  uint32_t pulses = 0;  // SCL pulses while it held SDA low
 };
 
 Device devices[128];
@@ -31,14 +33,20 @@ size_t rxIndex = 0;
 uint32_t transactions = 0;
 uint32_t nacks = 0;
 uint32_t recovers = 0;
-uint32_t sclPulses = 0;
 
 void chargeBusTime(size_t dataBytes) { advanceUs(wireTransactionUs(dataBytes)); }
 
 }  // namespace
 
-void attachI2cDevice(uint8_t address, I2cBus* device) {
-  if (address < 128) devices[address] = Device{device, 0};
+void attachI2cDevice(uint8_t address, I2cBus* device, std::function<bool()> holdsSdaLow) {
+  if (address < 128) devices[address] = Device{device, 0, device ? std::move(holdsSdaLow) : nullptr, 0};
+}
+
+bool wireSdaHeldLow() {
+  for (const Device& d : devices) {
+    if (d.bus && d.holdsSdaLow && d.holdsSdaLow()) return true;
+  }
+  return false;
 }
 
 void resetWire() {
@@ -47,7 +55,7 @@ void resetWire() {
   begun = false;
   txLength = rxLength = rxIndex = 0;
   txActive = txOverflow = false;
-  transactions = nacks = recovers = sclPulses = 0;
+  transactions = nacks = recovers = 0;
 }
 
 uint32_t wireClockHz() { return clockHz; }
@@ -62,7 +70,19 @@ uint32_t wireTransactionUs(size_t dataBytes) {
   return static_cast<uint32_t>((bits * 1000000u + clockHz - 1) / clockHz);
 }
 
-void wireNoteSclPulse() { ++sclPulses; }
+void wireNoteSclPulse() {
+  for (Device& d : devices) {
+    if (!d.bus || !d.holdsSdaLow || !d.holdsSdaLow()) {
+      d.pulses = 0;
+      continue;
+    }
+    if (++d.pulses >= kStuckBusPulses) {
+      d.bus->recover();
+      d.pulses = 0;
+      ++recovers;
+    }
+  }
+}
 
 }  // namespace hostarduino
 
@@ -70,17 +90,7 @@ using namespace hostarduino;
 
 TwoWire Wire;
 
-void TwoWire::begin() {
-  // Nine clock pulses on SCL made by hand before re-initialising: the stuck-bus clearing sequence.
-  if (sclPulses >= 9) {
-    for (Device& d : devices) {
-      if (d.bus) d.bus->recover();
-    }
-    ++recovers;
-  }
-  sclPulses = 0;
-  begun = true;
-}
+void TwoWire::begin() { begun = true; }
 
 void TwoWire::end() { begun = false; }
 

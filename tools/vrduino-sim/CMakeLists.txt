@@ -32,3 +32,22 @@ vrduino_warnings(vrduino_sketch_host)
 add_executable(vrduino-sim main.cpp Options.cpp StdioPort.cpp PtyPort.cpp $<TARGET_OBJECTS:vrduino_sketch_host>)
 target_link_libraries(vrduino-sim PRIVATE vr_host_arduino vr_sim vr_recording ${VRDUINO_LIBRARIES})
 vrduino_warnings(vrduino-sim)
+
+# ctest vrduino_sim_stream: the simulator end to end over stdio (--fast) and a pty; see the file.
+add_executable(sim_stream_check test/sim_stream_check.cpp)
+vrduino_warnings(sim_stream_check)
+set_target_properties(sim_stream_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+add_test(NAME vrduino_sim_stream
+         COMMAND sim_stream_check $<TARGET_FILE:vrduino-sim> ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(vrduino_sim_stream PROPERTIES TIMEOUT 240)
+
+# The command line: --help documents every option; bad input gives a message and status 2.
+add_test(NAME vrduino_sim_help COMMAND vrduino-sim --help)
+set_tests_properties(vrduino_sim_help PROPERTIES PASS_REGULAR_EXPRESSION
+  "--stdio.*--pty PATH.*--motion.*--replay FILE.csv.*--seed.*--imu.*--speed.*--fast.*--duration.*--start-us.*--eeprom FILE.*--quiet.*--help")
+add_test(NAME vrduino_sim_bad_option COMMAND vrduino-sim --speed fast)
+set_tests_properties(vrduino_sim_bad_option PROPERTIES WILL_FAIL TRUE)
+add_test(NAME vrduino_sim_bad_option_message COMMAND vrduino-sim --speed fast)
+set_tests_properties(vrduino_sim_bad_option_message PROPERTIES PASS_REGULAR_EXPRESSION "--speed needs a number")
+add_test(NAME vrduino_sim_missing_replay COMMAND vrduino-sim --replay ${CMAKE_CURRENT_BINARY_DIR}/no-such-file.csv)
+set_tests_properties(vrduino_sim_missing_replay PROPERTIES PASS_REGULAR_EXPRESSION "no-such-file.csv")

@@ -94,6 +94,8 @@ class PtyPort : public HostPort {
     poll(&p, 1, 0);
     const bool open = (p.revents & POLLHUP) == 0;
     if (open && !connected_) setRaw();  // a program opened the terminal
+    // The program closed it: forget what it did not read, so the next one gets only fresh lines.
+    if (!open && connected_) tcflush(master_, TCIOFLUSH);
     connected_ = open;
   }
 

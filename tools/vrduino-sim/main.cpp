@@ -200,7 +200,7 @@ int main(int argc, char** argv) {
   hostarduino::setMicrosCallCostUs(1);
   SimulatedMpu9250 mpu(hostarduino::boardClock(), source.get());
   setupImuState(mpu, options.imu);
-  hostarduino::attachI2cDevice(0x68, &mpu);
+  hostarduino::attachI2cDevice(0x68, &mpu, [&mpu]() { return mpu.fault() == SimulatedMpu9250::Fault::kStuckBus; });
 
   Simulation sim(options, *port);
   hostarduino::setPumpHook([&sim](uint64_t elapsed) { sim.pump(elapsed); }, kPumpPeriodUs);
