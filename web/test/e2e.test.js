@@ -81,7 +81,7 @@ const parseQuat = (text) => normalize(text.trim().split(' ').slice(1, 5).map(Num
 
 test('visualizer: twins follow the streamed quaternions, buttons change the mode, screenshot', async () => {
   const page = await browser.newPage();
-  await page.goto(`${server.base}/visualizer.html`);
+  await page.goto(`${server.base}/visualizer.html?preserve=1`);
   await until(page, () => window.vrduinoVisualizer?.twins().QC.updates > 20, null, 'QC lines applied');
   // Atomically: the page's last QC line and its complementary twin.
   const snap = await page.evaluate(() => {
@@ -121,7 +121,7 @@ test('visualizer: twins follow the streamed quaternions, buttons change the mode
 test('render page: view follows the board (QH by default, QC on s), h moves the eyes, lens mode, screenshots', async () => {
   const page = await browser.newPage();
   const headAck = tap.next((m) => m === '# mode 7 HEAD', 10000, 'the page asked for HEAD lines');
-  await page.goto(`${server.base}/render.html`);
+  await page.goto(`${server.base}/render.html?preserve=1`);
   await headAck;
   await until(page, () => window.vrduinoRender?.samples > 20 && window.vrduinoRender.frames > 3, null, 'HEAD lines applied');
 

@@ -7,6 +7,7 @@
 //       p prediction · - = extra prediction horizon −/+ 5 ms · u hide the toolbar
 // URL:  ?source=QC ?predict=0 ?horizon=MS (extra, added to the sample's age) ?neck=1 ?lens=1
 //       ?k1=K ?k2=K ?mode=none (do not ask the board for HEAD lines) ?ui=0 ?probe=N (benchmark)
+//       ?aa=0 (no antialiasing) ?preserve=1 (keep the drawing buffer, for pixel checks)
 
 import { BridgeConnection } from './connection.js';
 import { createTeapotScene, VIEWER_POSITION_MM } from './teapot-scene.js';
@@ -37,7 +38,10 @@ const pose = new HeadPose({
 });
 
 const scene = createTeapotScene();
-const stereo = new StereoView(document.getElementById('stage'), P);
+const stereo = new StereoView(document.getElementById('stage'), P, {
+  antialias: params.get('aa') !== '0',
+  preserveDrawingBuffer: params.get('preserve') === '1',
+});
 const projections = { left: perspectiveFromFrustum(computeEyeFrustum('left', P)), right: perspectiveFromFrustum(computeEyeFrustum('right', P)) };
 
 const connection = new BridgeConnection({

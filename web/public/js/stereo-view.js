@@ -6,9 +6,13 @@ import * as THREE from 'three';
 import { LensDistortionPass, lensGeometry } from './lens-distortion.js';
 
 export class StereoView {
-  constructor(canvasParent, displayParameters) {
+  /**
+   * @param antialias               multisampling (costly on software renderers)
+   * @param preserveDrawingBuffer   keep the last frame readable (for pixel checks in tests)
+   */
+  constructor(canvasParent, displayParameters, { antialias = true, preserveDrawingBuffer = false } = {}) {
     this.p = displayParameters;
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.renderer = new THREE.WebGLRenderer({ antialias, preserveDrawingBuffer });
     this.renderer.setPixelRatio(devicePixelRatio);
     this.renderer.autoClear = false;
     canvasParent.append(this.renderer.domElement);

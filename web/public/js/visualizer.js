@@ -11,7 +11,10 @@ const params = new URLSearchParams(location.search);
 const view = document.getElementById('view');
 const statusEl = document.getElementById('status');
 
-const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+// ?preserve=1 keeps the drawing buffer readable (pixel checks in tests); ?aa=0 turns antialiasing off.
+const renderer = new THREE.WebGLRenderer({
+  antialias: params.get('aa') !== '0', preserveDrawingBuffer: params.get('preserve') === '1',
+});
 renderer.setPixelRatio(devicePixelRatio);
 view.prepend(renderer.domElement);
 const scene = new THREE.Scene();

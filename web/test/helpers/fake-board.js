@@ -1,17 +1,13 @@
 // A stand-in for the VRduino on the board end of a pty: answers the mode commands like the sketch
 // (acknowledging `# mode N NAME`) and streams protocol lines of a head swinging left and right
-// with a small nod. Its sample time `t` is the wall clock in µs (mod 2³²), so a page can measure the
-// absolute delay. Used by the bridge tests, the e2e test until the virtual board is built, and the
+// with a small nod. Its sample time `t` is the wall clock (µs mod 2³²) at which the sample was due,
+// so a page can measure the absolute delay. Used by the bridge tests, the e2e test until the virtual board is built, and the
 // benchmark (`--fake`).
 import { SerialPort } from 'serialport';
 import { STREAM_MODES } from '../../shared/protocol.js';
 import { multiply, conjugate } from '../../shared/quaternion.js';
 
 const DEG = Math.PI / 180;
-
-export function wallMicros() {
-  return Math.round((performance.timeOrigin + performance.now()) * 1000) % 2 ** 32;
-}
 
 export class FakeBoard {
   constructor({ path, rateHz = 100, mode = 2, yawAmplitudeDeg = 35 }) {
@@ -75,12 +71,13 @@ export class FakeBoard {
     return multiply(this.orientationAt(s), [Math.cos(5 * DEG), Math.sin(5 * DEG), 0, 0]);
   }
 
-  linesFor(s) {
+  /** Lines of the sample due at performance.now() = dueMs (its board time t: that instant's wall clock). */
+  linesFor(s, dueMs = performance.now()) {
     const q = this.orientationAt(s);
     const qc = this.courseOrientationAt(s);
     const f3 = (v) => v.toFixed(3);
     const f4 = (v) => v.toFixed(4);
-    const t = wallMicros();
+    const t = Math.round((performance.timeOrigin + dueMs) * 1000) % 2 ** 32;
     switch (this.mode) {
       case 1: {
         const roll = 30 * Math.sin((2 * Math.PI * s) / 6);
@@ -110,7 +107,7 @@ export class FakeBoard {
       let out = '';
       while (this.nextDueMs <= now) {
         const s = (this.nextDueMs - this.startMs) / 1000;
-        for (const line of this.linesFor(s)) out += `${line}\n`;
+        for (const line of this.linesFor(s, this.nextDueMs)) out += `${line}\n`;
         this.sent += 1;
         this.nextDueMs += 1000 / this.rateHz;
       }

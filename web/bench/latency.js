@@ -1,0 +1,189 @@
+#!/usr/bin/env node
+// Latency and throughput of the whole chain: board on a pty → bridge (web/server.js) → WebSocket →
+// a page in headless Chromium. Not part of the tests. Prints, per line rate: lines per second that
+// reached the page, lines lost, the delay from a sample's board time to its arrival in the page
+// (median, 99th percentile, max), the render page's frame rate and the age of the sample it shows,
+// and the drift of the delay over the run (a growing queue shows as a positive slope).
+//
+// Delay method: the page records, for every timestamped line (HEAD, or RAW at 1 kHz), the board
+// time t (µs) and its arrival time (performance.timeOrigin + now, ms). The board's clock is mapped
+// to the page's by the minimum offset: offset = min(arrival − t) over the run's lines, so the fastest
+// line counts as 0 delay and every delay is measured above it (a lower bound of the true delay, too
+// low by the fastest transit, ≈ 0.2–2 ms here). With the fake board, whose t is the wall clock, the
+// absolute delay is printed as well.
+
+import { existsSync, mkdtempSync, rmSync } from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { startPtyPair } from '../test/helpers/pty-pair.js';
+import { FakeBoard } from '../test/helpers/fake-board.js';
+import { startServer } from '../test/helpers/server-process.js';
+import { launchBrowser } from '../test/helpers/browser.js';
+import { connectClient, parseBridgeStatus } from '../test/helpers/ws-client.js';
+
+const REPO = fileURLToPath(new URL('../../', import.meta.url));
+const USAGE = `Usage: node web/bench/latency.js [options]
+  --duration S     measured seconds per line rate (default 10; the issue's queue check is 600)
+  --warmup S       seconds before measuring (default 3)
+  --rates LIST     line rates in Hz, comma-separated (default 100,1000)
+  --board KIND     sim (build/vrduino-sim: 100 Hz = HEAD lines, 1000 Hz = RAW lines) or fake
+                   (test/helpers/fake-board.js: HEAD lines at any rate, wall-clock t); default sim
+                   when built, else fake
+  --sim-bin PATH   virtual board executable (default build/vrduino-sim)
+  --page NAME      render (default; the WebGL render page, antialiasing off), visualizer, or
+                   probe (receives only: the transport delay without the rendering load)
+  --help`;
+
+function parseArgs(argv) {
+  const o = { duration: 10, warmup: 3, rates: [100, 1000], board: null, simBin: path.join(REPO, 'build', 'vrduino-sim'), page: 'render' };
+  const num = (name, v) => {
+    const x = Number(v);
+    if (!Number.isFinite(x) || x <= 0) throw new Error(`${name} needs a positive number, not '${v ?? ''}'`);
+    return x;
+  };
+  for (let i = 0; i < argv.length; i++) {
+    const a = argv[i];
+    if (a === '--help' || a === '-h') { console.log(USAGE); process.exit(0); }
+    else if (a === '--duration') o.duration = num(a, argv[++i]);
+    else if (a === '--warmup') o.warmup = num(a, argv[++i]);
+    else if (a === '--rates') o.rates = (argv[++i] ?? '').split(',').map((r) => num(a, r));
+    else if (a === '--board') { o.board = argv[++i]; if (!['sim', 'fake'].includes(o.board)) throw new Error('--board is sim or fake'); }
+    else if (a === '--sim-bin') o.simBin = path.resolve(argv[++i] ?? '');
+    else if (a === '--page') { o.page = argv[++i]; if (!['render', 'visualizer', 'probe'].includes(o.page)) throw new Error('--page is render, visualizer or probe'); }
+    else throw new Error(`unknown option '${a}'`);
+  }
+  if (o.board === null) o.board = existsSync(o.simBin) ? 'sim' : 'fake';
+  if (o.board === 'sim' && !existsSync(o.simBin)) throw new Error(`virtual board not found: ${o.simBin}`);
+  return o;
+}
+
+const percentile = (sorted, p) => sorted[Math.min(sorted.length - 1, Math.max(0, Math.ceil(p * sorted.length) - 1))];
+const median = (sorted) => percentile(sorted, 0.5);
+function slope(xs, ys) {
+  const n = xs.length;
+  const mx = xs.reduce((a, b) => a + b, 0) / n;
+  const my = ys.reduce((a, b) => a + b, 0) / n;
+  let sxy = 0; let sxx = 0;
+  for (let i = 0; i < n; i++) { sxy += (xs[i] - mx) * (ys[i] - my); sxx += (xs[i] - mx) ** 2; }
+  return sxx > 0 ? sxy / sxx : 0;
+}
+
+async function measure(o, rateHz, browser, dir) {
+  let pty = null; let board = null; let server;
+  let mode;
+  if (o.board === 'fake') {
+    pty = await startPtyPair(dir, { boardName: `b${rateHz}`, hostName: `h${rateHz}` });
+    board = new FakeBoard({ path: pty.boardPath, rateHz, mode: 7 });
+    await board.open();
+    board.start();
+    server = await startServer(['--port', pty.hostPath]);
+    mode = '7';
+  } else {
+    if (rateHz !== 100 && rateHz !== 1000) throw new Error('with --board sim the rates are 100 (HEAD) and 1000 (RAW)');
+    server = await startServer(['--sim', '--sim-bin', o.simBin]);
+    mode = rateHz === 100 ? '7' : '6';
+  }
+  const tap = await connectClient(server.wsUrl);
+  const page = await browser.newPage();
+  const capacity = Math.ceil(rateHz * (o.duration + o.warmup + 5));
+  const query = `probe=${capacity}&mode=none`;
+  const url = { render: `/render.html?${query}&ui=0&aa=0`, visualizer: `/visualizer.html?${query}`, probe: `/probe.html?${query}` }[o.page];
+  await page.goto(server.base + url);
+  tap.send(mode);
+  await new Promise((r) => setTimeout(r, o.warmup * 1000));
+  // Start of the measured window.
+  await page.evaluate(() => {
+    const c = (window.vrduinoRender ?? window.vrduinoVisualizer ?? window.vrduinoProbe).connection;
+    c.probe.boardUs.length = 0; c.probe.arrivalMs.length = 0;
+    if (window.vrduinoRender) { window.vrduinoRender.appliedAgeMs.length = 0; window.vrduinoRender.frames = 0; }
+  });
+  const sentAtStart = board ? board.sent : 0;
+  await new Promise((r) => setTimeout(r, o.duration * 1000));
+  const result = await page.evaluate(() => {
+    const r = window.vrduinoRender;
+    const c = (r ?? window.vrduinoVisualizer ?? window.vrduinoProbe).connection;
+    return {
+      boardUs: c.probe.boardUs.slice(), arrivalMs: c.probe.arrivalMs.slice(), total: c.probe.total,
+      applied: r ? r.appliedAgeMs.slice() : [], frames: r ? r.frames : 0,
+    };
+  });
+  const sent = board ? board.sent - sentAtStart : null;
+  const lastStatus = [...tap.messages].reverse().map(parseBridgeStatus).find((s) => s && 'skipped' in s) ?? {};
+  await page.close();
+  await tap.close();
+  await server.stop();
+  if (board) await board.stop();
+  if (pty) await pty.stop();
+
+  const n = result.boardUs.length;
+  if (n < 10) throw new Error(`only ${n} timestamped lines reached the page at ${rateHz} Hz`);
+  // Unwrap the board's uint32 µs counter, then offset = arrival − board time for every line.
+  const offsets = [];
+  const times = [];
+  let wraps = 0;
+  for (let i = 0; i < n; i++) {
+    if (i > 0 && result.boardUs[i] < result.boardUs[i - 1] && result.boardUs[i - 1] - result.boardUs[i] > 2 ** 31) wraps += 1;
+    offsets.push(result.arrivalMs[i] - (wraps * 2 ** 32 + result.boardUs[i]) / 1000);
+    times.push((result.arrivalMs[i] - result.arrivalMs[0]) / 1000);
+  }
+  const minOffset = Math.min(...offsets);
+  const delays = offsets.map((x) => x - minOffset);
+  const sorted = [...delays].sort((a, b) => a - b);
+  // Lines lost: gaps in the board time (nominal step 1/rate).
+  const stepUs = 1e6 / rateHz;
+  let missing = 0;
+  for (let i = 1; i < n; i++) {
+    const dt = (result.boardUs[i] - result.boardUs[i - 1] + 2 ** 32) % 2 ** 32;
+    if (dt > 1.5 * stepUs) missing += Math.round(dt / stepUs) - 1;
+  }
+  const out = {
+    rateHz, lines: n, linesPerS: n / o.duration, missing, sent,
+    median: median(sorted), p99: percentile(sorted, 0.99), max: sorted.at(-1),
+    slopeMsPerMin: slope(times, delays) * 60,
+    firstTenth: median(delays.slice(0, Math.ceil(n / 10)).sort((a, b) => a - b)),
+    lastTenth: median(delays.slice(-Math.ceil(n / 10)).sort((a, b) => a - b)),
+    skipped: lastStatus.skipped ?? 0,
+    fps: result.frames / o.duration,
+  };
+  if (result.applied.length > 0) {
+    const a = [...result.applied].sort((x, y) => x - y);
+    out.appliedMedian = median(a);
+    out.appliedP99 = percentile(a, 0.99);
+  }
+  if (o.board === 'fake') {
+    // The fake board's t is the wall clock in µs mod 2³²: the absolute delay is measurable.
+    const abs = result.boardUs.map((t, i) => (((Math.round(result.arrivalMs[i] * 1000) - t) % 2 ** 32) + 2 ** 32) % 2 ** 32 / 1000);
+    const s = abs.sort((a, b) => a - b);
+    out.absMedian = median(s);
+    out.absP99 = percentile(s, 0.99);
+  }
+  return out;
+}
+
+async function main() {
+  let o;
+  try { o = parseArgs(process.argv.slice(2)); } catch (e) { console.error(`latency.js: ${e.message}\n\n${USAGE}`); process.exit(2); }
+  const dir = mkdtempSync(path.join(os.tmpdir(), 'vrduino-bench-'));
+  const browser = await launchBrowser({ width: 960, height: 540 });
+  const rows = [];
+  try {
+    for (const rate of o.rates) {
+      process.stderr.write(`measuring ${rate} Hz for ${o.duration} s (board ${o.board}, page ${o.page}) ...\n`);
+      rows.push(await measure(o, rate, browser, dir));
+    }
+  } finally {
+    await browser.close();
+    rmSync(dir, { recursive: true, force: true });
+  }
+  const f = (x, d = 2) => (x === undefined ? '-' : x.toFixed(d));
+  console.log(`\nboard ${o.board}, page ${o.page}, ${o.duration} s per rate, ${os.cpus().length} CPUs, ${new Date().toISOString()}`);
+  console.log('delay = board sample time → arrival in the page, ms, above the fastest line (minimum-offset clock mapping)');
+  console.log('rate Hz | lines/s in page | lost | delay median | p99 | max | abs median | abs p99 | drift ms/min | first→last 10% median | skipped | fps | shown-sample age median / p99');
+  for (const r of rows) {
+    console.log(`${r.rateHz} | ${f(r.linesPerS, 1)} | ${r.missing} | ${f(r.median)} | ${f(r.p99)} | ${f(r.max)} | ${f(r.absMedian)} | ${f(r.absP99)}`
+      + ` | ${f(r.slopeMsPerMin, 3)} | ${f(r.firstTenth)} → ${f(r.lastTenth)} | ${r.skipped} | ${f(r.fps, 1)} | ${f(r.appliedMedian)} / ${f(r.appliedP99)}`);
+  }
+}
+
+main().catch((e) => { console.error(`latency.js: ${e.stack ?? e}`); process.exit(1); });
