@@ -2,11 +2,15 @@
 
 #include <math.h>
 
+#include "FastOrientationSteps.h"
+#include "FloatBits.h"
+
 namespace {
 
-bool isFinite(Scalar v) { return v - v == 0.0f; }
+// Tests on the bits (FloatBits.h): a float comparison costs about 40 instructions on the Teensy 3.2.
+bool isFinite(Scalar v) { return floatbits::isFinite(v); }
 bool allFinite3(const Scalar v[3]) { return isFinite(v[0]) && isFinite(v[1]) && isFinite(v[2]); }
-bool validStep(Scalar dt) { return isFinite(dt) && dt >= 0.0f; }
+bool validStep(Scalar dt) { return floatbits::isFiniteNonNegative(dt); }
 
 const Scalar kMinRateDps = 1e-8f;
 
@@ -30,6 +34,20 @@ bool integrateGyro(Quaternion& q, const Scalar gyr[3], Scalar deltaT) {
   const Quaternion qDelta = Quaternion().setFromAngleAxis(rate * deltaT, gyr[0] * inv, gyr[1] * inv, gyr[2] * inv);
   q = Quaternion::multiply(q, qDelta);
   return true;
+}
+
+// The same as integrateGyro, through the trigonometry-free increment (FastOrientationSteps.h)
+// whenever it applies; the cases it cannot decide cheaply go to integrateGyro.
+bool integrateGyroFast(Quaternion& q, const Scalar gyr[3], Scalar deltaT) {
+  if (!allFinite3(gyr) || !validStep(deltaT) || floatbits::isZero(deltaT)) return false;
+  const uint32_t largest = floatbits::maxAbsBits3(gyr);
+  if (largest < floatbits::kBits5p77em9) return false;  // |ω| < 1e-8 deg/s: as integrateGyro
+  Scalar u[3];
+  if (largest >= floatbits::kBits1em8 && faststeps::gyroIncrement(gyr, deltaT, u)) {
+    faststeps::postMultiplyIncrement(q, u);
+    return true;
+  }
+  return integrateGyro(q, gyr, deltaT);
 }
 
 }  // namespace
@@ -70,15 +88,23 @@ Scalar computeAccPitch(const Scalar acc[3]) {
 Scalar computeAccRoll(const Scalar acc[3]) { return computeFlatlandRollAcc(acc); }
 
 void updateQuaternionGyr(Quaternion& q, const Scalar gyr[3], Scalar deltaT) {
-  if (integrateGyro(q, gyr, deltaT)) q.normalize();
+  if (integrateGyroFast(q, gyr, deltaT)) q.normalize();
 }
 
 void updateQuaternionComp(Quaternion& q, const Scalar gyr[3], const Scalar acc[3], Scalar deltaT, Scalar alpha) {
   // A non-finite gyro sample or time step, or a negative one, is ignored: q is kept.
   if (!allFinite3(gyr) || !validStep(deltaT)) return;
   // (i)-(ii) gyro update.
-  integrateGyro(q, gyr, deltaT);
+  integrateGyroFast(q, gyr, deltaT);
   if (!allFinite3(acc) || !isFinite(alpha)) {
+    q.normalize();
+    return;
+  }
+  // (iii)-(vii) without trigonometry when the tilt error is below 10° (FastOrientationSteps.h);
+  // the steps below otherwise.
+  Scalar v[3];
+  if (faststeps::tiltIncrement(q, acc, 1.0f - clampAlpha(alpha), v)) {
+    faststeps::postMultiplyIncrement(q, v);
     q.normalize();
     return;
   }

@@ -2,14 +2,22 @@
 
 #include <math.h>
 
+#include "FloatBits.h"
+
 namespace {
-bool isFinite(Scalar v) { return v - v == 0.0f; }  // false for NaN and ±inf; cheap without libm
+// False for NaN and ±inf; a test on the bits (FloatBits.h), cheap without an FPU.
+bool isFinite(Scalar v) { return floatbits::isFinite(v); }
 
 // |q|² is used directly when it is a comfortable float; outside this range it has overflowed,
 // underflowed or lost precision, and the slow path below rescales first.
 const Scalar kMinSquaredNorm = 1e-30f;
 const Scalar kMaxSquaredNorm = 1e30f;
-bool squaredNormUsable(Scalar n2) { return n2 > kMinSquaredNorm && n2 < kMaxSquaredNorm; }
+// n2 > kMinSquaredNorm && n2 < kMaxSquaredNorm on the bit patterns: positive floats order like their
+// patterns; negative values (sign bit set) and NaN are above kMaxSquaredNorm's pattern.
+bool squaredNormUsable(Scalar n2) {
+  const uint32_t b = floatbits::bits(n2);
+  return b > floatbits::bits(kMinSquaredNorm) && b < floatbits::bits(kMaxSquaredNorm);
+}
 
 // Slow path for a quaternion whose squared length is not usable: q / max|component| has a
 // squared length in [1, 4]. Returns false when q is zero or has a non-finite component.
@@ -70,7 +78,13 @@ Quaternion& Quaternion::normalize() {
     }
     n2 = dot(*this);
   }
-  const Scalar inv = 1.0f / sqrtf(n2);
+  // Near unit length (every normalisation on the per-sample path) one Newton step for 1/√n2 from
+  // 1 replaces sqrtf and the division: 1/√(1 + e) = 1 − e/2 + 3e²/8 − …, so 1.5 − n2/2 has a
+  // relative error below 3e²/8·(1 + |e|) ≤ 5.6e-9 for |e| < 2⁻¹³, far below float rounding.
+  const uint32_t b = floatbits::bits(n2);
+  const Scalar inv = (b > floatbits::kBitsOneMinus2Pow13 && b < floatbits::kBitsOnePlus2Pow13)
+                         ? 1.5f - 0.5f * n2
+                         : 1.0f / sqrtf(n2);
   for (Scalar& c : q) c *= inv;
   return *this;
 }

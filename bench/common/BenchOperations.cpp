@@ -1,0 +1,271 @@
+#include "BenchOperations.h"
+
+#include <string.h>
+
+#include "BenchSamples.h"
+#include "CourseFilterTrig.h"
+#include "MadgwickImu.h"
+#include "OrientationMath.h"
+#include "OrientationTracker.h"
+#include "Quaternion.h"
+#ifdef VRDUINO_BENCH_HAVE_HEAD_TRACKER
+#include "HeadTracker.h"
+#endif
+#ifdef VRDUINO_BENCH_HAVE_SERIAL_PROTOCOL
+#include "SerialProtocol.h"
+#endif
+
+namespace {
+
+// The course's default gyro weight; read through a volatile so no call is specialised for it.
+volatile Scalar gAlpha = 0.9f;
+
+// Results land here: plain stores to globals, cheap, and the compiler must keep them.
+Quaternion gSinkQ;
+Scalar gSinkS = 0.0f;
+uint32_t gSinkU = 0;
+
+inline const BenchSample& sampleAt(uint32_t& i) {
+  const BenchSample& s = kBenchSamples[i];
+  if (++i == kBenchSampleCount) i = 0;
+  return s;
+}
+
+// --- empty loop: what every figure includes besides the operation --------------------------------
+void resetNothing() {}
+void runEmpty(uint32_t n) {
+  uint32_t i = 0;
+  while (n--) gSinkS = sampleAt(i).acc[0];
+}
+
+// --- quaternion multiply and normalise -------------------------------------------------------
+const int kTableSize = 16;  // power of two
+Quaternion gDeltas[kTableSize], gNearUnit[kTableSize], gState;
+void resetQuaternionTables() {
+  for (int k = 0; k < kTableSize; ++k) {
+    const BenchSample& s = kBenchSamples[k];
+    gDeltas[k].setFromAngleAxis(0.1f * static_cast<Scalar>(k + 1), s.gyr[0], s.gyr[1], s.gyr[2]);
+    // What normalize() meets on the per-sample path: a product of unit quaternions, |q|² = 1 ± 1e-6.
+    gNearUnit[k] = gDeltas[k];
+    const Scalar stretch = 1.0f + 1e-7f * static_cast<Scalar>(k - kTableSize / 2);
+    for (Scalar& c : gNearUnit[k].q) c *= stretch;
+  }
+  gState = Quaternion();
+}
+void runMultiply(uint32_t n) {
+  Quaternion q = gState;
+  for (uint32_t k = 0; k < n; ++k) q = Quaternion::multiply(q, gDeltas[k & (kTableSize - 1)]);
+  gSinkQ = q;
+}
+void runNormalize(uint32_t n) {
+  for (uint32_t k = 0; k < n; ++k) {
+    Quaternion q = gNearUnit[k & (kTableSize - 1)];
+    gSinkQ = q.normalize();
+  }
+}
+
+// --- the flatland trio -----------------------------------------------------------------------
+Scalar gRollAcc[kTableSize];
+Scalar gRoll;
+void resetFlat() {
+  gRoll = 0.0f;
+  for (int k = 0; k < kTableSize; ++k) gRollAcc[k] = computeFlatlandRollAcc(kBenchSamples[k].acc);
+}
+void runFlatGyr(uint32_t n) {
+  uint32_t i = 0;
+  Scalar roll = gRoll;
+  while (n--) {
+    const BenchSample& s = sampleAt(i);
+    roll = computeFlatlandRollGyr(roll, s.gyr, s.dtS);
+  }
+  gSinkS = roll;
+}
+void runFlatAcc(uint32_t n) {
+  uint32_t i = 0;
+  while (n--) gSinkS = computeFlatlandRollAcc(sampleAt(i).acc);
+}
+void runFlatComp(uint32_t n) {
+  uint32_t i = 0;
+  Scalar roll = gRoll;
+  const Scalar alpha = gAlpha;
+  for (uint32_t k = 0; k < n; ++k) {
+    const BenchSample& s = sampleAt(i);
+    roll = computeFlatlandRollComp(roll, s.gyr, gRollAcc[k & (kTableSize - 1)], s.dtS, alpha);
+  }
+  gSinkS = roll;
+}
+
+// --- the course's quaternion filters, optimised (lib) and straightforward (reference) -------------
+Quaternion gQ;
+Scalar gQRef[4];
+void resetQuat() {
+  gQ = Quaternion();
+  gQRef[0] = 1.0f;
+  gQRef[1] = gQRef[2] = gQRef[3] = 0.0f;
+}
+void runQuatGyr(uint32_t n) {
+  uint32_t i = 0;
+  while (n--) {
+    const BenchSample& s = sampleAt(i);
+    updateQuaternionGyr(gQ, s.gyr, s.dtS);
+  }
+  gSinkQ = gQ;
+}
+void runQuatComp(uint32_t n) {
+  uint32_t i = 0;
+  const Scalar alpha = gAlpha;
+  while (n--) {
+    const BenchSample& s = sampleAt(i);
+    updateQuaternionComp(gQ, s.gyr, s.acc, s.dtS, alpha);
+  }
+  gSinkQ = gQ;
+}
+void runRefGyr(uint32_t n) {
+  uint32_t i = 0;
+  while (n--) {
+    const BenchSample& s = sampleAt(i);
+    reference::trigGyroUpdate(gQRef, s.gyr, s.dtS);
+  }
+  gSinkS = gQRef[0];
+}
+void runRefComp(uint32_t n) {
+  uint32_t i = 0;
+  const Scalar alpha = gAlpha;
+  while (n--) {
+    const BenchSample& s = sampleAt(i);
+    reference::trigCompUpdate(gQRef, s.gyr, s.acc, s.dtS, alpha);
+  }
+  gSinkS = gQRef[0];
+}
+
+// --- Madgwick IMU, the well-known filter to beat ----------------------------------------------
+MadgwickImu gMadgwick(0.1f);
+void resetMadgwick() { gMadgwick.reset(); }
+void runMadgwick(uint32_t n) {
+  uint32_t i = 0;
+  while (n--) {
+    const BenchSample& s = sampleAt(i);
+    gMadgwick.update(s.gyr, s.acc, s.dtS);
+  }
+  gSinkQ = gMadgwick.orientationZUp();
+}
+
+#ifdef VRDUINO_BENCH_HAVE_HEAD_TRACKER
+// --- the recommended filter ------------------------------------------------------------------
+HeadTracker gHead;
+void resetHead() { gHead = HeadTracker(); }
+void runHead(uint32_t n) {
+  uint32_t i = 0;
+  while (n--) {
+    const BenchSample& s = sampleAt(i);
+    gHead.update(s.gyr, s.acc, s.dtS);
+  }
+  gSinkQ = gHead.orientation();
+}
+#endif
+
+// --- the whole course update: OrientationTracker fed by a scripted IMU and clock ---------------
+class ScriptedImu : public ImuSource {
+ public:
+  uint32_t index = 0;
+  uint32_t timeUs = 0;
+  bool read(ImuSample& s) override {
+    const BenchSample& b = sampleAt(index);
+    memcpy(s.gyr, b.gyr, sizeof s.gyr);
+    memcpy(s.acc, b.acc, sizeof s.acc);
+    timeUs += b.dtUs;
+    return true;
+  }
+};
+class ScriptedClock : public Clock {
+ public:
+  explicit ScriptedClock(const ScriptedImu& source) : imu(source) {}
+  uint32_t micros() override { return imu.timeUs; }
+
+ private:
+  const ScriptedImu& imu;
+};
+ScriptedImu gImu;
+ScriptedClock gClock(gImu);
+OrientationTracker gTracker(gImu, gClock, 0.9f);
+void resetTracker() {
+  gImu.index = 0;
+  gImu.timeUs = 4000000000u;  // the µs counter wraps during the run
+  gTracker.resetOrientation();
+  gTracker.resetTime();
+  const Scalar bias[3] = {0.35f, -0.21f, 0.12f};
+  gTracker.setImuBias(bias);
+}
+void runTracker(uint32_t n) {
+  while (n--)
+    if (gTracker.updateImuVariables()) gTracker.updateOrientation();
+  gSinkQ = gTracker.getQuaternionComp();
+}
+
+#ifdef VRDUINO_BENCH_HAVE_SERIAL_PROTOCOL
+// --- formatting one QC line --------------------------------------------------------------------
+char gLine[protocol::kMaxLineChars];
+void runQcLine(uint32_t n) {
+  for (uint32_t k = 0; k < n; ++k) gSinkU += protocol::formatQuaternionComp(gLine, sizeof gLine, gDeltas[k & (kTableSize - 1)]);
+}
+#endif
+
+}  // namespace
+
+// The C names the size measurement links against.
+#define VRDUINO_BENCH_ENTRY(id, fn) \
+  extern "C" void bench_run_##id(uint32_t n) { fn(n); }
+VRDUINO_BENCH_ENTRY(empty, runEmpty)
+VRDUINO_BENCH_ENTRY(quat_multiply, runMultiply)
+VRDUINO_BENCH_ENTRY(quat_normalize, runNormalize)
+VRDUINO_BENCH_ENTRY(flat_gyr, runFlatGyr)
+VRDUINO_BENCH_ENTRY(flat_acc, runFlatAcc)
+VRDUINO_BENCH_ENTRY(flat_comp, runFlatComp)
+VRDUINO_BENCH_ENTRY(quat_gyr, runQuatGyr)
+VRDUINO_BENCH_ENTRY(quat_comp, runQuatComp)
+VRDUINO_BENCH_ENTRY(trig_gyr, runRefGyr)
+VRDUINO_BENCH_ENTRY(trig_comp, runRefComp)
+VRDUINO_BENCH_ENTRY(madgwick, runMadgwick)
+#ifdef VRDUINO_BENCH_HAVE_HEAD_TRACKER
+VRDUINO_BENCH_ENTRY(head_tracker, runHead)
+#endif
+VRDUINO_BENCH_ENTRY(update_orientation, runTracker)
+#ifdef VRDUINO_BENCH_HAVE_SERIAL_PROTOCOL
+VRDUINO_BENCH_ENTRY(qc_line, runQcLine)
+#endif
+
+const BenchOperation kBenchOperations[] = {
+    {"empty", "loop over the sample table only (included in every figure)", resetNothing, bench_run_empty},
+    {"quat_multiply", "Quaternion::multiply", resetQuaternionTables, bench_run_quat_multiply},
+    {"quat_normalize", "Quaternion::normalize of a near-unit quaternion", resetQuaternionTables,
+     bench_run_quat_normalize},
+    {"flat_gyr", "computeFlatlandRollGyr", resetFlat, bench_run_flat_gyr},
+    {"flat_acc", "computeFlatlandRollAcc", resetFlat, bench_run_flat_acc},
+    {"flat_comp", "computeFlatlandRollComp", resetFlat, bench_run_flat_comp},
+    {"quat_gyr", "updateQuaternionGyr (optimised)", resetQuat, bench_run_quat_gyr},
+    {"quat_comp", "updateQuaternionComp (optimised course filter)", resetQuat, bench_run_quat_comp},
+    {"trig_gyr", "reference: gyro step with sinf/cosf/sqrtf", resetQuat, bench_run_trig_gyr},
+    {"trig_comp", "reference: straightforward course filter (sinf/cosf/acosf/sqrtf)", resetQuat,
+     bench_run_trig_comp},
+    {"madgwick", "reference: Madgwick IMU (beta 0.1)", resetMadgwick, bench_run_madgwick},
+#ifdef VRDUINO_BENCH_HAVE_HEAD_TRACKER
+    {"head_tracker", "HeadTracker::update (recommended filter)", resetHead, bench_run_head_tracker},
+#endif
+    {"update_orientation", "OrientationTracker::updateImuVariables + updateOrientation", resetTracker,
+     bench_run_update_orientation},
+#ifdef VRDUINO_BENCH_HAVE_SERIAL_PROTOCOL
+    {"qc_line", "protocol::formatQuaternionComp (one QC line)", resetQuaternionTables, bench_run_qc_line},
+#endif
+};
+const uint32_t kBenchOperationCount = sizeof(kBenchOperations) / sizeof(kBenchOperations[0]);
+
+uint32_t benchResultChecksum() {
+  uint32_t h = gSinkU;
+  uint32_t bits;
+  for (Scalar c : gSinkQ.q) {
+    memcpy(&bits, &c, sizeof bits);
+    h = h * 31u + bits;
+  }
+  memcpy(&bits, &gSinkS, sizeof bits);
+  return h * 31u + bits;
+}

@@ -1,0 +1,223 @@
+// Host benchmark (Google Benchmark): nanoseconds per update of the operations the target benchmark
+// counts (bench/common/BenchOperations.h), and the replay throughput of a whole recording.
+//
+//   bench-host [--recording=FILE.csv] [Google Benchmark flags, e.g. --benchmark_filter=comp]
+//
+// The replay runs what the board runs per sample: OrientationTracker (all course filters) and, when
+// built, the recommended HeadTracker. Without --recording it replays a synthetic 60 s recording at
+// 1 kHz generated here; FILE.csv is a recording in the BROAD CSV layout (comment lines starting with
+// '#', a header naming t_s, gyr_x_dps, gyr_y_dps, gyr_z_dps, acc_x_mps2, acc_y_mps2, acc_z_mps2).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "BenchOperations.h"
+#include "BenchSamples.h"
+#include "OrientationTracker.h"
+#ifdef VRDUINO_BENCH_HAVE_HEAD_TRACKER
+#include "HeadTracker.h"
+#endif
+
+namespace {
+
+struct RecordedSample {
+  uint32_t timeUs;
+  Scalar gyr[3];
+  Scalar acc[3];
+};
+std::vector<RecordedSample> gRecording;
+std::string gRecordingName = "synthetic 60 s at 1 kHz";
+
+// A head-like movement at 1 kHz with noise: only the load matters here, not realism.
+std::vector<RecordedSample> syntheticRecording() {
+  std::vector<RecordedSample> r;
+  const int n = 60000;
+  r.reserve(n);
+  uint64_t seed = 12345;
+  auto noise = [&seed]() {
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(seed >> 11) * (1.0 / 9007199254740992.0) - 0.5;
+  };
+  for (int i = 0; i < n; ++i) {
+    const double t = i * 1e-3;
+    RecordedSample s;
+    s.timeUs = static_cast<uint32_t>(i) * 1000u;
+    s.gyr[0] = static_cast<Scalar>(40.0 * std::sin(5.7 * t) + 0.3 * noise());
+    s.gyr[1] = static_cast<Scalar>(150.0 * std::sin(3.8 * t) + 0.3 * noise());
+    s.gyr[2] = static_cast<Scalar>(25.0 * std::sin(8.2 * t + 1.0) + 0.3 * noise());
+    s.acc[0] = static_cast<Scalar>(1.5 * std::sin(0.3 * t) + 0.2 * noise());
+    s.acc[1] = static_cast<Scalar>(2.0 + 0.2 * noise());
+    s.acc[2] = static_cast<Scalar>(9.3 + 0.2 * noise());
+    r.push_back(s);
+  }
+  return r;
+}
+
+// Returns false with a message when the file cannot be used.
+bool loadCsv(const std::string& path, std::vector<RecordedSample>& out, std::string& error) {
+  std::ifstream in(path);
+  if (!in) {
+    error = "cannot open " + path;
+    return false;
+  }
+  const char* names[7] = {"t_s", "gyr_x_dps", "gyr_y_dps", "gyr_z_dps", "acc_x_mps2", "acc_y_mps2", "acc_z_mps2"};
+  int column[7] = {-1, -1, -1, -1, -1, -1, -1};
+  std::string line;
+  bool haveHeader = false;
+  size_t lineNo = 0;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> fields;
+    std::stringstream ss(line);
+    std::string f;
+    while (std::getline(ss, f, ',')) fields.push_back(f);
+    if (!haveHeader) {
+      for (size_t c = 0; c < fields.size(); ++c)
+        for (int k = 0; k < 7; ++k)
+          if (fields[c] == names[k]) column[k] = static_cast<int>(c);
+      for (int k = 0; k < 7; ++k)
+        if (column[k] < 0) {
+          error = path + ": the header has no column " + names[k];
+          return false;
+        }
+      haveHeader = true;
+      continue;
+    }
+    double v[7];
+    for (int k = 0; k < 7; ++k) {
+      const size_t c = static_cast<size_t>(column[k]);
+      char* end = nullptr;
+      v[k] = c < fields.size() ? std::strtod(fields[c].c_str(), &end) : 0.0;
+      if (c >= fields.size() || end == fields[c].c_str()) {
+        error = path + ":" + std::to_string(lineNo) + ": column " + names[k] + " is not a number";
+        return false;
+      }
+    }
+    RecordedSample s;
+    s.timeUs = static_cast<uint32_t>(static_cast<uint64_t>(std::llround(v[0] * 1e6)));
+    for (int k = 0; k < 3; ++k) {
+      s.gyr[k] = static_cast<Scalar>(v[1 + k]);
+      s.acc[k] = static_cast<Scalar>(v[4 + k]);
+    }
+    out.push_back(s);
+  }
+  if (out.empty()) {
+    error = path + ": no samples";
+    return false;
+  }
+  return true;
+}
+
+// One operation of the shared table: n updates per call, reported as ns per update.
+void runOperation(benchmark::State& state, const BenchOperation* op) {
+  op->reset();
+  const uint32_t n = kBenchSampleCount;
+  for (auto _ : state) {
+    op->run(n);
+    benchmark::DoNotOptimize(benchResultChecksum());
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * n);
+  state.counters["ns_per_update"] =
+      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_update"] = state.counters["ns_per_update"].value * 1e9;
+}
+
+class ReplayImu : public ImuSource {
+ public:
+  size_t index = 0;
+  bool read(ImuSample& s) override {
+    if (index >= gRecording.size()) return false;
+    const RecordedSample& r = gRecording[index++];
+    std::memcpy(s.gyr, r.gyr, sizeof s.gyr);
+    std::memcpy(s.acc, r.acc, sizeof s.acc);
+    return true;
+  }
+};
+class ReplayClock : public Clock {
+ public:
+  explicit ReplayClock(const ReplayImu& i) : imu(i) {}
+  uint32_t micros() override { return gRecording[imu.index == 0 ? 0 : imu.index - 1].timeUs; }
+
+ private:
+  const ReplayImu& imu;
+};
+
+// The whole recording through everything the board runs per sample.
+void replayRecording(benchmark::State& state) {
+  for (auto _ : state) {
+    ReplayImu imu;
+    ReplayClock clock(imu);
+    OrientationTracker tracker(imu, clock, 0.9f);
+#ifdef VRDUINO_BENCH_HAVE_HEAD_TRACKER
+    HeadTracker head;
+    uint32_t previousUs = 0;
+#endif
+    while (tracker.updateImuVariables()) {
+      tracker.updateOrientation();
+#ifdef VRDUINO_BENCH_HAVE_HEAD_TRACKER
+      const uint32_t now = tracker.getPreviousTimeImu();
+      const Scalar dt = previousUs == 0 ? 0.0f : static_cast<Scalar>(now - previousUs) * 1e-6f;
+      previousUs = now;
+      head.update(tracker.getGyr(), tracker.getAcc(), dt);
+      benchmark::DoNotOptimize(head.orientation().q[0]);
+#endif
+    }
+    benchmark::DoNotOptimize(tracker.getQuaternionComp().q[0]);
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(gRecording.size()));
+  state.SetLabel(gRecordingName + ", " + std::to_string(gRecording.size()) + " samples; items/s = samples/s");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<char*> rest;
+  rest.push_back(argv[0]);
+  std::string recording;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
+      std::printf(
+          "usage: bench-host [--recording=FILE.csv] [Google Benchmark flags]\n"
+          "Times every benchmark operation (ns per update over the fixed sample table) and the replay\n"
+          "of a whole recording (samples per second). FILE.csv: BROAD CSV layout (columns t_s,\n"
+          "gyr_x_dps.., acc_x_mps2..); default: a synthetic 60 s recording at 1 kHz.\n"
+          "Google Benchmark flags (e.g. --benchmark_filter=REGEX) follow:\n");
+      rest.push_back(argv[i]);
+      int n = static_cast<int>(rest.size());
+      benchmark::Initialize(&n, rest.data());
+      return 0;
+    }
+    if (std::strncmp(argv[i], "--recording=", 12) == 0) {
+      recording = argv[i] + 12;
+    } else {
+      rest.push_back(argv[i]);
+    }
+  }
+  if (!recording.empty()) {
+    std::string error;
+    if (!loadCsv(recording, gRecording, error)) {
+      std::fprintf(stderr, "bench-host: %s\n", error.c_str());
+      return 2;
+    }
+    gRecordingName = recording;
+  } else {
+    gRecording = syntheticRecording();
+  }
+  int n = static_cast<int>(rest.size());
+  benchmark::Initialize(&n, rest.data());
+  if (benchmark::ReportUnrecognizedArguments(n, rest.data())) return 2;
+  for (uint32_t k = 0; k < kBenchOperationCount; ++k)
+    benchmark::RegisterBenchmark(kBenchOperations[k].id, runOperation, &kBenchOperations[k]);
+  benchmark::RegisterBenchmark("replay_recording", replayRecording)->Unit(benchmark::kMillisecond);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
