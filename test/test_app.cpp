@@ -11,6 +11,7 @@
 
 #include "CalibrationStore.h"
 #include "SerialProtocol.h"
+#include "SimulatedImu.h"
 #include "VrduinoApp.h"
 #include "app_fakes.h"
 
@@ -496,4 +497,29 @@ TEST(App, QhIsTheRecommendedTrackerNotTheCourseFilter) {
   EXPECT_NE(&qh, &qc);
   EXPECT_NEAR(std::fabs(qh.q[0]), std::cos(3.14159265f / 4.0f), 0.05f);
   EXPECT_NEAR(std::fabs(qh.q[1]), std::sin(3.14159265f / 4.0f), 0.05f);
+}
+
+TEST(App, SimulatedImuReplaysTheBuiltInRecordingAtFullRate) {
+  // simulateImu = true in the sketch: the built-in recording through ImuSourceDevice.
+  ManualClock clock(1000);
+  SimulatedImu sim(clock);
+  ImuSourceDevice device(sim);
+  FakeSerial serial;
+  RamEeprom eeprom;
+  VrduinoSettings s = withMode(StreamMode::Qc);
+  s.simulateImu = true;
+  VrduinoApp app(device, clock, serial, eeprom, s);
+  app.setup();
+  std::vector<std::string> lines = serial.takeLines();
+  EXPECT_TRUE(containsLine(lines, "simulated IMU (built-in recording)"));
+  for (int i = 0; i < 2 * 6000; ++i) {
+    clock.now += 500;
+    app.loop();
+  }
+  lines = serial.takeLines();
+  EXPECT_TRUE(containsLine(lines, "# calibration done")) << "the recording starts at rest";
+  EXPECT_NEAR(countPrefix(lines, "QC "), 600, 2);
+  EXPECT_EQ(app.readsPerSecond(), 1000u);
+  // The recording moves: the estimates are not stuck at the identity.
+  EXPECT_LT(std::fabs(app.headOrientation().q[0]), 0.9999f);
 }

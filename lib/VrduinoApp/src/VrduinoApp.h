@@ -32,15 +32,12 @@
 #include "SerialProtocol.h"
 #include "VrduinoSettings.h"
 
-// The recommended tracker (lib/HeadTracker). Without it, QH and HEAD fall back to the course's
-// complementary filter so that the protocol stays complete.
-#if defined(__has_include)
-#if __has_include("HeadTracker.h")
-#define VRDUINO_APP_HAS_HEAD_TRACKER 1
-#endif
-#endif
+// The recommended tracker (lib/HeadTracker) runs beside the course's filters; QH and HEAD show it.
+// (Included unconditionally: the Arduino IDE discovers libraries from failed includes, so an
+// optional include would silently leave it out.) Set to 0 only to build without lib/HeadTracker:
+// QH and HEAD then repeat the course filter.
 #ifndef VRDUINO_APP_HAS_HEAD_TRACKER
-#define VRDUINO_APP_HAS_HEAD_TRACKER 0
+#define VRDUINO_APP_HAS_HEAD_TRACKER 1
 #endif
 #if VRDUINO_APP_HAS_HEAD_TRACKER
 #include "HeadTracker.h"
