@@ -6,6 +6,7 @@
 #include "Vec3.h"
 
 using headtracker::allFinite3;
+using headtracker::anyAtOrBeyond;
 using headtracker::dot3;
 using headtracker::inverseTimeConstant;
 using headtracker::isFinite;
@@ -16,9 +17,6 @@ namespace {
 const Scalar kMinAccSquared = 1e-6f;
 const Scalar kStartupMinS = 0.005f;  // shortest tilt time constant of the start-up ramp, s  // (1 mm/s²)²: below this the accelerometer gives no direction
 
-bool anyAtOrBeyond(const Scalar v[3], Scalar limit) {
-  return fabsf(v[0]) >= limit || fabsf(v[1]) >= limit || fabsf(v[2]) >= limit;
-}
 }  // namespace
 
 HeadTracker::HeadTracker(const HeadTrackerSettings& settings)
@@ -42,6 +40,9 @@ void HeadTracker::reset() {
   set3(correctionSumRad_, 0.0f, 0.0f, 0.0f);
   recoveryLeftS_ = 0.0f;
   sinceStartS_ = 0.0f;
+  set3(accWorldSum_, 0.0f, 0.0f, 0.0f);
+  accWorldCount_ = 0;
+  blockSamples_ = 0;
 }
 
 void HeadTracker::setGyroBias(const Scalar biasDps[3]) { bias_.set(biasDps); }
@@ -64,19 +65,25 @@ void HeadTracker::integrateGyro(const Scalar g[3], Scalar dt) {
   const Scalar* b = bias_.bias();
   const Scalar s = 0.5f * vrmath::kRadPerDeg * dt;  // half angle per deg/s
   const Scalar hx = (g[0] - b[0]) * s, hy = (g[1] - b[1]) * s, hz = (g[2] - b[2]) * s;
-  // q ← q · (1, h), first order in the half angle h.
+  const Scalar h2 = hx * hx + hy * hy + hz * hz;
+  // q ← q · (1, h), first order in the half angle h. For a unit q this has squared length
+  // 1 + |h|², so scaling by 1 − |h|²/2 keeps it unit to second order (the Newton step of
+  // renormalise() follows once per block). Steps beyond about 10° (only with absurd rates or
+  // time steps) are renormalised at once.
+  const bool small = h2 < 0.01f;
+  const Scalar k = small ? 1.0f - 0.5f * h2 : 1.0f;
   const Scalar w = q_.q[0], x = q_.q[1], y = q_.q[2], z = q_.q[3];
-  q_.q[0] = w - x * hx - y * hy - z * hz;
-  q_.q[1] = x + w * hx + y * hz - z * hy;
-  q_.q[2] = y + w * hy - x * hz + z * hx;
-  q_.q[3] = z + w * hz + x * hy - y * hx;
+  q_.q[0] = k * (w - x * hx - y * hy - z * hz);
+  q_.q[1] = k * (x + w * hx + y * hz - z * hy);
+  q_.q[2] = k * (y + w * hy - x * hz + z * hx);
+  q_.q[3] = k * (z + w * hz + x * hy - y * hx);
+  if (!small) q_.normalize();
 }
 
 void HeadTracker::renormalise() {
   const Scalar n2 = q_.dot(q_);
   if (n2 > 0.9f && n2 < 1.1f) {
-    // One Newton step for 1/sqrt(n2) about 1: relative error below (1 − n2)², i.e. < 1e-6 here
-    // after one sample, and the next step removes what is left.
+    // One Newton step for 1/sqrt(n2) about 1: relative error below (1 − n2)².
     const Scalar k = 1.5f - 0.5f * n2;
     for (Scalar& c : q_.q) c *= k;
   } else {
@@ -102,12 +109,11 @@ void HeadTracker::update(const Scalar gyrDps[3], const Scalar accMps2[3], Scalar
   const bool gyrOk = allFinite3(gyrDps);
   const bool accOk = allFinite3(accMps2);
   const Scalar acc2 = accOk ? dot3(accMps2, accMps2) : 0.0f;
-  const bool accUsable =
-      accOk && acc2 >= accMin2_ && acc2 <= accMax2_ && !anyAtOrBeyond(accMps2, settings_.accSaturationMps2);
+  const bool accFinite = accOk && isFinite(acc2);  // |acc|² did not overflow
 
   if (!initialised_) {
     // Start level from the first accelerometer sample that gives a direction.
-    if (!accOk || !(acc2 > kMinAccSquared) || !isFinite(acc2)) return;
+    if (!accFinite || !(acc2 > kMinAccSquared)) return;
     levelFromAccelerometer(accMps2);
     initialised_ = true;
     sinceStartS_ = 0.0f;
@@ -115,28 +121,46 @@ void HeadTracker::update(const Scalar gyrDps[3], const Scalar accMps2[3], Scalar
   }
 
   if (gyrOk) {
-    if (anyAtOrBeyond(gyrDps, settings_.gyroSaturationDps)) recoveryLeftS_ = settings_.recoveryS;
-    integrateGyro(gyrDps, deltaT);
+    if (anyAtOrBeyond(gyrDps, settings_.gyroSaturationDps)) {
+      // Saturated: the rate is at least the range; use that, and re-learn the tilt quickly.
+      recoveryLeftS_ = settings_.recoveryS;
+      const Scalar limit = settings_.gyroSaturationDps;
+      Scalar clipped[3];
+      for (int i = 0; i < 3; ++i) clipped[i] = gyrDps[i] > limit ? limit : (gyrDps[i] < -limit ? -limit : gyrDps[i]);
+      integrateGyro(clipped, deltaT);
+    } else {
+      integrateGyro(gyrDps, deltaT);
+    }
   }
-  if (accUsable) {
-    Scalar accWorld[3], correction[3];
+  // Gravity: the sample in world coordinates, summed over the block; the low-pass filter and the
+  // correction run once per block (slowStep), which at time constants of seconds is the same.
+  if (accFinite && acc2 >= accMin2_ && acc2 <= accMax2_ && !anyAtOrBeyond(accMps2, settings_.accSaturationMps2)) {
+    Scalar accWorld[3];
     headtracker::rotate3(q_, accMps2, accWorld);
-    tilt_.update(q_, accWorld, lowPassGain(deltaT, tiltInverseTau()), correction);
-    for (int i = 0; i < 3; ++i) correctionSumRad_[i] += correction[i];
+    for (int i = 0; i < 3; ++i) accWorldSum_[i] += accWorld[i];
+    ++accWorldCount_;
   }
-  if (recoveryLeftS_ > 0.0f) recoveryLeftS_ -= deltaT;
-  if (sinceStartS_ < settings_.tauAccS) sinceStartS_ += deltaT;
-  renormalise();
-
-  // Slow part: rest detection and bias, once per block.
-  if (gyrOk && accOk && isFinite(acc2)) rest_.add(gyrDps, accMps2, acc2);
+  if (gyrOk && accFinite) rest_.add(gyrDps, accMps2, acc2);
   blockS_ += deltaT;
+  ++blockSamples_;
   if (blockS_ >= settings_.slowPeriodS) slowStep();
 }
 
 void HeadTracker::slowStep() {
   rest_.endBlock(blockS_);
-  bias_.trackOrientation(q_, lowPassGain(blockS_, tiltInverseTau()));
+  const Scalar gain = lowPassGain(blockS_, tiltInverseTau());
+  if (accWorldCount_ > 0) {
+    const Scalar inv = 1.0f / static_cast<Scalar>(accWorldCount_);
+    Scalar mean[3], correction[3];
+    for (int i = 0; i < 3; ++i) mean[i] = accWorldSum_[i] * inv;
+    // When samples were left out, the block carries only their share of the time.
+    const Scalar blockGain = accWorldCount_ == blockSamples_
+                                 ? gain
+                                 : gain * static_cast<Scalar>(accWorldCount_) * (1.0f / static_cast<Scalar>(blockSamples_));
+    tilt_.update(q_, mean, blockGain, correction);
+    for (int i = 0; i < 3; ++i) correctionSumRad_[i] += correction[i];
+  }
+  bias_.trackOrientation(q_, gain);
   if (rest_.blockCount() > 0) {
     if (rest_.atRest()) {
       bias_.updateAtRest(rest_.blockGyroMean(), rest_.gyroLowPass(), blockS_);
@@ -144,6 +168,12 @@ void HeadTracker::slowStep() {
       bias_.updateInMotion(correctionSumRad_, blockS_);
     }
   }
+  renormalise();
+  if (recoveryLeftS_ > 0.0f) recoveryLeftS_ -= blockS_;
+  if (sinceStartS_ < settings_.tauAccS) sinceStartS_ += blockS_;
   blockS_ = 0.0f;
   set3(correctionSumRad_, 0.0f, 0.0f, 0.0f);
+  set3(accWorldSum_, 0.0f, 0.0f, 0.0f);
+  accWorldCount_ = 0;
+  blockSamples_ = 0;
 }

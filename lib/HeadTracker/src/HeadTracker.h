@@ -69,6 +69,9 @@ class HeadTracker {
   // Slow-part bookkeeping.
   Scalar blockS_;
   Scalar correctionSumRad_[3];
+  Scalar accWorldSum_[3];  // usable accelerometer samples of the block, world frame
+  int accWorldCount_;
+  int blockSamples_;
   Scalar recoveryLeftS_;
   Scalar sinceStartS_;  // time since the first sample, up to tauAccS (start-up ramp)
 };

@@ -2,11 +2,26 @@
 #ifndef VRDUINO_HEAD_TRACKER_VEC3_H
 #define VRDUINO_HEAD_TRACKER_VEC3_H
 
+#include <stdint.h>
+#include <string.h>
+
 #include "Quaternion.h"
 
 namespace headtracker {
 
-inline bool isFinite(Scalar v) { return v - v == 0.0f; }  // false for NaN and ±inf
+// The IEEE-754 bits of |v|. For non-negative floats the integer order is the float order, so
+// comparisons on these bits cost a few integer instructions instead of a soft-float call.
+inline uint32_t absBits(Scalar v) {
+  uint32_t u;
+  memcpy(&u, &v, sizeof u);
+  return u & 0x7fffffffu;
+}
+inline bool isFinite(Scalar v) { return absBits(v) < 0x7f800000u; }  // false for NaN and ±inf
+// True if some |v[i]| ≥ limit (limit ≥ 0), or v[i] is NaN.
+inline bool anyAtOrBeyond(const Scalar v[3], Scalar limit) {
+  const uint32_t l = absBits(limit);
+  return absBits(v[0]) >= l || absBits(v[1]) >= l || absBits(v[2]) >= l;
+}
 inline bool allFinite3(const Scalar v[3]) { return isFinite(v[0]) && isFinite(v[1]) && isFinite(v[2]); }
 inline Scalar dot3(const Scalar a[3], const Scalar b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 inline void set3(Scalar out[3], Scalar x, Scalar y, Scalar z) {
