@@ -58,8 +58,8 @@ Time:
   --speed X          run X times real time (default 1: samples at the IMU's real rate).
   --fast             as fast as possible (tests).
   --duration S       stop after S simulated seconds (default: run until interrupted).
-  --start-us N       first value of micros() (default 0; 4294000000 shows the 32-bit wrap after
-                     about 16 s).
+  --start-us N       first value of micros() (default 0; 4290000000 makes the 32-bit counter
+                     wrap after about 5 s, as a Teensy's does after 71.6 min).
 
 Board:
   --eeprom FILE      keep the board's 2048-byte EEPROM in FILE (created when missing), so a
