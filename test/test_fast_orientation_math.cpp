@@ -5,8 +5,8 @@
 //
 // Analytic bounds (derived in FastOrientationSteps.h and Quaternion.cpp):
 //  - gyro increment: rotation-angle error ≤ (4/15)·h⁵·1.01 for h = |ω|Δt/2 < 1/16 rad (≤ 2.6e-7 rad);
-//  - tilt increment: |δv| ≤ (0.0399·τ³ + 0.0287·τ⁴/(1 − τ))·√τ ≤ 2.3e-7 for τ = tan²φ < 2⁻⁵ (φ < 10°),
-//    a rotation error ≤ 4.6e-7 rad, i.e. ≤ 2.3e-7 per quaternion component;
+//  - tilt increment: |δv| ≤ 3.4e-7 for τ = tan²φ < 2⁻⁵ (φ < 10°) with 1, 2 or 3 terms of the series
+//    as τ needs, a rotation error ≤ 7e-7 rad, i.e. ≤ 3.4e-7 per quaternion component;
 //  - normalize near unit length: relative error ≤ 5.6e-9 for |1 − |q|²| < 2⁻¹³.
 // Float rounding adds a few 1e-8 per step. So every component must agree with the exact (double)
 // filter to within 1e-6 per step, and with the float trigonometric one to within 1e-5, the target.
@@ -80,6 +80,9 @@ TEST(FastOrientationMath, BitPatternLimitsAreTheDocumentedValues) {
   EXPECT_EQ(floatbits::bits(1.0f + std::ldexp(1.0f, -13)), floatbits::kBitsOnePlus2Pow13);
   EXPECT_EQ(floatbits::bits(std::ldexp(1.0f, -8)), floatbits::kBits2PowMinus8);
   EXPECT_EQ(floatbits::bits(std::ldexp(1.0f, -5)), floatbits::kBits2PowMinus5);
+  EXPECT_EQ(floatbits::bits(std::ldexp(1.0f, -7)), floatbits::kBits2PowMinus7);
+  EXPECT_EQ(floatbits::bits(std::ldexp(1.0f, -13)), floatbits::kBits2PowMinus13);
+  EXPECT_EQ(floatbits::bits(1.0f), floatbits::kBitsOne);
   EXPECT_EQ(floatbits::bits(1e-6f), floatbits::kBits1em6);
   EXPECT_EQ(floatbits::bits(1.1e-6f), floatbits::kBits1p1em6);
   EXPECT_EQ(floatbits::bits(1e-8f), floatbits::kBits1em8);
@@ -293,6 +296,50 @@ TEST(FastOrientationMath, TiltIncrementDeclinesWhereTheExactPathMustDecide) {
   EXPECT_NEAR(v[0], 0.0f, 1e-9);
   const Scalar huge[3] = {1e30f, 1e30f, 1e30f};
   EXPECT_FALSE(faststeps::tiltIncrement(q, huge, 0.1f, v));
+}
+
+}  // namespace
+
+namespace {
+
+// Each tier of the tilt series (R = t/2; two terms; three terms) against the exact correction, right
+// below each tier's upper limit of φ, where its truncation error is largest.
+TEST(FastOrientationMath, TiltSeriesTiersStayWithinTheirBounds) {
+  const Quaternion q;  // up in sensor axes is +y
+  const double limitsTau[3] = {std::ldexp(1.0, -13), std::ldexp(1.0, -7), std::ldexp(1.0, -5)};
+  const double bounds[3] = {1.7e-7, 3.4e-7, 2.3e-7};
+  for (int tier = 0; tier < 3; ++tier) {
+    for (double t = 0.0; t <= 1.0; t += 0.125) {
+      for (double frac : {0.5, 0.9, 0.999}) {
+        const double phi = std::atan(std::sqrt(limitsTau[tier] * frac));
+        const Scalar a[3] = {static_cast<Scalar>(9.81 * std::sin(phi)), static_cast<Scalar>(9.81 * std::cos(phi)), 0.0f};
+        Scalar v[3];
+        ASSERT_TRUE(faststeps::tiltIncrement(q, a, static_cast<Scalar>(t), v));
+        // The exact |v| for the angle the float acc actually has.
+        const double phiF = std::atan2(static_cast<double>(a[0]), static_cast<double>(a[1]));
+        const double exact = std::tan(t * phiF / 2.0);
+        EXPECT_NEAR(static_cast<double>(v[2]), exact, bounds[tier] + 1e-7 * exact + 1e-12)
+            << "tier " << tier << " t " << t << " phi " << phi;
+      }
+    }
+  }
+}
+
+TEST(FastOrientationMath, AlphaOutsideTheUnitIntervalIsClampedAsDocumented) {
+  const Quaternion q0 = Quaternion().setFromAngleAxis(5.0f, 1.0f, 0.0f, 0.0f);
+  const Scalar g[3] = {0.0f, 0.0f, 0.0f}, a[3] = {0.0f, 9.81f, 0.0f};
+  Quaternion above = q0, one = q0, below = q0, zero = q0;
+  updateQuaternionComp(above, g, a, 0.001f, 1.5f);
+  updateQuaternionComp(one, g, a, 0.001f, 1.0f);
+  updateQuaternionComp(below, g, a, 0.001f, -0.5f);
+  updateQuaternionComp(zero, g, a, 0.001f, 0.0f);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(above.q[i], one.q[i]);
+    EXPECT_EQ(below.q[i], zero.q[i]);
+  }
+  // alpha = 1 keeps the tilt, alpha = 0 removes it.
+  EXPECT_NEAR(one.q[1], q0.q[1], 1e-7);
+  EXPECT_NEAR(zero.q[1], 0.0f, 1e-6);
 }
 
 }  // namespace

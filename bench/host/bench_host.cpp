@@ -125,9 +125,9 @@ void runOperation(benchmark::State& state, const BenchOperation* op) {
     benchmark::DoNotOptimize(benchResultChecksum());
   }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * n);
-  state.counters["ns_per_update"] =
-      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-  state.counters["ns_per_update"] = state.counters["ns_per_update"].value * 1e9;
+  // (iterations · n / CPU seconds) inverted: CPU seconds per update, printed with an SI prefix (ns).
+  state.counters["per_update"] = benchmark::Counter(
+      static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 class ReplayImu : public ImuSource {
@@ -189,10 +189,9 @@ int main(int argc, char** argv) {
           "Times every benchmark operation (ns per update over the fixed sample table) and the replay\n"
           "of a whole recording (samples per second). FILE.csv: BROAD CSV layout (columns t_s,\n"
           "gyr_x_dps.., acc_x_mps2..); default: a synthetic 60 s recording at 1 kHz.\n"
-          "Google Benchmark flags (e.g. --benchmark_filter=REGEX) follow:\n");
-      rest.push_back(argv[i]);
-      int n = static_cast<int>(rest.size());
-      benchmark::Initialize(&n, rest.data());
+          "per_update is CPU time per update; replay_recording's items_per_second is samples/s.\n"
+          "Google Benchmark flags: --benchmark_filter=REGEX, --benchmark_min_time=SECONDS,\n"
+          "--benchmark_repetitions=N, --benchmark_format=console|json|csv, --benchmark_list_tests.\n");
       return 0;
     }
     if (std::strncmp(argv[i], "--recording=", 12) == 0) {

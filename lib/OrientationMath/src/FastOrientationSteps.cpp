@@ -35,11 +35,20 @@ bool tiltIncrement(const Quaternion& q, const Scalar acc[3], Scalar t, Scalar v[
   const Scalar invD = 1.0f / d;
   const Scalar tau = (mx * mx + my * my + mz * mz) * invD * invD;  // tan²φ
   if (!floatbits::nonNegativeLessThan(tau, floatbits::kBits2PowMinus5)) return false;
-  // R(τ)/t = 1/2 + τ·p1 + τ²·p2 with p1 = (t² − 4)/24, p2 = (t² − 4)(t² − 6)/240 = (t⁴ − 10t² + 24)/240.
-  const Scalar s = t * t;
-  const Scalar p1 = s * (1.0f / 24.0f) - (1.0f / 6.0f);
-  const Scalar p2 = s * (s * (1.0f / 240.0f) - (1.0f / 24.0f)) + 0.1f;
-  const Scalar k = t * (0.5f + tau * (p1 + tau * p2)) * invD;
+  // R(τ)/t = 1/2 + τ·p1 + τ²·p2 with p1 = (t² − 4)/24, p2 = (t² − 4)(t² − 6)/240 = (t⁴ − 10t² + 24)/240,
+  // with only as many terms as τ needs (the bounds in the header).
+  Scalar rOverT = 0.5f;
+  if (!floatbits::nonNegativeLessThan(tau, floatbits::kBits2PowMinus13)) {
+    const Scalar s = t * t;
+    const Scalar p1 = s * (1.0f / 24.0f) - (1.0f / 6.0f);
+    if (floatbits::nonNegativeLessThan(tau, floatbits::kBits2PowMinus7)) {
+      rOverT += tau * p1;
+    } else {
+      const Scalar p2 = s * (s * (1.0f / 240.0f) - (1.0f / 24.0f)) + 0.1f;
+      rOverT += tau * (p1 + tau * p2);
+    }
+  }
+  const Scalar k = t * rOverT * invD;
   v[0] = mx * k;
   v[1] = my * k;
   v[2] = mz * k;

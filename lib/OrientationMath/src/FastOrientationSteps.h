@@ -29,9 +29,13 @@ bool gyroIncrement(const Scalar gyrDps[3], Scalar deltaT, Scalar u[3]);
 //   qt_s ∝ (1, v),  v = m/d · R(τ),  τ = tan²φ = |m|²/d²,  R(τ) = tan(t·φ/2) / tan φ,
 // since |v| must be tan(t·φ/2). The series of R in τ (φ = atan √τ):
 //   R = t/2 + τ·t(t² − 4)/24 + τ²·t(t² − 4)(t² − 6)/240 + τ³·c₃(t) + …,
-//   c₃(t) = t(t² − 4)(17t⁴ − 212t² + 720)/40320,  max over t ∈ [0, 1] of |c₃| = 0.0399, |c₄| ≤ 0.0287.
-// Keeping three terms for τ < 2⁻⁵ (φ < 10.0°) leaves |δv| = |δR|·√τ ≤ (0.0399·τ³ + 0.0287·τ⁴/(1 − τ))·√τ
-// ≤ 2.3e-7 (a rotation error of at most 4.6e-7 rad). Scale-free: q need not be unit length.
+//   c₃(t) = t(t² − 4)(17t⁴ − 212t² + 720)/40320; over t ∈ [0, 1]: |c₁| ≤ 0.125, |c₂| ≤ 0.0626,
+//   |c₃| ≤ 0.0399, |c₄| ≤ 0.0287 (the series alternates in sign and its terms shrink for τ < 1).
+// The error in |v| is |δR|·√τ, and a rotation error of twice that. Only as many terms as τ needs:
+//   τ < 2⁻¹³ (φ < 0.63°): R = t/2,          |δv| ≤ 0.125·τ^1.5 ≤ 1.7e-7;
+//   τ < 2⁻⁷  (φ < 5.0°):  two terms,        |δv| ≤ 0.0626·τ^2.5 ≤ 3.4e-7;
+//   τ < 2⁻⁵  (φ < 10.0°): three terms,      |δv| ≤ (0.0399·τ³ + 0.0287·τ⁴/(1 − τ))·√τ ≤ 2.3e-7.
+// So the correction's rotation is within 7e-7 rad of the exact one. Scale-free: q need not be unit.
 // Returns false (use the exact path) when every |acc| component is ≤ 1.1e-6 (maybe free fall: the
 // exact path decides), when d ≤ 0 (φ ≥ 90°), τ ≥ 2⁻⁵, or the values overflow. acc must be finite;
 // t in [0, 1].

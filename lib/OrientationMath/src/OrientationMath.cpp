@@ -16,7 +16,13 @@ const Scalar kMinRateDps = 1e-8f;
 
 // alpha outside [0, 1] would make the filter error grow (alpha > 1) or flip sign every sample
 // (alpha < 0): it is clamped.
-Scalar clampAlpha(Scalar alpha) { return alpha < 0.0f ? 0.0f : (alpha > 1.0f ? 1.0f : alpha); }
+// (On the bits: a negative float has the sign bit set, and a positive one above 1 a larger pattern.)
+Scalar clampAlpha(Scalar alpha) {
+  if (!isFinite(alpha)) return alpha;
+  const uint32_t b = floatbits::bits(alpha);
+  if (b & 0x80000000u) return 0.0f;
+  return b > floatbits::kBitsOne ? 1.0f : alpha;
+}
 
 // An angle difference in degrees brought into [−180, 180).
 Scalar wrapDegrees(Scalar d) {

@@ -54,6 +54,9 @@ const uint32_t kBitsOneMinus2Pow13 = 0x3F7FF800u;  // 1 − 2⁻¹³
 const uint32_t kBitsOnePlus2Pow13 = 0x3F800400u;   // 1 + 2⁻¹³
 const uint32_t kBits2PowMinus8 = 0x3B800000u;      // 2⁻⁸ = 0.00390625
 const uint32_t kBits2PowMinus5 = 0x3D000000u;      // 2⁻⁵ = 0.03125
+const uint32_t kBits2PowMinus7 = 0x3C000000u;      // 2⁻⁷ = 0.0078125
+const uint32_t kBits2PowMinus13 = 0x39000000u;     // 2⁻¹³
+const uint32_t kBitsOne = 0x3F800000u;             // 1
 const uint32_t kBits1em6 = 0x358637BDu;            // 1e-6f
 const uint32_t kBits1p1em6 = 0x3593A3B6u;          // 1.1e-6f
 const uint32_t kBits1em8 = 0x322BCC77u;            // 1e-8f
