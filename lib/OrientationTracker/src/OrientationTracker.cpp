@@ -74,7 +74,7 @@ void OrientationTracker::updateOrientation() {
   updateQuaternionGyr(quaternionGyr, gyr, deltaT);
   eulerAcc[0] = computeAccPitch(acc);
   eulerAcc[1] = 0.0f;
-  eulerAcc[2] = computeAccRoll(acc);
+  eulerAcc[2] = flatlandRollAcc;  // computeAccRoll(acc) is computeFlatlandRollAcc(acc): one atan2f, not two
   updateQuaternionComp(quaternionComp, gyr, acc, deltaT, alpha);
 }
 
