@@ -50,7 +50,8 @@ struct HeadTrackerSettings {
   Scalar biasClipDps = 5.0f;
 
   // --- bookkeeping ---------------------------------------------------------------------------
-  // The slow parts (rest detection, bias) run once per this period (s), on block averages.
+  // The slow parts (gravity low-pass and tilt correction, rest detection, bias) run once per this
+  // period (s), on block averages; at time constants of seconds that changes nothing.
   Scalar slowPeriodS = 0.01f;
   // Longer time steps (s) are clamped to this, e.g. after the sketch was paused.
   Scalar maxDeltaTS = 0.1f;
