@@ -39,7 +39,9 @@ struct SensorModelSettings {
   bool saturate = true;   // clip to the range (the int16 words −32768 … 32767)
   double temperatureC = 30.0;
 
-  // A perfect sensor: no noise, bias, scale error, quantisation or saturation.
+  // A perfect sensor: no noise, bias, scale error, quantisation or saturation. Note: at rest it
+  // gives identical frames, which the Mpu9250 driver reports as frozen after
+  // Mpu9250Settings::frozenFrameLimit (200) of them; keep some noise or set that limit to 0.
   static SensorModelSettings ideal();
 };
 
