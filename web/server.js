@@ -11,7 +11,9 @@ import { SimLauncher } from './lib/sim-launcher.js';
 import { attachTerminal } from './lib/terminal.js';
 import { Bridge } from './lib/bridge.js';
 
-const log = (text) => process.stderr.write(`bridge: ${text}\n`);
+const log = (text) => { if (process.stderr.writable) process.stderr.write(`bridge: ${text}\n`); };
+// A closed terminal or pipe (e.g. `| head`) must not take the bridge down: stop writing to it.
+process.stderr.on('error', () => {});
 
 async function main() {
   let options;
@@ -26,6 +28,9 @@ async function main() {
     process.stdout.write(`${USAGE}\n`);
     return;
   }
+
+  let stdoutOpen = true;
+  process.stdout.on('error', () => { stdoutOpen = false; });
 
   let sim = null;
   let portPath = options.port;
@@ -63,7 +68,7 @@ async function main() {
   }
   const bridge = new Bridge({
     link, hub, recorder, log, printing: !options.quiet, startMode: options.mode,
-    print: (line) => process.stdout.write(`${line}\n`),
+    print: (line) => { if (stdoutOpen) process.stdout.write(`${line}\n`); },
   });
 
   let quitting = false;
@@ -110,7 +115,7 @@ async function main() {
     const host = options.host.includes(':') ? `[${options.host}]` : options.host;
     const base = `http://${host === '0.0.0.0' ? '127.0.0.1' : host}:${port}`;
     log(`serving on ${base}/`);
-    process.stdout.write(`VRduino pages:\n  visualizer: ${base}/visualizer.html\n  render:     ${base}/render.html\n`
+    if (stdoutOpen) process.stdout.write(`VRduino pages:\n  visualizer: ${base}/visualizer.html\n  render:     ${base}/render.html\n`
       + `  WebSocket:  ws://${base.slice(7)}/ws\n`);
     link.start();
   });

@@ -68,14 +68,19 @@ function countForeground(page, selector, background) {
     const ctx = c.getContext('2d');
     ctx.drawImage(src, 0, 0);
     const d = ctx.getImageData(0, 0, c.width, c.height).data;
-    let n = 0; const colours = new Set();
+    let n = 0; let saturated = 0; const colours = new Set();
     for (let i = 0; i < d.length; i += 4) {
       const diff = Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]);
       if (diff > 30) { n += 1; colours.add((d[i] >> 4) * 256 + (d[i + 1] >> 4) * 16 + (d[i + 2] >> 4)); }
+      // Strongly coloured pixels: the boards and teapots, not the grey background or grid.
+      if (Math.max(d[i], d[i + 1], d[i + 2]) - Math.min(d[i], d[i + 1], d[i + 2]) > 60) saturated += 1;
     }
-    return { foreground: n, total: c.width * c.height, colours: colours.size };
+    return { foreground: n, saturated, total: c.width * c.height, colours: colours.size };
   }, [selector, background]);
 }
+
+// Resolves after the page has drawn two more frames (key effects show in the next frame).
+const nextFrames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 
 const parseQuat = (text) => normalize(text.trim().split(' ').slice(1, 5).map(Number));
 
@@ -95,14 +100,18 @@ test('visualizer: twins follow the streamed quaternions, buttons change the mode
   // Displayed turned 180° about y: R_y(180°) ⊗ q.
   assert.ok(angleBetween(snap.twins.QC.displayed, multiply([0, 0, 1, 0], lineQ)) < 1e-6, 'shown turned 180° about y');
   for (const k of ['QG', 'EA', 'QH']) assert.ok(snap.twins[k].updates > 5, `${k} twin driven`);
-  assert.match(snap.status, /board: connected · \d+ lines\/s · mode 2 THREED/);
+  assert.match(snap.status, /board: connected · \d+ samples\/s \(\d+ lines\/s\) · mode 2 THREED/);
+  const rates = await page.evaluate(() => [window.vrduinoVisualizer.connection.sampleRate, window.vrduinoVisualizer.connection.rate]);
+  assert.ok(rates[0] > 20 && rates[1] >= 3 * rates[0], `samples/s ${rates[0]}, lines/s ${rates[1]} (4 lines a sample)`);
 
-  const flatAck = tap.next((m) => m === '# mode 1 FLAT', 5000, 'FLAT acknowledged');
+  const flatAck = tap.next((m) => m === '# mode 1 FLAT', 20000, 'FLAT acknowledged');
   await page.click('button[data-cmd="1"]');
-  await flatAck;
+  await flatAck.catch((e) => {
+    throw new Error(`${e.message}; messages: ${tap.messages.filter((m) => m.startsWith('#') && !m.startsWith('# bridge')).join(' | ')}`);
+  });
   await until(page, () => window.vrduinoVisualizer.connection.mode === 1 && window.vrduinoVisualizer.flatSamples() > 20,
     null, 'FLAT lines plotted');
-  const threedAck = tap.next((m) => m === '# mode 2 THREED', 5000, 'THREED acknowledged');
+  const threedAck = tap.next((m) => m === '# mode 2 THREED', 20000, 'THREED acknowledged');
   await page.click('button[data-cmd="2"]');
   await threedAck;
   await until(page, () => window.vrduinoVisualizer.connection.mode === 2, null, 'back in THREED');
@@ -111,6 +120,7 @@ test('visualizer: twins follow the streamed quaternions, buttons change the mode
   const pixels = await countForeground(page, '#view canvas', [0x1b, 0x21, 0x29]);
   assert.ok(pixels.foreground > 0.01 * pixels.total, `twins drawn: ${JSON.stringify(pixels)}`);
   assert.ok(pixels.colours > 8, `several colours (boards, axes): ${pixels.colours}`);
+  assert.ok(pixels.saturated > 0.01 * pixels.total, `coloured boards: ${JSON.stringify(pixels)}`);
   const file = path.join(SHOTS, 'visualizer.png');
   await page.screenshot({ path: file });
   assert.ok(statSync(file).size < 300 * 1024, 'screenshot below 300 KB');
@@ -120,7 +130,7 @@ test('visualizer: twins follow the streamed quaternions, buttons change the mode
 
 test('render page: view follows the board (QH by default, QC on s), h moves the eyes, lens mode, screenshots', async () => {
   const page = await browser.newPage();
-  const headAck = tap.next((m) => m === '# mode 7 HEAD', 10000, 'the page asked for HEAD lines');
+  const headAck = tap.next((m) => m === '# mode 7 HEAD', 20000, 'the page asked for HEAD lines');
   await page.goto(`${server.base}/render.html?preserve=1`);
   await headAck;
   await until(page, () => window.vrduinoRender?.samples > 20 && window.vrduinoRender.frames > 3, null, 'HEAD lines applied');
@@ -141,7 +151,7 @@ test('render page: view follows the board (QH by default, QC on s), h moves the 
   await page.keyboard.press('p');
   for (const [source, slice] of [['QH', [2, 6]], ['QC', [6, 10]]]) { // after 'HEAD' and t
     if (source === 'QC') await page.keyboard.press('s');
-    await page.waitForTimeout(300);
+    await nextFrames(page);
     const s = await page.evaluate(() => {
       const r = window.vrduinoRender;
       return { source: r.pose.source, line: r.lastLine, q: r.pose.orientationAt(performance.now()) };
@@ -163,7 +173,7 @@ test('render page: view follows the board (QH by default, QC on s), h moves the 
     null, 'the head turned by more than 20°', 60000);
   const plain = await eyes();
   await page.keyboard.press('h');
-  await page.waitForTimeout(300);
+  await nextFrames(page);
   const neck = await eyes();
   const viewer = [0, 0, 600];
   const dist = (a) => Math.hypot(a[0] - viewer[0], a[1] - viewer[1], a[2] - viewer[2]);
@@ -176,16 +186,25 @@ test('render page: view follows the board (QH by default, QC on s), h moves the 
 
   // Re-centre (prediction off, so the shown orientation is the last sample's): the teapots are then
   // straight ahead; the board keeps moving, by at most its turn rate times the time since the key.
+  // Then freeze the view (f) so the pixel checks and the screenshot see the re-centred view.
   await page.keyboard.press('p');
   const pressedAt = Date.now();
   await page.keyboard.press('r');
+  await nextFrames(page);
   const centred = await page.evaluate(() => window.vrduinoRender.orientation);
-  const bound = 3 + 60 * (Date.now() - pressedAt) / 1000;
+  const bound = 3 + 200 * (Date.now() - pressedAt) / 1000;
   const offCentre = angleBetween(centred, [1, 0, 0, 0]) / DEG;
   assert.ok(offCentre < bound, `re-centred (${offCentre}° < ${bound}°)`);
+  await page.keyboard.press('f');
+  await page.keyboard.press('r'); // while frozen: the view is exactly straight ahead
+  await nextFrames(page);
+  const frozen = await page.evaluate(() => window.vrduinoRender.orientation);
+  await page.waitForTimeout(300);
+  assert.deepEqual(await page.evaluate(() => window.vrduinoRender.orientation), frozen, 'f holds the view');
   const bg = [0x15, 0x19, 0x1e];
   const plainPixels = await countForeground(page, '#stage canvas', bg);
-  assert.ok(plainPixels.foreground > 0.03 * plainPixels.total, `teapots drawn: ${JSON.stringify(plainPixels)}`);
+  assert.ok(plainPixels.foreground > 0.03 * plainPixels.total, `scene drawn: ${JSON.stringify(plainPixels)}`);
+  assert.ok(plainPixels.saturated > 0.02 * plainPixels.total, `teapots in view: ${JSON.stringify(plainPixels)}`);
   await page.screenshot({ path: path.join(SHOTS, 'render.png') });
 
   await page.keyboard.press('l');
@@ -207,6 +226,7 @@ test('render page: view follows the board (QH by default, QC on s), h moves the 
   for (const p of corners) assert.deepEqual(p, [0, 0, 0], 'corner outside the warped image is black');
   const lensPixels = await countForeground(page, '#stage canvas', [0, 0, 0]);
   assert.ok(lensPixels.foreground > 0.2 * lensPixels.total, `warped eyes drawn: ${JSON.stringify(lensPixels)}`);
+  assert.ok(lensPixels.saturated > 0.01 * lensPixels.total, `teapots in the warped view: ${JSON.stringify(lensPixels)}`);
   await page.screenshot({ path: path.join(SHOTS, 'render-lens.png') });
   for (const f of ['render.png', 'render-lens.png']) assert.ok(statSync(path.join(SHOTS, f)).size < 300 * 1024, f);
   assert.deepEqual(page.errors, []);

@@ -19,6 +19,8 @@ export class BridgeConnection {
     this.mode = null;            // stream mode number, from acknowledgements or the line kinds
     this.lines = 0;              // protocol data lines received
     this.rate = 0;               // data lines per second, counted in the page
+    this.sampleRate = 0;         // samples per second: lines per second of the most frequent kind
+    this.kindCounts = new Map();
     this.lastMessage = '';
     this.linesAtTick = 0;
     const probe = Number(new URLSearchParams(location.search).get('probe') ?? 0);
@@ -26,6 +28,9 @@ export class BridgeConnection {
     setInterval(() => {
       this.rate = this.lines - this.linesAtTick;
       this.linesAtTick = this.lines;
+      // One sample gives one line of each kind of its mode (THREED: QG, EA, QC, QH).
+      this.sampleRate = Math.max(0, ...this.kindCounts.values());
+      this.kindCounts.clear();
     }, 1000);
     this.connect();
   }
@@ -62,6 +67,7 @@ export class BridgeConnection {
       return;
     }
     this.lines += 1;
+    this.kindCounts.set(parsed.kind, (this.kindCounts.get(parsed.kind) ?? 0) + 1);
     const mode = modeOfKind(parsed.kind);
     if (mode !== null) this.mode = mode;
     else if (parsed.kind === 'QC' && this.mode !== 2) this.mode = 5;
@@ -88,7 +94,7 @@ export class BridgeConnection {
     const mode = this.mode === null ? '?' : `${this.mode} ${STREAM_MODES[this.mode]}`;
     const s = this.bridgeStatus;
     const dropped = Number(s.garbage ?? 0) + Number(s.overlong ?? 0);
-    return `board: ${this.board} · ${this.rate} lines/s · mode ${mode}`
+    return `board: ${this.board} · ${this.sampleRate} samples/s (${this.rate} lines/s) · mode ${mode}`
       + (dropped > 0 ? ` · dropped ${dropped}` : '') + (this.lastMessage ? ` · “${this.lastMessage}”` : '');
   }
 }

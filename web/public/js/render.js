@@ -4,7 +4,7 @@
 // the eyes about a neck pivot. Plain side-by-side stereo or lens pre-distortion per eye.
 //
 // Keys: r re-centre · h neck model · l lens distortion · [ ] K1 −/+ · ; ' K2 −/+ · s source QH/QC ·
-//       p prediction · - = extra prediction horizon −/+ 5 ms · u hide the toolbar
+//       p prediction · - = extra prediction horizon −/+ 5 ms · f freeze the view · u hide the toolbar
 // URL:  ?source=QC ?predict=0 ?horizon=MS (extra, added to the sample's age) ?neck=1 ?lens=1
 //       ?k1=K ?k2=K ?mode=none (do not ask the board for HEAD lines) ?ui=0 ?probe=N (benchmark)
 //       ?aa=0 (no antialiasing) ?preserve=1 (keep the drawing buffer, for pixel checks)
@@ -30,6 +30,7 @@ const settings = {
   lens: params.get('lens') === '1',
   k1: number('k1', P.distortionK1),
   k2: number('k2', P.distortionK2),
+  frozen: false, // hold the current view (inspect it, take a screenshot) while the board moves on
 };
 const pose = new HeadPose({
   source: params.get('source') === 'QC' ? 'QC' : 'QH',
@@ -66,7 +67,10 @@ const state = {
 window.vrduinoRender = state;
 
 const actions = {
-  recenter: () => pose.recenter(),
+  recenter: () => {
+    pose.recenter();
+    if (settings.frozen) state.orientation = [1, 0, 0, 0]; // a frozen view shows the new centre
+  },
   neck: () => { settings.neck = !settings.neck; },
   lens: () => { settings.lens = !settings.lens; },
   source: () => pose.setSource(pose.source === 'QH' ? 'QC' : 'QH'),
@@ -78,6 +82,7 @@ const keys = {
   ';': () => { settings.k2 = round2(settings.k2 - 0.02); }, "'": () => { settings.k2 = round2(settings.k2 + 0.02); },
   '-': () => { pose.extraHorizonMs = Math.max(0, pose.extraHorizonMs - 5); },
   '=': () => { pose.extraHorizonMs = Math.min(pose.maxHorizonMs, pose.extraHorizonMs + 5); },
+  f: () => { settings.frozen = !settings.frozen; },
   u: () => document.getElementById('toolbar').classList.toggle('hidden'),
 };
 function round2(v) { return Math.round(v * 100) / 100; }
@@ -101,7 +106,7 @@ const probe = connection.probe;
 function frame() {
   requestAnimationFrame(frame);
   const now = performance.now();
-  const q = pose.orientationAt(now);
+  const q = settings.frozen && state.orientation ? state.orientation : pose.orientationAt(now);
   state.orientation = q;
   for (const eye of ['left', 'right']) {
     const offset = eyeOffset(eye, P);
@@ -125,7 +130,7 @@ function frame() {
   document.getElementById('predict').classList.toggle('on', pose.predict);
   document.getElementById('source').textContent = `source: ${pose.source} (s)`;
   const horizon = pose.horizonS(now) * 1000;
-  hud.textContent = `following ${pose.source}${pose.sample ? '' : ' (no data yet)'} · neck model ${settings.neck ? 'on' : 'off'}`
+  hud.textContent = `${settings.frozen ? 'FROZEN (f) · ' : ''}following ${pose.source}${pose.sample ? '' : ' (no data yet)'} · neck model ${settings.neck ? 'on' : 'off'}`
     + ` · ${settings.lens ? `lens distortion K1 ${settings.k1.toFixed(2)} K2 ${settings.k2.toFixed(2)}` : 'plain stereo'}\n`
     + `prediction ${pose.predict ? `on, ${horizon.toFixed(1)} ms (+${pose.extraHorizonMs} ms extra)` : 'off'}`
     + (pose.sample && !pose.sample.rate ? ' — needs HEAD lines (mode 7)' : '')
