@@ -11,6 +11,14 @@ bool sampleFinite(const ImuSample& s) {
 }
 }  // namespace
 
+// Definitions of the class constants, for code that takes their address or binds them to a
+// reference (C++14 needs them; in C++17 the constexpr one is implicitly inline).
+const uint32_t OrientationTracker::kCalibrationSamples;
+const uint32_t OrientationTracker::kMaxFailedReads;
+#if __cplusplus < 201703L
+constexpr Scalar OrientationTracker::kMaxDeltaT;
+#endif
+
 OrientationTracker::OrientationTracker(ImuSource& imuSource, Clock& clk, Scalar alphaImuFilter)
     : imu(imuSource), clock(clk), alpha(alphaImuFilter) {}
 
