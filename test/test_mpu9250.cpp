@@ -5,6 +5,7 @@
 #include <cstring>
 #include <string>
 
+#include "ModelSampleSource.h"
 #include "Mpu9250.h"
 #include "SimClock.h"
 #include "SimulatedMpu9250.h"
@@ -375,4 +376,72 @@ TEST(Mpu9250, NotStartedReadsNothing) {
   ImuSample s{};
   EXPECT_FALSE(imu.read(s));
   EXPECT_EQ(rig.chip.transactionCount(), 0u);
+}
+
+namespace {
+
+// Passes everything to the chip except writes to one register, which are acknowledged but lost.
+class LosingBus : public I2cBus {
+ public:
+  LosingBus(I2cBus& inner, uint8_t lost) : inner_(inner), lost_(lost) {}
+  bool writeRegisters(uint8_t a, uint8_t reg, const uint8_t* d, uint8_t n) override {
+    if (reg == lost_) return true;
+    return inner_.writeRegisters(a, reg, d, n);
+  }
+  bool readRegisters(uint8_t a, uint8_t reg, uint8_t* d, uint8_t n) override {
+    return inner_.readRegisters(a, reg, d, n);
+  }
+  void recover() override { inner_.recover(); }
+
+ private:
+  I2cBus& inner_;
+  uint8_t lost_;
+};
+
+}  // namespace
+
+TEST(Mpu9250, ConfigurationThatDoesNotReadBackIsReported) {
+  Rig rig;
+  LosingBus bus(rig.chip, 0x1B);  // GYRO_CONFIG stays 0x00 (±250 °/s)
+  Mpu9250 imu(bus, rig.clock);
+  EXPECT_EQ(imu.begin(), Mpu9250::kConfigMismatch);
+  EXPECT_STREQ(imu.lastError(), "MPU-9250 register 0x1B reads 0x00, written 0x18");
+  ImuSample s{};
+  rig.clock.advanceUs(2000);
+  EXPECT_FALSE(imu.read(s));
+}
+
+TEST(Mpu9250, AtRestThroughTheSensorModelTheMeanIsGravityPlusBias) {
+  SimClock clock;
+  clock.setAutoAdvanceUs(2);
+  SyntheticMotionSettings still;
+  still.initialRestS = 10.0;
+  const SensorModelSettings sensor;
+  ModelSampleSource source{SyntheticMotion(still), SensorModel(sensor)};
+  SimulatedMpu9250 chip(clock, &source);
+  Mpu9250 imu(chip, clock);
+  ASSERT_EQ(imu.begin(), Mpu9250::kOk);
+  const uint64_t missedInSetup = chip.samplesMissed();  // the chip measured while being set up
+  double gyr[3] = {0, 0, 0}, acc[3] = {0, 0, 0};
+  int n = 0;
+  ImuSample s{};
+  while (n < 2000) {
+    clock.advanceUs(100);
+    if (!imu.read(s)) {
+      ASSERT_FALSE(imu.failed()) << imu.lastError();
+      continue;
+    }
+    for (int k = 0; k < 3; ++k) {
+      gyr[k] += static_cast<double>(s.gyr[k]);
+      acc[k] += static_cast<double>(s.acc[k]);
+    }
+    ++n;
+  }
+  const MotionState truth = source.lastTruth();
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(gyr[k] / n, sensor.gyroBiasDps[k], 0.02) << k;
+    EXPECT_NEAR(acc[k] / n, sensor.accelScale[k] * truth.acc_mps2[k] + sensor.accelBiasMps2[k], 0.01)
+        << k;
+  }
+  EXPECT_LE(chip.samplesMissed() - missedInSetup, 1u);  // polled every 0.1 ms: none lost
 }
