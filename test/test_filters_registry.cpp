@@ -8,6 +8,7 @@
 
 #include "BuiltinFilters.h"
 #include "FilterRegistry.h"
+#include "HeadTrackerSettings.h"
 #include "OrientationMath.h"
 
 namespace {
@@ -180,6 +181,35 @@ TEST(ComplementaryFilter, ConvergesToTheTiltFromTheIdentity) {
   rotate(q.back(), z, up);
   EXPECT_LT(up0[1], 0.2f);
   EXPECT_NEAR(up[1], 1.0f, 1e-4f);
+}
+
+TEST(RecommendedFilter, EverySettingIsAnOptionAndReachesTheTracker) {
+  const vrfilters::FilterInfo* f = vrfilters::findFilter("recommended");
+  if (f == nullptr) GTEST_SKIP() << "lib/HeadTracker not built";
+  // One option per HeadTrackerSettings field (all Scalar) plus calibration_samples: a new field
+  // needs a row in RecommendedFilter.cpp.
+  EXPECT_EQ(f->options.size(), sizeof(HeadTrackerSettings) / sizeof(Scalar) + 1);
+  const HeadTrackerSettings defaults;
+  const vrfilters::OptionValues v = vrfilters::resolveOptions(*f, {});
+  EXPECT_DOUBLE_EQ(v.at("tau_acc_s"), static_cast<double>(defaults.tauAccS));
+  EXPECT_DOUBLE_EQ(v.at("tau_bias_motion_s"), static_cast<double>(defaults.tauBiasMotionS));
+  // Level for 5 s, then the accelerometer says the board is tilted 30° (the gyro says nothing
+  // turned): after 3 s more, a 0.2 s tilt time constant has followed it, a 50 s one has not.
+  vrrec::Recording rec;
+  const float tilted[3] = {4.905f, 8.496f, 0.0f};
+  for (int i = 0; i < 800; ++i) {
+    vrrec::RecordingSample s;
+    s.t = 0.01 * i;
+    s.acc[0] = i < 500 ? 0.0 : static_cast<double>(tilted[0]);
+    s.acc[1] = i < 500 ? 9.81 : static_cast<double>(tilted[1]);
+    rec.samples.push_back(s);
+  }
+  float fast[3], slow[3];
+  rotate(vrfilters::runFilter(*f, {{"tau_acc_s", 0.2}, {"tau_acc_rest_s", 0.2}}, rec).back(), tilted, fast);
+  rotate(vrfilters::runFilter(*f, {{"tau_acc_s", 50.0}, {"tau_acc_rest_s", 50.0}}, rec).back(), tilted, slow);
+  // The measured gravity, rotated into the world, should point up (+y).
+  EXPECT_GT(fast[1] / 9.81f, 0.999f);
+  EXPECT_LT(slow[1] / 9.81f, 0.95f);
 }
 
 }  // namespace
