@@ -10,6 +10,7 @@ import { Recorder } from './lib/recorder.js';
 import { SimLauncher } from './lib/sim-launcher.js';
 import { attachTerminal } from './lib/terminal.js';
 import { Bridge } from './lib/bridge.js';
+import { findTeensy } from './lib/port-finder.js';
 
 const log = (text) => { if (process.stderr.writable) process.stderr.write(`bridge: ${text}\n`); };
 // A closed terminal or pipe (e.g. `| head`) must not take the bridge down: stop writing to it.
@@ -34,7 +35,19 @@ async function main() {
 
   let sim = null;
   let portPath = options.port;
+  if (options.auto) {
+    const teensy = await findTeensy();
+    if (teensy) {
+      log(`found a Teensy at ${teensy}; using it (--sim forces the virtual board)`);
+      portPath = teensy;
+    } else {
+      log('no Teensy (USB 16c0:0483) plugged in: starting the virtual board (--port PATH picks a serial device)');
+      options.sim = true;
+    }
+  }
   if (options.sim) {
+    // Whatever ends this process, the virtual board goes with it.
+    process.on('exit', () => { if (sim) sim.stop({ now: true }); });
     sim = new SimLauncher({ bin: options.simBin, args: options.simArgs });
     let partial = '';
     sim.on('stderr', (text) => {
@@ -120,6 +133,9 @@ async function main() {
     link.start();
   });
 }
+
+// The bridge must keep serving: an unexpected error is reported, not fatal.
+process.on('uncaughtException', (err) => log(`unexpected error (still running): ${err.stack ?? err}`));
 
 main().catch((err) => {
   log(`fatal: ${err.stack ?? err}`);

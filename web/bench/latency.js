@@ -115,6 +115,8 @@ async function measure(o, rateHz, browser, dir) {
   await server.stop();
   if (board) await board.stop();
   if (pty) await pty.stop();
+  const simSummary = /vrduino-sim: (stopped.*)/.exec(server.stderr);
+  if (simSummary) process.stderr.write(`  virtual board: ${simSummary[1]}\n`);
 
   const n = result.boardUs.length;
   if (n < 10) throw new Error(`only ${n} timestamped lines reached the page at ${rateHz} Hz`);
@@ -145,6 +147,7 @@ async function measure(o, rateHz, browser, dir) {
     lastTenth: median(delays.slice(-Math.ceil(n / 10)).sort((a, b) => a - b)),
     skipped: lastStatus.skipped ?? 0,
     fps: result.frames / o.duration,
+    boardSecondsPerSecond: n > 1 ? ((result.boardUs.at(-1) - result.boardUs[0] + 2 ** 32) % 2 ** 32) / 1000 / (result.arrivalMs.at(-1) - result.arrivalMs[0]) : 0,
   };
   if (result.applied.length > 0) {
     const a = [...result.applied].sort((x, y) => x - y);
@@ -179,9 +182,9 @@ async function main() {
   const f = (x, d = 2) => (x === undefined ? '-' : x.toFixed(d));
   console.log(`\nboard ${o.board}, page ${o.page}, ${o.duration} s per rate, ${os.cpus().length} CPUs, ${new Date().toISOString()}`);
   console.log('delay = board sample time → arrival in the page, ms, above the fastest line (minimum-offset clock mapping)');
-  console.log('rate Hz | lines/s in page | lost | delay median | p99 | max | abs median | abs p99 | drift ms/min | first→last 10% median | skipped | fps | shown-sample age median / p99');
+  console.log('rate Hz | board s per wall s | lines/s in page | lost | delay median | p99 | max | abs median | abs p99 | drift ms/min | first→last 10% median | skipped | fps | shown-sample age median / p99');
   for (const r of rows) {
-    console.log(`${r.rateHz} | ${f(r.linesPerS, 1)} | ${r.missing} | ${f(r.median)} | ${f(r.p99)} | ${f(r.max)} | ${f(r.absMedian)} | ${f(r.absP99)}`
+    console.log(`${r.rateHz} | ${f(r.boardSecondsPerSecond, 3)} | ${f(r.linesPerS, 1)} | ${r.missing} | ${f(r.median)} | ${f(r.p99)} | ${f(r.max)} | ${f(r.absMedian)} | ${f(r.absP99)}`
       + ` | ${f(r.slopeMsPerMin, 3)} | ${f(r.firstTenth)} → ${f(r.lastTenth)} | ${r.skipped} | ${f(r.fps, 1)} | ${f(r.appliedMedian)} / ${f(r.appliedP99)}`);
   }
 }

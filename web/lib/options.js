@@ -15,6 +15,7 @@ Bridges a VRduino's USB serial port to WebSocket clients and serves the pages on
 Board (pick one; default: find a Teensy by USB id 16c0:0483 and wait for it):
   --port PATH          open this serial device (e.g. /dev/ttyACM0, or a pty)
   --sim                start the virtual board (vrduino-sim --pty) and use it
+  --auto               use a Teensy when one is plugged in at start, else start the virtual board
   --sim-bin PATH       virtual board executable (default: build/vrduino-sim of the repository)
   --replay FILE.csv    with --sim: the virtual board replays this recording instead of synthetic motion
   --sim-arg ARG        with --sim: pass ARG to the virtual board (repeatable)
@@ -43,7 +44,7 @@ function intArg(name, text, min, max) {
 
 export function parseOptions(argv) {
   const o = {
-    port: null, sim: false, simBin: path.join(REPO_DIR, 'build', 'vrduino-sim'), simArgs: [],
+    port: null, sim: false, auto: false, simBin: path.join(REPO_DIR, 'build', 'vrduino-sim'), simArgs: [],
     host: '127.0.0.1', httpPort: 8081, record: null, mode: null, quiet: false, maxLine: 256,
     pollMs: 500, help: false,
   };
@@ -61,6 +62,7 @@ export function parseOptions(argv) {
       case '--help': case '-h': o.help = true; break;
       case '--port': o.port = value(arg); break;
       case '--sim': o.sim = true; break;
+      case '--auto': o.auto = true; break;
       case '--sim-bin': o.simBin = path.resolve(value(arg)); break;
       case '--replay': o.simArgs.push('--replay', path.resolve(value(arg))); break;
       case '--sim-arg': o.simArgs.push(value(arg)); break;
@@ -74,8 +76,8 @@ export function parseOptions(argv) {
       default: throw new UsageError(`unknown option '${arg}'`);
     }
   }
-  if (o.sim && o.port) throw new UsageError('--sim and --port exclude each other');
-  if (!o.sim && o.simArgs.length > 0) throw new UsageError('--replay and --sim-arg need --sim');
+  if ([o.sim, o.auto, o.port !== null].filter(Boolean).length > 1) throw new UsageError('--sim, --auto and --port exclude each other');
+  if (!o.sim && !o.auto && o.simArgs.length > 0) throw new UsageError('--replay and --sim-arg need --sim or --auto');
   if (o.record && o.mode !== null && o.mode !== '6') throw new UsageError('--record needs the RAW mode; drop --mode');
   if (o.record) o.mode = '6';
   return o;

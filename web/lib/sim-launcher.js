@@ -61,12 +61,14 @@ export class SimLauncher extends EventEmitter {
     return this.ptyPath;
   }
 
-  stop() {
+  /** Ends the simulator; `now` removes the pty directory at once (for process exit). */
+  stop({ now = false } = {}) {
     if (this.child) this.child.kill('SIGTERM');
     if (this.dir) {
       const dir = this.dir;
       this.dir = null;
-      setTimeout(() => rmSync(dir, { recursive: true, force: true }), 200).unref();
+      if (now) rmSync(dir, { recursive: true, force: true });
+      else setTimeout(() => rmSync(dir, { recursive: true, force: true }), 200).unref();
     }
   }
 }

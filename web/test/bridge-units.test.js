@@ -92,8 +92,9 @@ test('options: defaults, values, and clear errors', () => {
   assert.equal(o.httpPort, 9000);
   assert.deepEqual(o.simArgs, ['--replay', path.resolve('x.csv')]);
   assert.equal(o.mode, '6');
+  assert.deepEqual(parseOptions(['--auto', '--replay', 'r.csv']).simArgs, ['--replay', path.resolve('r.csv')]);
   for (const bad of [['--http-port', 'x'], ['--http-port', '70000'], ['--port'], ['--sim', '--port', 'p'],
-    ['--replay', 'f'], ['--mode', '8'], ['--wat'], ['--record', 'f', '--mode', '2']]) {
+    ['--replay', 'f'], ['--mode', '8'], ['--auto', '--sim'], ['--auto', '--port', 'p'], ['--wat'], ['--record', 'f', '--mode', '2']]) {
     assert.throws(() => parseOptions(bad), UsageError, bad.join(' '));
   }
 });

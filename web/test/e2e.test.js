@@ -101,7 +101,10 @@ test('visualizer: twins follow the streamed quaternions, buttons change the mode
   assert.ok(angleBetween(snap.twins.QC.displayed, multiply([0, 0, 1, 0], lineQ)) < 1e-6, 'shown turned 180° about y');
   for (const k of ['QG', 'EA', 'QH']) assert.ok(snap.twins[k].updates > 5, `${k} twin driven`);
   assert.match(snap.status, /board: connected · \d+ samples\/s \(\d+ lines\/s\) · mode 2 THREED/);
-  const rates = await page.evaluate(() => [window.vrduinoVisualizer.connection.sampleRate, window.vrduinoVisualizer.connection.rate]);
+  const rates = await until(page, () => {
+    const c = window.vrduinoVisualizer.connection;
+    return c.sampleRate > 20 && [c.sampleRate, c.rate];
+  }, null, 'a sample rate in the status');
   assert.ok(rates[0] > 20 && rates[1] >= 3 * rates[0], `samples/s ${rates[0]}, lines/s ${rates[1]} (4 lines a sample)`);
 
   const flatAck = tap.next((m) => m === '# mode 1 FLAT', 20000, 'FLAT acknowledged');

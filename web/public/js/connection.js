@@ -1,8 +1,10 @@
-// The pages' link to the bridge: a WebSocket to /ws on the page's own host, reconnecting when the
-// bridge restarts; every message is parsed with the shared protocol parser and handed on with its
-// arrival time. Keeps what the status line shows: connection, board state, line rate, stream mode.
+// The pages' link to the bridge: a WebSocket to /ws on the page's own host, held by link-worker.js
+// off the main thread and reconnecting when the bridge restarts. Once per animation frame (and every
+// 50 ms when frames stop) the page takes all lines received since the last time; each is parsed with
+// the shared protocol parser and handed on with its arrival time (stamped in the worker). Keeps what
+// the status line shows: connection, board state, sample and line rate, stream mode.
 // With `?probe=N` in the page URL it also keeps the arrival of the last N timestamped lines
-// (HEAD/RAW: board µs, local ms) for the latency benchmark.
+// (HEAD/RAW: board µs, arrival epoch ms) for the latency benchmark.
 
 import { parseLine, modeOfKind, isCommandByte, STREAM_MODES } from '/shared/protocol.js';
 
@@ -11,18 +13,17 @@ export class BridgeConnection {
     this.url = url;
     this.onLine = onLine;
     this.onOpen = onOpen;
-    this.retryMs = retryMs;
-    this.socket = null;
     this.open = false;
     this.board = 'unknown';      // from the bridge's status lines
     this.bridgeStatus = {};
     this.mode = null;            // stream mode number, from acknowledgements or the line kinds
     this.lines = 0;              // protocol data lines received
-    this.rate = 0;               // data lines per second, counted in the page
+    this.rate = 0;               // data lines per second
     this.sampleRate = 0;         // samples per second: lines per second of the most frequent kind
     this.kindCounts = new Map();
     this.lastMessage = '';
     this.linesAtTick = 0;
+    this.workerDropped = 0;      // lines the worker dropped because the page did not ask for them
     const probe = Number(new URLSearchParams(location.search).get('probe') ?? 0);
     this.probe = probe > 0 ? { capacity: probe, boardUs: [], arrivalMs: [], total: 0 } : null;
     setInterval(() => {
@@ -32,27 +33,41 @@ export class BridgeConnection {
       this.sampleRate = Math.max(0, ...this.kindCounts.values());
       this.kindCounts.clear();
     }, 1000);
-    this.connect();
+
+    this.worker = new Worker(new URL('./link-worker.js', import.meta.url), { type: 'module' });
+    this.worker.onmessage = (event) => this.fromWorker(event.data);
+    this.worker.postMessage({ type: 'connect', url, retryMs });
+    this.pulling = false;
+    this.lastPullMs = 0;
+    const onFrame = () => { this.pull(); requestAnimationFrame(onFrame); };
+    requestAnimationFrame(onFrame);
+    setInterval(() => { if (performance.now() - this.lastPullMs > 50) this.pull(); }, 50);
   }
 
-  connect() {
-    const socket = new WebSocket(this.url);
-    this.socket = socket;
-    socket.onopen = () => {
+  /** Asks the worker for the lines received since the last time (one request at a time). */
+  pull() {
+    if (this.pulling) return;
+    this.pulling = true;
+    this.lastPullMs = performance.now();
+    this.worker.postMessage({ type: 'pull' });
+  }
+
+  fromWorker(m) {
+    if (m.type === 'open') {
       this.open = true;
       this.onOpen();
-    };
-    socket.onclose = () => {
+    } else if (m.type === 'close') {
       this.open = false;
       this.board = 'unknown';
-      setTimeout(() => this.connect(), this.retryMs);
-    };
-    socket.onerror = () => {};
-    socket.onmessage = (event) => this.receive(event.data);
+    } else if (m.type === 'lines') {
+      this.pulling = false;
+      this.workerDropped = m.dropped;
+      for (const [text, arrivalEpochMs] of m.lines) this.receive(text, arrivalEpochMs - performance.timeOrigin);
+    }
   }
 
-  receive(text) {
-    const arrivalMs = performance.now();
+  /** One line; arrivalMs on this page's performance.now() clock. */
+  receive(text, arrivalMs) {
     const parsed = parseLine(text);
     if (!parsed) return;
     if (parsed.kind === 'MESSAGE') {
@@ -84,7 +99,7 @@ export class BridgeConnection {
   /** Sends one protocol command byte to the board (others are not sent). */
   send(byte) {
     if (!isCommandByte(byte) || !this.open) return false;
-    this.socket.send(byte);
+    this.worker.postMessage({ type: 'send', byte });
     return true;
   }
 
