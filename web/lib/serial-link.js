@@ -14,6 +14,8 @@ import { SerialPort } from 'serialport';
 import { LineSplitter } from './line-splitter.js';
 import { findTeensy } from './port-finder.js';
 
+const AUTO_TARGET = 'a Teensy (USB 16c0:0483): plug in the VRduino, or run with --sim for the virtual board';
+
 function realDevice(path) {
   try { return realpathSync(path); } catch { return null; }
 }
@@ -46,7 +48,7 @@ export class SerialLink extends EventEmitter {
 
   start() {
     this.stopped = false;
-    this.emit('waiting', this.path ?? 'a Teensy (USB 16c0:0483)');
+    this.emit('waiting', this.path ?? AUTO_TARGET);
     this.poll();
   }
 
@@ -133,7 +135,7 @@ export class SerialLink extends EventEmitter {
     port.removeAllListeners('data');
     this.emit('disconnected', path, reason);
     if (!this.stopped) {
-      this.emit('waiting', this.path ?? 'a Teensy (USB 16c0:0483)');
+      this.emit('waiting', this.path ?? AUTO_TARGET);
       this.schedule();
     }
   }

@@ -5,12 +5,16 @@
 // are therefore underestimated by the minimum transport delay (≈ 0.2–2 ms here), which is the price of
 // not sharing a clock with the board. The board's uint32 µs counter is unwrapped (it wraps every
 // 71.6 min). Clock drift is not modelled: a real board's crystal may drift tens of ppm, which is why
-// `windowMs` lets the minimum be taken over recent lines only.
+// `windowMs` lets the minimum be taken over recent lines only. When the board restarts (its counter
+// jumps back, not by a wrap) or every line stays later than `restartAfterMs` for `restartLines` lines
+// (another board, or a board whose clock fell behind), the mapping starts over.
 
 export class MinOffsetClock {
   /** @param windowMs forget offsets older than this (0 = keep the global minimum forever) */
-  constructor({ windowMs = 0 } = {}) {
+  constructor({ windowMs = 0, restartAfterMs = 1000, restartLines = 100 } = {}) {
     this.windowMs = windowMs;
+    this.restartAfterMs = restartAfterMs;
+    this.restartLines = restartLines;
     this.reset();
   }
 
@@ -20,6 +24,8 @@ export class MinOffsetClock {
     this.minOffsetMs = Infinity;
     this.minOffsetAtMs = -Infinity;
     this.count = 0;
+    this.lateRun = 0;
+    this.restarts = this.restarts ?? 0;
   }
 
   /** Board µs (uint32) → unwrapped board time in ms. */
@@ -33,6 +39,9 @@ export class MinOffsetClock {
 
   /** Feeds one line's board time and its local arrival time; returns the line's delay in ms. */
   observe(boardUs, arrivalMs) {
+    if (this.lastBoardUs !== null && boardUs < this.lastBoardUs && this.lastBoardUs - boardUs <= 2 ** 31) {
+      this.restart(); // the counter went back without wrapping: the board restarted
+    }
     const boardMs = this.unwrapMs(boardUs);
     const offset = arrivalMs - boardMs;
     const expired = this.windowMs > 0 && arrivalMs - this.minOffsetAtMs > this.windowMs;
@@ -41,7 +50,19 @@ export class MinOffsetClock {
       this.minOffsetAtMs = arrivalMs;
     }
     this.count += 1;
-    return offset - this.minOffsetMs;
+    const delay = offset - this.minOffsetMs;
+    this.lateRun = delay > this.restartAfterMs ? this.lateRun + 1 : 0;
+    if (this.lateRun >= this.restartLines) {
+      this.restart();
+      return this.observe(boardUs, arrivalMs);
+    }
+    return delay;
+  }
+
+  restart() {
+    const restarts = this.restarts + 1;
+    this.reset();
+    this.restarts = restarts;
   }
 
   /** Local time (ms) at which the board time `boardUs` happened, per the current offset. */

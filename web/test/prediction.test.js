@@ -94,3 +94,19 @@ test('minimum-offset clock: delays above the fastest line, across the counter wr
   assert.deepEqual(seen.slice(1), [0, 7, 0, 28, 1]);
   assert.ok(Math.abs(clock.toLocalMs((4294967000 + 5000) >>> 0) - (1000 + 5 + 2)) < 1e-6);
 });
+
+test('minimum-offset clock starts over when the board restarts or stays late', () => {
+  const clock = new MinOffsetClock({ restartAfterMs: 1000, restartLines: 5 });
+  for (let i = 0; i < 10; i++) clock.observe(5e6 + i * 1e4, 100 + i * 10 + 2);
+  assert.equal(clock.restarts, 0);
+  // Board reset: its counter starts again near 0; the new lines are not seen as 5 s late.
+  assert.equal(clock.observe(1000, 300), 0);
+  assert.equal(clock.restarts, 1);
+  assert.ok(Math.abs(clock.observe(11000, 311) - 1) < 1e-9);
+  // A board whose clock fell 3 s behind: after 5 late lines the mapping follows it.
+  const late = [];
+  for (let i = 0; i < 8; i++) late.push(clock.observe(21000 + i * 1e4, 3400 + i * 10));
+  assert.ok(late[0] > 1000, 'first late lines report their lateness');
+  assert.equal(clock.restarts, 2);
+  assert.ok(late.at(-1) < 1, `then the delay is measured anew (${late.at(-1)})`);
+});
