@@ -66,12 +66,12 @@ bool isFilterOption(const std::string& name) {
 
 std::string describeFilters() {
   std::ostringstream out;
-  out << "Filters (--filter NAME; default " << defaultFilterName() << "):\n";
+  out << "Filters and their settings (--OPTION VALUE):\n";
   for (const FilterInfo& f : filterRegistry()) {
-    out << "  " << f.name << "\n      " << f.description << "\n";
+    out << "\n  " << f.name << "\n      " << f.description << "\n";
     for (const FilterOption& o : f.options) {
-      out << "      --" << o.name << " VALUE   " << o.description << " [" << o.unit << "; default "
-          << o.defaultValue << ", range " << o.minValue << " to " << o.maxValue << "]\n";
+      out << "    --" << o.name << " VALUE   [" << o.unit << "; default " << o.defaultValue << "; " << o.minValue
+          << " to " << o.maxValue << "]\n        " << o.description << "\n";
     }
   }
   return out.str();

@@ -31,6 +31,7 @@ struct UsageError : std::runtime_error {
 
 int run(int argc, char** argv) {
   std::string filterName = vrfilters::defaultFilterName();
+  const std::string usage = std::string(kUsage) + "Without --filter: " + filterName + ".\n\n" + vrfilters::describeFilters();
   std::string input;
   vrfilters::OptionValues given;
   std::vector<std::string> givenNames;
@@ -52,7 +53,7 @@ int run(int argc, char** argv) {
       return argv[++i];
     };
     if (arg == "--help" || arg == "-h") {
-      std::cout << kUsage << vrfilters::describeFilters();
+      std::cout << usage;
       return 0;
     } else if (arg == "--filter") {
       filterName = needValue();
