@@ -14,9 +14,9 @@ using headtracker::lowPassGain;
 using headtracker::set3;
 
 namespace {
-const Scalar kMinAccSquared = 1e-6f;
-const Scalar kStartupMinS = 0.005f;  // shortest tilt time constant of the start-up ramp, s  // (1 mm/s²)²: below this the accelerometer gives no direction
-
+const Scalar kMinAccSquared = 1e-6f;   // (1 mm/s²)²: below this the accelerometer gives no direction
+const Scalar kStartupMinS = 0.005f;    // shortest tilt time constant of the start-up ramp, s
+const Scalar kMaxBlockTurnRad = 0.3f;  // largest mean turn per block the accelerometer mean is corrected for
 }  // namespace
 
 HeadTracker::HeadTracker(const HeadTrackerSettings& settings)
@@ -40,8 +40,8 @@ void HeadTracker::reset() {
   set3(correctionSumRad_, 0.0f, 0.0f, 0.0f);
   recoveryLeftS_ = 0.0f;
   sinceStartS_ = 0.0f;
-  set3(accWorldSum_, 0.0f, 0.0f, 0.0f);
-  accWorldCount_ = 0;
+  set3(accSensorSum_, 0.0f, 0.0f, 0.0f);
+  accCount_ = 0;
   blockSamples_ = 0;
 }
 
@@ -135,10 +135,9 @@ void HeadTracker::update(const Scalar gyrDps[3], const Scalar accMps2[3], Scalar
   // Gravity: the sample in world coordinates, summed over the block; the low-pass filter and the
   // correction run once per block (slowStep), which at time constants of seconds is the same.
   if (accFinite && acc2 >= accMin2_ && acc2 <= accMax2_ && !anyAtOrBeyond(accMps2, settings_.accSaturationMps2)) {
-    Scalar accWorld[3];
-    headtracker::rotate3(q_, accMps2, accWorld);
-    for (int i = 0; i < 3; ++i) accWorldSum_[i] += accWorld[i];
-    ++accWorldCount_;
+    // Summed in sensor coordinates; slowStep() rotates the block mean into the world once.
+    for (int i = 0; i < 3; ++i) accSensorSum_[i] += accMps2[i];
+    ++accCount_;
   }
   if (gyrOk && accFinite) rest_.add(gyrDps, accMps2, acc2);
   blockS_ += deltaT;
@@ -146,17 +145,43 @@ void HeadTracker::update(const Scalar gyrDps[3], const Scalar accMps2[3], Scalar
   if (blockS_ >= settings_.slowPeriodS) slowStep();
 }
 
+void HeadTracker::accelerometerBlockMeanWorld(Scalar out[3]) const {
+  // Sample i of the block was measured in the orientation q_i = q ⊗ exp(−θ_i), θ_i the rotation
+  // (sensor frame) from sample i to the end of the block, so its world value is
+  // R(q)·(a_i − θ_i × a_i) to first order in θ_i. Summed: R(q)·(ā − θ̄ × ā) with θ̄ the mean
+  // rotation still to come, ω̄·(T − dt)/2 for the block's mean rate ω̄ (the last sample has θ = 0).
+  // What this leaves out is second order in the block's rotation angle Θ: below Θ²/12 of g, 0.05°
+  // at 600 °/s in 10 ms blocks, and only while turning that fast. It saves the rotation of every
+  // sample (about 40 float operations per sample on a core without FPU).
+  const Scalar inv = 1.0f / static_cast<Scalar>(accCount_);
+  Scalar a[3];
+  for (int i = 0; i < 3; ++i) a[i] = accSensorSum_[i] * inv;
+  if (rest_.blockCount() > 0 && blockSamples_ > 1) {
+    const Scalar* g = rest_.blockGyroMean();
+    const Scalar* b = bias_.bias();
+    const Scalar k = 0.5f * vrmath::kRadPerDeg * (blockS_ - blockS_ / static_cast<Scalar>(blockSamples_));
+    const Scalar t[3] = {(g[0] - b[0]) * k, (g[1] - b[1]) * k, (g[2] - b[2]) * k};
+    // Beyond a few tenths of a radian per block (absurd rates, NaN) the first order is no use.
+    if (!anyAtOrBeyond(t, kMaxBlockTurnRad)) {
+      const Scalar ax = a[0], ay = a[1], az = a[2];
+      a[0] = ax - (t[1] * az - t[2] * ay);
+      a[1] = ay - (t[2] * ax - t[0] * az);
+      a[2] = az - (t[0] * ay - t[1] * ax);
+    }
+  }
+  headtracker::rotate3(q_, a, out);
+}
+
 void HeadTracker::slowStep() {
   rest_.endBlock(blockS_);
   const Scalar gain = lowPassGain(blockS_, tiltInverseTau());
-  if (accWorldCount_ > 0) {
-    const Scalar inv = 1.0f / static_cast<Scalar>(accWorldCount_);
+  if (accCount_ > 0) {
     Scalar mean[3], correction[3];
-    for (int i = 0; i < 3; ++i) mean[i] = accWorldSum_[i] * inv;
+    accelerometerBlockMeanWorld(mean);
     // When samples were left out, the block carries only their share of the time.
-    const Scalar blockGain = accWorldCount_ == blockSamples_
+    const Scalar blockGain = accCount_ == blockSamples_
                                  ? gain
-                                 : gain * static_cast<Scalar>(accWorldCount_) * (1.0f / static_cast<Scalar>(blockSamples_));
+                                 : gain * static_cast<Scalar>(accCount_) * (1.0f / static_cast<Scalar>(blockSamples_));
     tilt_.update(q_, mean, blockGain, correction);
     for (int i = 0; i < 3; ++i) correctionSumRad_[i] += correction[i];
   }
@@ -173,7 +198,7 @@ void HeadTracker::slowStep() {
   if (sinceStartS_ < settings_.tauAccS) sinceStartS_ += blockS_;
   blockS_ = 0.0f;
   set3(correctionSumRad_, 0.0f, 0.0f, 0.0f);
-  set3(accWorldSum_, 0.0f, 0.0f, 0.0f);
-  accWorldCount_ = 0;
+  set3(accSensorSum_, 0.0f, 0.0f, 0.0f);
+  accCount_ = 0;
   blockSamples_ = 0;
 }

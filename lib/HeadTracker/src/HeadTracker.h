@@ -55,6 +55,7 @@ class HeadTracker {
   void integrateGyro(const Scalar gyrDps[3], Scalar deltaT);
   void renormalise();
   void slowStep();
+  void accelerometerBlockMeanWorld(Scalar out[3]) const;
   Scalar tiltInverseTau() const;
 
   HeadTrackerSettings settings_;
@@ -69,8 +70,8 @@ class HeadTracker {
   // Slow-part bookkeeping.
   Scalar blockS_;
   Scalar correctionSumRad_[3];
-  Scalar accWorldSum_[3];  // usable accelerometer samples of the block, world frame
-  int accWorldCount_;
+  Scalar accSensorSum_[3];  // usable accelerometer samples of the block, sensor frame
+  int accCount_;
   int blockSamples_;
   Scalar recoveryLeftS_;
   Scalar sinceStartS_;  // time since the first sample, up to tauAccS (start-up ramp)
