@@ -1,6 +1,7 @@
 // The serial port over stdin/stdout: command bytes in, the board's lines out (blocking, so a slow
 // reader slows the simulation down instead of losing lines).
 #include <poll.h>
+#include <termios.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -11,6 +12,20 @@ namespace {
 
 class StdioPort : public HostPort {
  public:
+  // On a terminal, every key is sent at once (no Enter needed, no echo); Ctrl-C still stops.
+  StdioPort() {
+    if (isatty(STDIN_FILENO) && tcgetattr(STDIN_FILENO, &saved_) == 0) {
+      termios t = saved_;
+      t.c_lflag &= static_cast<tcflag_t>(~(ICANON | ECHO));
+      t.c_cc[VMIN] = 1;
+      t.c_cc[VTIME] = 0;
+      restore_ = tcsetattr(STDIN_FILENO, TCSANOW, &t) == 0;
+    }
+  }
+  ~StdioPort() override {
+    if (restore_) tcsetattr(STDIN_FILENO, TCSANOW, &saved_);
+  }
+
   void receive(std::string& in, int64_t timeoutUs) override {
     if (inputClosed_) {
       if (timeoutUs > 0) usleep(static_cast<useconds_t>(timeoutUs));
@@ -49,6 +64,8 @@ class StdioPort : public HostPort {
 
  private:
   bool inputClosed_ = false;
+  termios saved_{};
+  bool restore_ = false;
 };
 
 }  // namespace

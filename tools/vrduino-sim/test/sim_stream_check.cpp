@@ -2,7 +2,8 @@
 // `vrduino-sim --stdio --fast`, sends command bytes on its stdin and checks the lines on its stdout
 // against docs/protocol.md: the mode acknowledgements, every mode's line format, INFO's sample rate
 // (≈ 1000 per simulated second), unit-length QC quaternions, garbage bytes ignored, and `r`
-// resetting the estimates. Then SIGTERM must end it cleanly (exit status 0).
+// resetting the estimates. Then SIGTERM must end it cleanly (exit status 0). Also --pty (open, close,
+// reopen) and --eeprom (a calibration stored by one run is found by the next).
 //
 // Usage: sim_stream_check PATH/TO/vrduino-sim WORK_DIR
 // The reset check replays a recording it writes into WORK_DIR: 3 s at rest, then a steady turn about
@@ -431,6 +432,45 @@ void checkPty(const std::string& exe, const std::string& dir) {
   if (lstat(link.c_str(), &st) == 0) fail("the pty link was not removed at exit");
 }
 
+// The '#' lines of a run of `seconds` simulated seconds with the EEPROM in path.
+std::vector<std::string> messagesOfRun(const std::string& exe, const std::string& path, const char* seconds) {
+  SimProcess sim(exe, {"--stdio", "--fast", "--quiet", "--duration", seconds, "--eeprom", path});
+  std::vector<std::string> messages;
+  std::string line;
+  while (sim.readLine(line)) {
+    if (line.rfind("# ", 0) == 0) messages.push_back(line);
+  }
+  const int status = sim.stop();
+  if (status != 0) fail("vrduino-sim --duration did not end with status 0 (status " + std::to_string(status) + ")");
+  return messages;
+}
+
+void checkEeprom(const std::string& exe, const std::string& dir) {
+  std::fprintf(stderr, "-- --eeprom: the calibration stored by one run is found by the next\n");
+  const std::string path = dir + "/eeprom-check.bin";
+  unlink(path.c_str());
+  const std::vector<std::string> first = messagesOfRun(exe, path, "3");
+  std::ifstream f(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  if (bytes.size() != 2048) {
+    fail("the EEPROM file has " + std::to_string(bytes.size()) + " bytes, expected 2048");
+    return;
+  }
+  if (bytes.find_first_not_of('\xff') == std::string::npos) fail("the sketch stored nothing in the EEPROM file");
+  const std::vector<std::string> second = messagesOfRun(exe, path, "3");
+  bool loaded = false;
+  for (const std::string& m : second) {
+    bool inFirst = false;
+    for (const std::string& n : first) inFirst = inFirst || n == m;
+    if (!inFirst && m.find("EEPROM") != std::string::npos) {
+      note("second run: " + m);
+      loaded = true;
+    }
+  }
+  if (!loaded) fail("the second run did not report the calibration found in the EEPROM file");
+  unlink(path.c_str());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -442,6 +482,7 @@ int main(int argc, char** argv) {
   checkModes(argv[1]);
   checkReset(argv[1], argv[2]);
   checkPty(argv[1], argv[2]);
+  checkEeprom(argv[1], argv[2]);
   if (failures) {
     std::fprintf(stderr, "%d check(s) failed\n", failures);
     return 1;
