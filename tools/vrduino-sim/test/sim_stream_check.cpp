@@ -471,6 +471,36 @@ void checkEeprom(const std::string& exe, const std::string& dir) {
   unlink(path.c_str());
 }
 
+// The sketch's handling of a missing IMU and of a stuck bus, through the real Wire adapter.
+void checkImuFaults(const std::string& exe) {
+  std::fprintf(stderr, "-- --imu absent / stuck: error lines and retries, bus clearing\n");
+  {
+    SimProcess sim(exe, {"--stdio", "--fast", "--quiet", "--duration", "5", "--imu", "absent"});
+    std::string line;
+    int errors = 0, data = 0;
+    while (sim.readLine(line)) {
+      if (line.rfind("# ERROR", 0) == 0) ++errors;
+      else if (line.rfind("# ", 0) != 0) ++data;
+    }
+    note("absent IMU: " + std::to_string(errors) + " error lines, " + std::to_string(data) + " data lines in 5 s");
+    if (errors < 2) fail("a missing IMU did not give repeated '# ERROR' lines (retries)");
+    if (data > 0) fail("a missing IMU still produced data lines");
+    if (sim.stop() != 0) fail("vrduino-sim --imu absent did not end cleanly");
+  }
+  {
+    SimProcess sim(exe, {"--stdio", "--fast", "--quiet", "--duration", "5", "--imu", "stuck"});
+    std::string line;
+    std::vector<double> v;
+    double rate = 0;
+    while (sim.readLine(line)) {
+      if (numbersAfter(line, "nReads/sec:", 1, v)) rate = v[0];
+    }
+    note("stuck bus at start: last nReads/sec " + std::to_string(static_cast<long>(rate)));
+    if (rate < 950) fail("after a stuck bus at start the filter rate is " + std::to_string(rate) + ", not about 1000");
+    if (sim.stop() != 0) fail("vrduino-sim --imu stuck did not end cleanly");
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -483,6 +513,7 @@ int main(int argc, char** argv) {
   checkReset(argv[1], argv[2]);
   checkPty(argv[1], argv[2]);
   checkEeprom(argv[1], argv[2]);
+  checkImuFaults(argv[1]);
   if (failures) {
     std::fprintf(stderr, "%d check(s) failed\n", failures);
     return 1;
