@@ -129,7 +129,7 @@ async function measure(o, rateHz, browser, dir) {
     offsets.push(result.arrivalMs[i] - (wraps * 2 ** 32 + result.boardUs[i]) / 1000);
     times.push((result.arrivalMs[i] - result.arrivalMs[0]) / 1000);
   }
-  const minOffset = Math.min(...offsets);
+  const minOffset = offsets.reduce((a, b) => Math.min(a, b), Infinity);
   const delays = offsets.map((x) => x - minOffset);
   const sorted = [...delays].sort((a, b) => a - b);
   // Lines lost: gaps in the board time (nominal step 1/rate).

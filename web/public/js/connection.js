@@ -82,6 +82,7 @@ export class BridgeConnection {
       return;
     }
     this.lines += 1;
+    if (parsed.kind === 'INFO_RATE') this.boardReadRate = parsed.values[0];
     this.kindCounts.set(parsed.kind, (this.kindCounts.get(parsed.kind) ?? 0) + 1);
     const mode = modeOfKind(parsed.kind);
     if (mode !== null) this.mode = mode;
@@ -109,7 +110,8 @@ export class BridgeConnection {
     const mode = this.mode === null ? '?' : `${this.mode} ${STREAM_MODES[this.mode]}`;
     const s = this.bridgeStatus;
     const dropped = Number(s.garbage ?? 0) + Number(s.overlong ?? 0);
-    return `board: ${this.board} · ${this.sampleRate} samples/s (${this.rate} lines/s) · mode ${mode}`
+    const reads = this.mode === 0 && this.boardReadRate !== undefined ? ` · board filters ${this.boardReadRate} samples/s` : '';
+    return `board: ${this.board} · ${this.sampleRate} samples/s (${this.rate} lines/s) · mode ${mode}${reads}`
       + (dropped > 0 ? ` · dropped ${dropped}` : '') + (this.lastMessage ? ` · “${this.lastMessage}”` : '');
   }
 }
