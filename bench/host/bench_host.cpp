@@ -96,13 +96,19 @@ bool loadCsv(const std::string& path, std::vector<RecordedSample>& out, std::str
       const size_t c = static_cast<size_t>(column[k]);
       char* end = nullptr;
       v[k] = c < fields.size() ? std::strtod(fields[c].c_str(), &end) : 0.0;
-      if (c >= fields.size() || end == fields[c].c_str()) {
+      const bool whole = c < fields.size() && end != fields[c].c_str() &&
+                         std::strspn(end, " \t\r") == std::strlen(end);
+      if (!whole) {
         error = path + ":" + std::to_string(lineNo) + ": column " + names[k] + " is not a number";
         return false;
       }
     }
+    if (!(v[0] >= 0.0 && v[0] < 1e12)) {
+      error = path + ":" + std::to_string(lineNo) + ": t_s must be a non-negative time in seconds";
+      return false;
+    }
     RecordedSample s;
-    s.timeUs = static_cast<uint32_t>(static_cast<uint64_t>(std::llround(v[0] * 1e6)));
+    s.timeUs = static_cast<uint32_t>(static_cast<uint64_t>(std::llround(v[0] * 1e6)));  // wraps like micros()
     for (int k = 0; k < 3; ++k) {
       s.gyr[k] = static_cast<Scalar>(v[1 + k]);
       s.acc[k] = static_cast<Scalar>(v[4 + k]);
