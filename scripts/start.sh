@@ -27,20 +27,8 @@ echo "start: building the virtual board"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build build --target vrduino-sim -j"$(nproc 2>/dev/null || echo 2)" >/dev/null
 
-if [ "$choice" = auto ]; then
-  teensy=$(cd web && node --input-type=module -e \
-    "import { findTeensy } from './lib/port-finder.js'; console.log((await findTeensy()) ?? '')")
-  if [ -n "$teensy" ]; then
-    echo "start: found a VRduino at $teensy (use --sim for the virtual board instead)"
-    choice=board
-  else
-    echo "start: no VRduino plugged in: starting the virtual board (plug one in and run with --board to use it)"
-    choice=sim
-  fi
-fi
-
-if [ "$choice" = sim ]; then
-  exec node web/server.js --sim ${pass[@]+"${pass[@]}"}
-else
-  exec node web/server.js ${pass[@]+"${pass[@]}"}
-fi
+case "$choice" in
+  auto) exec node web/server.js --auto ${pass[@]+"${pass[@]}"} ;;   # the board if one is plugged in
+  sim) exec node web/server.js --sim ${pass[@]+"${pass[@]}"} ;;
+  board) exec node web/server.js ${pass[@]+"${pass[@]}"} ;;
+esac
