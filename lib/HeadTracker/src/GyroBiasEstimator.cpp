@@ -17,10 +17,7 @@ GyroBiasEstimator::GyroBiasEstimator(const HeadTrackerSettings& s)
   for (int i = 0; i < 6; ++i) rows1_[i] = rows2_[i] = 0.0f;
 }
 
-void GyroBiasEstimator::trackOrientation(const Quaternion& q, Scalar gain) {
-  const Scalar w = q.q[0], x = q.q[1], y = q.q[2], z = q.q[3];
-  const Scalar rows[6] = {1.0f - 2.0f * (y * y + z * z), 2.0f * (x * y - w * z), 2.0f * (x * z + w * y),
-                          2.0f * (x * z - w * y),        2.0f * (y * z + w * x), 1.0f - 2.0f * (x * x + y * y)};
+void GyroBiasEstimator::trackOrientation(const Scalar rows[6], Scalar gain) {
   for (int i = 0; i < 6; ++i) {
     rows1_[i] += gain * (rows[i] - rows1_[i]);
     rows2_[i] += gain * (rows1_[i] - rows2_[i]);

@@ -32,9 +32,9 @@ class GyroBiasEstimator {
   // gyro (used when a rest begins), blockS the block's length.
   void updateAtRest(const Scalar blockMeanDps[3], const Scalar lowPassDps[3], Scalar blockS);
 
-  // Every block: feeds the orientation into the low-pass filter of its horizontal rows; gain is
-  // the tilt corrector's per-stage gain for a step of the block's length.
-  void trackOrientation(const Quaternion& q, Scalar gain);
+  // Every block: feeds the horizontal rows of the orientation (horizontalRows()) into their
+  // low-pass filter; gain is the tilt corrector's per-stage gain for a step of the block's length.
+  void trackOrientation(const Scalar rows[6], Scalar gain);
 
   // A block in motion: correctionWorldRad the tilt correction applied over the block, in world
   // coordinates (rad; the y component is 0), blockS its length.

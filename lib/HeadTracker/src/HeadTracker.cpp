@@ -16,11 +16,11 @@ using headtracker::set3;
 namespace {
 const Scalar kMinAccSquared = 1e-6f;   // (1 mm/s²)²: below this the accelerometer gives no direction
 const Scalar kStartupMinS = 0.005f;    // shortest tilt time constant of the start-up ramp, s
-const Scalar kMaxBlockTurnRad = 0.3f;  // largest mean turn per block the accelerometer mean is corrected for
+const Scalar kMaxBlockTurnRad = 0.5f;  // largest mean turn per block the accelerometer mean is corrected for
 }  // namespace
 
 HeadTracker::HeadTracker(const HeadTrackerSettings& settings)
-    : settings_(settings), rest_(settings), bias_(settings), initialised_(false) {
+    : settings_(settings), rest_(settings), bias_(settings), sensitivity_(settings), initialised_(false) {
   invTauAcc_ = inverseTimeConstant(settings_.tauAccS);
   invTauAccRest_ = inverseTimeConstant(settings_.tauAccRestS);
   invTauAccRecovery_ = inverseTimeConstant(settings_.tauAccRecoveryS);
@@ -36,6 +36,7 @@ void HeadTracker::reset() {
   initialised_ = false;
   tilt_.reset(settings_.gravityMps2);
   rest_.reset();
+  sensitivity_.clearRegressor();
   blockS_ = 0.0f;
   set3(correctionSumRad_, 0.0f, 0.0f, 0.0f);
   recoveryLeftS_ = 0.0f;
@@ -145,7 +146,7 @@ void HeadTracker::update(const Scalar gyrDps[3], const Scalar accMps2[3], Scalar
   if (blockS_ >= settings_.slowPeriodS) slowStep();
 }
 
-void HeadTracker::accelerometerBlockMeanWorld(Scalar out[3]) const {
+void HeadTracker::accelerometerBlockMeanWorld(const Scalar* rateRadPerS, Scalar out[3]) const {
   // Sample i of the block was measured in the orientation q_i = q ⊗ exp(−θ_i), θ_i the rotation
   // (sensor frame) from sample i to the end of the block, so its world value is
   // R(q)·(a_i − θ_i × a_i) to first order in θ_i. Summed: R(q)·(ā − θ̄ × ā) with θ̄ the mean
@@ -156,41 +157,80 @@ void HeadTracker::accelerometerBlockMeanWorld(Scalar out[3]) const {
   const Scalar inv = 1.0f / static_cast<Scalar>(accCount_);
   Scalar a[3];
   for (int i = 0; i < 3; ++i) a[i] = accSensorSum_[i] * inv;
-  if (rest_.blockCount() > 0 && blockSamples_ > 1) {
-    const Scalar* g = rest_.blockGyroMean();
-    const Scalar* b = bias_.bias();
-    const Scalar k = 0.5f * vrmath::kRadPerDeg * (blockS_ - blockS_ / static_cast<Scalar>(blockSamples_));
-    const Scalar t[3] = {(g[0] - b[0]) * k, (g[1] - b[1]) * k, (g[2] - b[2]) * k};
-    // Beyond a few tenths of a radian per block (absurd rates, NaN) the first order is no use.
-    if (!anyAtOrBeyond(t, kMaxBlockTurnRad)) {
-      const Scalar ax = a[0], ay = a[1], az = a[2];
-      a[0] = ax - (t[1] * az - t[2] * ay);
-      a[1] = ay - (t[2] * ax - t[0] * az);
-      a[2] = az - (t[0] * ay - t[1] * ax);
-    }
+  if (rateRadPerS && blockSamples_ > 1) {
+    const Scalar k = 0.5f * (blockS_ - blockS_ / static_cast<Scalar>(blockSamples_));
+    const Scalar t[3] = {rateRadPerS[0] * k, rateRadPerS[1] * k, rateRadPerS[2] * k};
+    const Scalar ax = a[0], ay = a[1], az = a[2];
+    a[0] = ax - (t[1] * az - t[2] * ay);
+    a[1] = ay - (t[2] * ax - t[0] * az);
+    a[2] = az - (t[0] * ay - t[1] * ax);
   }
   headtracker::rotate3(q_, a, out);
 }
 
+void HeadTracker::applySensitivity(const Scalar rateRadPerS[3]) {
+  // The block's rotation error Ê·ω̄·T (sensor frame), turned into the world; only its horizontal
+  // part is applied, as a small rotation about a horizontal world axis (a few hundredths of a
+  // degree per block; renormalise() follows). The tilt corrections teach Ê's effect on the
+  // horizontal part only: its vertical part (heading) is not observed directly, and on real
+  // sensors the accelerometer's own scale and axis errors bias it, so applying it made the
+  // heading drift worse on BROAD (docs/head-tracker.md).
+  Scalar e[3];
+  sensitivity_.apply(rateRadPerS, e);
+  const Scalar s = 0.5f * blockS_;
+  const Scalar h[3] = {e[0] * s, e[1] * s, e[2] * s};
+  Scalar hw[3];
+  headtracker::rotate3(q_, h, hw);
+  const Scalar hx = hw[0], hz = hw[2];
+  // q ← (1, hx, 0, hz) ⊗ q, first order in the half angle.
+  const Scalar w = q_.q[0], x = q_.q[1], y = q_.q[2], z = q_.q[3];
+  q_.q[0] = w - hx * x - hz * z;
+  q_.q[1] = x + hx * w - hz * y;
+  q_.q[2] = y + hz * x - hx * z;
+  q_.q[3] = z + hz * w + hx * y;
+}
+
 void HeadTracker::slowStep() {
   rest_.endBlock(blockS_);
+  // The block's mean rate, bias removed (rad/s); not used beyond kMaxBlockTurnRad per block
+  // (absurd rates, NaN), where first-order corrections are no use.
+  Scalar rate[3];
+  const Scalar* blockRate = nullptr;
+  if (rest_.blockCount() > 0) {
+    const Scalar* g = rest_.blockGyroMean();
+    const Scalar* b = bias_.bias();
+    for (int i = 0; i < 3; ++i) rate[i] = (g[i] - b[i]) * vrmath::kRadPerDeg;
+    const Scalar turn[3] = {rate[0] * blockS_, rate[1] * blockS_, rate[2] * blockS_};
+    if (!anyAtOrBeyond(turn, kMaxBlockTurnRad)) blockRate = rate;
+  }
+  const bool learnSensitivity = sensitivity_.enabled() && blockRate;
+  if (blockRate && sensitivity_.active()) applySensitivity(blockRate);
   const Scalar gain = lowPassGain(blockS_, tiltInverseTau());
+  Scalar blockGain = 0.0f;
   if (accCount_ > 0) {
     Scalar mean[3], correction[3];
-    accelerometerBlockMeanWorld(mean);
+    accelerometerBlockMeanWorld(blockRate, mean);
     // When samples were left out, the block carries only their share of the time.
-    const Scalar blockGain = accCount_ == blockSamples_
-                                 ? gain
-                                 : gain * static_cast<Scalar>(accCount_) * (1.0f / static_cast<Scalar>(blockSamples_));
+    blockGain = accCount_ == blockSamples_
+                    ? gain
+                    : gain * static_cast<Scalar>(accCount_) * (1.0f / static_cast<Scalar>(blockSamples_));
     tilt_.update(q_, mean, blockGain, correction);
     for (int i = 0; i < 3; ++i) correctionSumRad_[i] += correction[i];
   }
-  bias_.trackOrientation(q_, gain);
+  Scalar rows[6];
+  headtracker::horizontalRows(q_, rows);
+  bias_.trackOrientation(rows, gain);
+  if (learnSensitivity) sensitivity_.trackRegressor(rows, blockRate, blockGain);
   if (rest_.blockCount() > 0) {
     if (rest_.atRest()) {
       bias_.updateAtRest(rest_.blockGyroMean(), rest_.gyroLowPass(), blockS_);
     } else {
       bias_.updateInMotion(correctionSumRad_, blockS_);
+      // Learn only with the tilt filter in its normal regime: not during the start-up ramp or a
+      // saturation recovery, and with every accelerometer sample of the block used.
+      if (learnSensitivity && accCount_ == blockSamples_ && recoveryLeftS_ <= 0.0f &&
+          !(sinceStartS_ < settings_.tauAccS))
+        sensitivity_.update(correctionSumRad_, blockS_);
     }
   }
   renormalise();

@@ -13,6 +13,7 @@
 #define VRDUINO_HEAD_TRACKER_H
 
 #include "GyroBiasEstimator.h"
+#include "GyroSensitivityEstimator.h"
 #include "HeadTrackerSettings.h"
 #include "Quaternion.h"
 #include "RestDetector.h"
@@ -23,7 +24,7 @@ class HeadTracker {
   explicit HeadTracker(const HeadTrackerSettings& settings = HeadTrackerSettings());
 
   // Forget the orientation (the next sample starts from the accelerometer's tilt, heading 0);
-  // keeps the gyro bias estimate.
+  // keeps the gyro bias and sensitivity estimates.
   void reset();
 
   // Sets the gyro bias estimate (deg/s), e.g. from the board's calibration at rest.
@@ -39,8 +40,16 @@ class HeadTracker {
   // usable accelerometer sample).
   const Quaternion& orientation() const { return q_; }
 
+  // Sets the gyro sensitivity error estimate Ê (row-major, clamped to the settings' limits), e.g.
+  // from a previous session or a calibration: true rate = (I + Ê)·measured.
+  void setGyroSensitivityError(const Scalar matrix[9]) { sensitivity_.set(matrix); }
+
   // The current gyro bias estimate, deg/s.
   void gyroBias(Scalar outDps[3]) const;
+
+  // The current gyro sensitivity error estimate Ê, row-major: true rate = (I + Ê)·measured
+  // (zero unless HeadTrackerSettings::tauSensitivityS > 0).
+  const Scalar* gyroSensitivityError() const { return sensitivity_.matrix(); }
 
   // True while the board is detected at rest.
   bool atRest() const { return rest_.atRest(); }
@@ -55,13 +64,15 @@ class HeadTracker {
   void integrateGyro(const Scalar gyrDps[3], Scalar deltaT);
   void renormalise();
   void slowStep();
-  void accelerometerBlockMeanWorld(Scalar out[3]) const;
+  void accelerometerBlockMeanWorld(const Scalar* rateRadPerS, Scalar out[3]) const;
+  void applySensitivity(const Scalar rateRadPerS[3]);
   Scalar tiltInverseTau() const;
 
   HeadTrackerSettings settings_;
   headtracker::TiltCorrector tilt_;
   headtracker::RestDetector rest_;
   headtracker::GyroBiasEstimator bias_;
+  headtracker::GyroSensitivityEstimator sensitivity_;
   Quaternion q_;
   bool initialised_;
   // Coefficients derived once from the settings.

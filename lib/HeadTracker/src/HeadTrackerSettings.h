@@ -49,6 +49,17 @@ struct HeadTrackerSettings {
   // low-pass-filtered gyro exceeds it on some axis.
   Scalar biasClipDps = 5.0f;
 
+  // --- gyro sensitivity (scale and cross-axis errors), GyroSensitivityEstimator --------------
+  // Time constant of the online estimation in motion (s), at typical excitation; 0 disables it.
+  // Only the estimate's effect on tilt is applied (see GyroSensitivityEstimator.h).
+  Scalar tauSensitivityS = 30.0f;
+  // Excitation below which the learning step shrinks with the regressor power (deg/s): slow or
+  // no motion teaches little, and at rest nothing.
+  Scalar sensitivityMinRateDps = 30.0f;
+  // Largest scale error and largest cross-axis term (fractions; MPU-9250: ±3 % and ±2 %).
+  Scalar sensitivityScaleClip = 0.03f;
+  Scalar sensitivityCrossClip = 0.02f;
+
   // --- bookkeeping ---------------------------------------------------------------------------
   // The slow parts (gravity low-pass and tilt correction, rest detection, bias) run once per this
   // period (s), on block averages; at time constants of seconds that changes nothing.

@@ -49,6 +49,18 @@ inline void rotateInverse3(const Quaternion& q, const Scalar v[3], Scalar out[3]
   rotate3(c, v, out);
 }
 
+// Rows x and z (the horizontal world axes) of the rotation matrix of a unit q (sensor → world):
+// rows = [x0 x1 x2 z0 z1 z2].
+inline void horizontalRows(const Quaternion& q, Scalar rows[6]) {
+  const Scalar w = q.q[0], x = q.q[1], y = q.q[2], z = q.q[3];
+  rows[0] = 1.0f - 2.0f * (y * y + z * z);
+  rows[1] = 2.0f * (x * y - w * z);
+  rows[2] = 2.0f * (x * z + w * y);
+  rows[3] = 2.0f * (x * z - w * y);
+  rows[4] = 2.0f * (y * z + w * x);
+  rows[5] = 1.0f - 2.0f * (x * x + y * y);
+}
+
 }  // namespace headtracker
 
 #endif

@@ -1,0 +1,278 @@
+// HeadTracker's online gyro sensitivity estimation (GyroSensitivityEstimator) on synthetic
+// motion with a known injected scale and cross-axis error: it converges to the injected matrix,
+// reduces the tilt error it causes, does not move at rest or wander with little motion, respects
+// its clamps, and never produces NaN.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "GyroSensitivityEstimator.h"
+#include "HeadTracker.h"
+#include "support/SeededRandom.h"
+
+namespace {
+
+const double kPi = 3.14159265358979323846;
+const double kDeg = 180.0 / kPi;
+
+struct Q {
+  double w = 1, x = 0, y = 0, z = 0;
+};
+Q mul(const Q& a, const Q& b) {
+  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+}
+Q conj(const Q& q) { return {q.w, -q.x, -q.y, -q.z}; }
+void rotate(const Q& q, const double v[3], double out[3]) {
+  const Q r = mul(mul(q, Q{0, v[0], v[1], v[2]}), conj(q));
+  out[0] = r.x;
+  out[1] = r.y;
+  out[2] = r.z;
+}
+double tiltErrorDeg(const Quaternion& estimate, const Q& truth) {
+  const double up[3] = {0, 1, 0};
+  double a[3], b[3];
+  rotate(conj(Q{estimate.q[0], estimate.q[1], estimate.q[2], estimate.q[3]}), up, a);
+  rotate(conj(truth), up, b);
+  const double c = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  const double cx = a[1] * b[2] - a[2] * b[1], cy = a[2] * b[0] - a[0] * b[2], cz = a[0] * b[1] - a[1] * b[0];
+  return std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), c) * kDeg;
+}
+
+// A board whose gyro has a sensitivity error: it reads (I + E)⁻¹·(true rate) (+ noise), so the
+// true rate is (I + E)·reading, the estimator's convention.
+class Board {
+ public:
+  explicit Board(double rateHz, std::uint32_t seed = 3) : dt(1.0 / rateHz), rng(seed) {}
+  double dt, t = 0;
+  Q truth;
+  double inverse[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};  // (I + E)⁻¹
+  double gyroNoiseDps = 0.05, accNoiseMps2 = 0.02;
+
+  void setError(const double e[9]) {
+    const double m[9] = {1 + e[0], e[1], e[2], e[3], 1 + e[4], e[5], e[6], e[7], 1 + e[8]};
+    const double det = m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6]) +
+                       m[2] * (m[3] * m[7] - m[4] * m[6]);
+    const double adj[9] = {m[4] * m[8] - m[5] * m[7], m[2] * m[7] - m[1] * m[8], m[1] * m[5] - m[2] * m[4],
+                           m[5] * m[6] - m[3] * m[8], m[0] * m[8] - m[2] * m[6], m[2] * m[3] - m[0] * m[5],
+                           m[3] * m[7] - m[4] * m[6], m[1] * m[6] - m[0] * m[7], m[0] * m[4] - m[1] * m[3]};
+    for (int i = 0; i < 9; ++i) inverse[i] = adj[i] / det;
+  }
+
+  void step(HeadTracker& tracker, const double rateDps[3]) {
+    const double r = std::sqrt(rateDps[0] * rateDps[0] + rateDps[1] * rateDps[1] + rateDps[2] * rateDps[2]);
+    if (r > 0) {
+      const double h = 0.5 * r * dt / kDeg, s = std::sin(h) / r;
+      truth = mul(truth, Q{std::cos(h), rateDps[0] * s, rateDps[1] * s, rateDps[2] * s});
+    }
+    t += dt;
+    const double g[3] = {0, 9.81, 0};
+    double fs[3];
+    rotate(conj(truth), g, fs);
+    Scalar gyr[3], acc[3];
+    for (int i = 0; i < 3; ++i) {
+      const double reading = inverse[3 * i] * rateDps[0] + inverse[3 * i + 1] * rateDps[1] + inverse[3 * i + 2] * rateDps[2];
+      gyr[i] = static_cast<Scalar>(reading + gyroNoiseDps * noise());
+      acc[i] = static_cast<Scalar>(fs[i] + accNoiseMps2 * noise());
+    }
+    tracker.update(gyr, acc, static_cast<Scalar>(dt));
+  }
+  // Head-like motion that tumbles through all orientations: a rate of about 100–200 °/s whose
+  // axis keeps changing (three incommensurate frequencies).
+  void tumble(HeadTracker& tracker, double seconds, double scale = 1.0) {
+    const int n = static_cast<int>(std::lround(seconds / dt));
+    for (int i = 0; i < n; ++i) {
+      const double rate[3] = {scale * 150.0 * std::sin(0.71 * t), scale * 120.0 * std::sin(0.53 * t + 1.0),
+                              scale * 100.0 * std::cos(0.37 * t)};
+      step(tracker, rate);
+    }
+  }
+  void rest(HeadTracker& tracker, double seconds) {
+    const double zero[3] = {0, 0, 0};
+    const int n = static_cast<int>(std::lround(seconds / dt));
+    for (int i = 0; i < n; ++i) step(tracker, zero);
+  }
+
+ private:
+  double noise() { return rng.uniform(-1.7320508, 1.7320508); }
+  SeededRandom rng;
+};
+
+// Scale errors +1 %, −0.8 %, +0.5 % and cross-axis terms up to 0.6 % (MPU-9250 datasheet
+// limits: ±3 %, ±2 %).
+const double kInjected[9] = {0.010, 0.004, -0.003, -0.002, -0.008, 0.006, 0.005, -0.004, 0.005};
+
+double frobenius(const double a[9]) {
+  double s = 0;
+  for (int i = 0; i < 9; ++i) s += a[i] * a[i];
+  return std::sqrt(s);
+}
+double distance(const Scalar* estimate, const double truth[9]) {
+  double d[9];
+  for (int i = 0; i < 9; ++i) d[i] = static_cast<double>(estimate[i]) - truth[i];
+  return frobenius(d);
+}
+
+HeadTrackerSettings withTau(double tauS) {
+  HeadTrackerSettings s;
+  s.tauSensitivityS = static_cast<Scalar>(tauS);
+  return s;
+}
+
+TEST(HeadTrackerSensitivity, ConvergesToAnInjectedScaleAndCrossAxisError) {
+  const double tau = 10.0;
+  HeadTracker tracker(withTau(tau));
+  Board board(285.714);
+  board.setError(kInjected);
+  board.rest(tracker, 3.0);
+  board.tumble(tracker, 0.2 * tau);
+  const double early = distance(tracker.gyroSensitivityError(), kInjected);
+  board.tumble(tracker, 30.0 * tau);
+  const double late = distance(tracker.gyroSensitivityError(), kInjected);
+  const double size = frobenius(kInjected);
+  EXPECT_GT(early, 0.5 * size);  // learns with its time constant, not at once
+  EXPECT_LT(late, 0.15 * size);  // and then gets the whole matrix, scale and cross-axis terms
+  for (int i = 0; i < 9; ++i)
+    EXPECT_NEAR(static_cast<double>(tracker.gyroSensitivityError()[i]), kInjected[i], 0.002) << "element " << i;
+}
+
+TEST(HeadTrackerSensitivity, ReducesTheTiltErrorOfAScaleError) {
+  // With a 2 % scale error on every axis the integration tilts away all the time; the estimate's
+  // tilt part predicts what the correction has to do.
+  const double e[9] = {0.02, 0, 0, 0, 0.02, 0, 0, 0, 0.02};
+  double rms[2];
+  for (int on = 0; on < 2; ++on) {
+    HeadTracker tracker(withTau(on ? 10.0 : 0.0));
+    Board board(285.714);
+    board.setError(e);
+    board.rest(tracker, 3.0);
+    board.tumble(tracker, 200.0);
+    double sum = 0;
+    int n = 0;
+    for (int i = 0; i < 60 * 285; ++i, ++n) {
+      board.tumble(tracker, 1.0 / 285.714);
+      const double err = tiltErrorDeg(tracker.orientation(), board.truth);
+      sum += err * err;
+    }
+    rms[on] = std::sqrt(sum / n);
+  }
+  EXPECT_GT(rms[0], 0.2);          // the error is there without the estimation
+  EXPECT_LT(rms[1], 0.5 * rms[0]);  // and much smaller with it
+}
+
+TEST(HeadTrackerSensitivity, DoesNotMoveAtRestNorWanderWithLittleMotion) {
+  HeadTracker tracker(withTau(10.0));
+  Board board(1000.0);
+  board.setError(kInjected);
+  board.rest(tracker, 3.0);
+  board.tumble(tracker, 100.0);
+  // Until the rest is detected (the rest detector's low-pass settles, then restMinS) the tail of
+  // the motion's tilt corrections still teaches.
+  board.rest(tracker, 5.0);
+  ASSERT_TRUE(tracker.atRest());
+  Scalar learnt[9];
+  for (int i = 0; i < 9; ++i) learnt[i] = tracker.gyroSensitivityError()[i];
+  // A long rest with sensor noise: nothing is learnt, the estimate stays exactly as it was.
+  board.rest(tracker, 120.0);
+  EXPECT_TRUE(tracker.atRest());
+  for (int i = 0; i < 9; ++i) EXPECT_EQ(tracker.gyroSensitivityError()[i], learnt[i]) << "element " << i;
+
+  // A fresh tracker and a perfect gyro, moved slowly (about 4 and 13 deg/s peak, below and around
+  // the excitation gate, not detected as rest) with noisy sensors for 5 minutes = 30 τ: the
+  // estimate stays near zero.
+  for (double scale : {0.03, 0.1}) {
+    HeadTracker slow(withTau(10.0));
+    Board still(1000.0, 11);
+    still.gyroNoiseDps = 0.2;
+    still.accNoiseMps2 = 0.2;
+    still.rest(slow, 3.0);
+    int moving = 0;
+    for (int second = 0; second < 300; ++second) {
+      still.tumble(slow, 1.0, scale);
+      if (!slow.atRest()) ++moving;
+    }
+    EXPECT_GT(moving, 240);  // in motion, as far as the rest detector can tell, most of the time
+    const double zero[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+    EXPECT_LT(distance(slow.gyroSensitivityError(), zero), 0.001) << "scale " << scale;
+  }
+}
+
+TEST(HeadTrackerSensitivity, StaysWithinThePhysicalLimits) {
+  const double huge[9] = {0.10, 0.05, 0, 0, -0.10, 0, -0.05, 0, 0.10};  // beyond any MPU-9250
+  HeadTrackerSettings s = withTau(5.0);
+  HeadTracker tracker(s);
+  Board board(285.714);
+  board.setError(huge);
+  board.rest(tracker, 3.0);
+  board.tumble(tracker, 200.0);
+  const Scalar* e = tracker.gyroSensitivityError();
+  for (int i = 0; i < 9; ++i) {
+    const Scalar limit = (i % 4 == 0) ? s.sensitivityScaleClip : s.sensitivityCrossClip;
+    EXPECT_LE(std::fabs(e[i]), limit) << "element " << i;
+  }
+  EXPECT_GT(e[0], 0.5f * s.sensitivityScaleClip);  // moved the right way, towards the limit
+  EXPECT_LT(e[4], -0.5f * s.sensitivityScaleClip);
+}
+
+TEST(HeadTrackerSensitivity, OffMeansZeroAndASetMatrixIsApplied) {
+  const double e[9] = {0.02, 0, 0, 0, 0.02, 0, 0, 0, 0.02};
+  Scalar set[9];
+  for (int i = 0; i < 9; ++i) set[i] = static_cast<Scalar>(e[i]);
+  double rms[2];
+  for (int useSet = 0; useSet < 2; ++useSet) {
+    HeadTracker tracker(withTau(0.0));
+    if (useSet) tracker.setGyroSensitivityError(set);
+    Board board(285.714);
+    board.setError(e);
+    board.rest(tracker, 3.0);
+    double sum = 0;
+    int n = 0;
+    for (int i = 0; i < 60 * 285; ++i, ++n) {
+      board.tumble(tracker, 1.0 / 285.714);
+      const double err = tiltErrorDeg(tracker.orientation(), board.truth);
+      sum += err * err;
+    }
+    rms[useSet] = std::sqrt(sum / n);
+    for (int i = 0; i < 9; ++i)
+      EXPECT_EQ(tracker.gyroSensitivityError()[i], useSet ? set[i] : 0.0f);  // never learnt when off
+  }
+  EXPECT_LT(rms[1], 0.5 * rms[0]);
+}
+
+TEST(HeadTrackerSensitivity, DegenerateInputNeverGivesNaN) {
+  const Scalar nan = std::nanf(""), inf = INFINITY;
+  HeadTracker tracker(withTau(1.0));
+  Board board(285.714);
+  board.setError(kInjected);
+  board.rest(tracker, 2.0);
+  board.tumble(tracker, 20.0);
+  const Scalar good[3] = {100.0f, -50.0f, 30.0f}, acc[3] = {0.5f, 9.7f, -1.0f};
+  const Scalar bad[][3] = {{nan, 0.0f, 0.0f}, {inf, 1.0f, 1.0f}, {0.0f, -inf, 0.0f}, {0.0f, 0.0f, 0.0f},
+                           {1e30f, -1e30f, 1e30f}, {3000.0f, 0.0f, 0.0f}, {1e-30f, 0.0f, 0.0f}};
+  const Scalar steps[] = {0.0035f, 0.0f, 1e-30f, 1e6f, nan};
+  for (const auto& b : bad) {
+    for (Scalar dt : steps) {
+      for (int i = 0; i < 20; ++i) {
+        tracker.update(b, acc, dt);
+        tracker.update(good, b, dt);
+        tracker.update(good, acc, dt);
+      }
+      const Quaternion& q = tracker.orientation();
+      const double n2 = q.q[0] * q.q[0] + q.q[1] * q.q[1] + q.q[2] * q.q[2] + q.q[3] * q.q[3];
+      ASSERT_TRUE(std::isfinite(n2));
+      ASSERT_NEAR(n2, 1.0, 1e-2);  // renormalised exactly at the end of each block
+      for (int i = 0; i < 9; ++i) ASSERT_TRUE(std::isfinite(tracker.gyroSensitivityError()[i]));
+    }
+  }
+  // The estimator on its own: a non-finite set value becomes 0, zero power gives no step.
+  HeadTrackerSettings s = withTau(1.0);
+  headtracker::GyroSensitivityEstimator estimator(s);
+  const Scalar nanMatrix[9] = {nan, inf, -inf, 0, 0, 0, 0, 0, 0};
+  estimator.set(nanMatrix);
+  for (int i = 0; i < 9; ++i) EXPECT_EQ(estimator.matrix()[i], 0.0f);
+  const Scalar correction[3] = {1.0f, 0.0f, 1.0f};
+  estimator.update(correction, 0.01f);
+  for (int i = 0; i < 9; ++i) EXPECT_EQ(estimator.matrix()[i], 0.0f);
+}
+
+}  // namespace
