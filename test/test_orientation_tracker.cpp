@@ -241,6 +241,16 @@ TEST(TrackerCalibration, SetImuBiasVarianceFromStatistics) {
   EXPECT_EQ(r.tracker.getAccVariance()[1], 2.0f);
 }
 
+// Empty statistics are refused: false, the previous bias and variance kept.
+TEST(TrackerCalibration, SetImuBiasVarianceRefusesEmptyStatistics) {
+  Rig r;
+  const float bias[3] = {1.0f, 2.0f, 3.0f};
+  ASSERT_TRUE(r.tracker.setImuBias(bias));
+  ImuStatistics empty;
+  EXPECT_FALSE(r.tracker.setImuBiasVariance(empty));
+  EXPECT_EQ(r.tracker.getGyrBias()[2], 3.0f);
+}
+
 // ---- time base -----------------------------------------------------------------------------------
 
 // The first sample after start has deltaT = 0, whatever the clock says; later samples get the
@@ -446,6 +456,19 @@ TEST(TrackerOrientation, Alpha) {
   EXPECT_NEAR(r.tracker.getFlatlandRollComp(), 90.0f, 1e-4f);
 }
 
+// A non-finite alpha (constructor or setAlpha) makes the complementary filters gyro-only: no
+// NaN reaches the estimates. (A finite alpha outside [0, 1] is clamped by the math.)
+TEST(TrackerOrientation, NonFiniteAlphaIsGyroOnly) {
+  ScriptedImu imu;
+  SettableClock clock(0, 10000);
+  OrientationTracker tracker(imu, clock, kNaN);
+  imu.addRepeated(makeImuSample(0.0f, 0.0f, 30.0f, 5.0f, 8.0f, 0.0f), 11);
+  while (tracker.updateImuVariables()) tracker.updateOrientation();
+  EXPECT_NEAR(tracker.getFlatlandRollComp(), tracker.getFlatlandRollGyr(), 1e-5f);
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(tracker.getQuaternionComp().q[k], tracker.getQuaternionGyr().q[k], 1e-6f);
+  EXPECT_NEAR(tracker.getFlatlandRollGyr(), 3.0f, 1e-4f);
+}
+
 // Before any sample, every getter reports a defined start: zeros and identities.
 TEST(TrackerOrientation, InitialState) {
   Rig r;
@@ -486,4 +509,20 @@ TEST(ImuStatisticsTest, FewSamplesAndClear) {
   EXPECT_EQ(s.count(), 0u);
   s.accMean(m);
   EXPECT_EQ(m[2], 0.0f);
+}
+
+// A sample with a non-finite component is refused by add() (false): it neither counts nor
+// changes the means and variances.
+TEST(ImuStatisticsTest, RefusesNonFiniteSamples) {
+  ImuStatistics s;
+  EXPECT_TRUE(s.add(makeImuSample(1, 1, 1, 1, 1, 1)));
+  EXPECT_FALSE(s.add(makeImuSample(kNaN, 0, 0, 0, 0, 0)));
+  EXPECT_FALSE(s.add(makeImuSample(0, 0, 0, 0, 0, -kInf)));
+  EXPECT_TRUE(s.add(makeImuSample(3, 3, 3, 3, 3, 3)));
+  EXPECT_EQ(s.count(), 2u);
+  float m[3], v[3];
+  s.gyrMean(m);
+  s.accVariance(v);
+  EXPECT_EQ(m[0], 2.0f);
+  EXPECT_EQ(v[2], 2.0f);
 }

@@ -215,3 +215,17 @@ TEST(QuaternionBadInput, ToEulerYXZClampsThePitchSine) {
   EXPECT_EQ(pitch, 90.0f);
   EXPECT_EQ(roll, 0.0f);
 }
+
+// conjugate, dot, toRotationMatrix and toEulerYXZ are plain arithmetic on the components: a NaN
+// component comes out as NaN (they do not invent a value; the trackers never hold such a q).
+TEST(QuaternionBadInput, PlainArithmeticPassesNaNThrough) {
+  const Quaternion bad(1.0f, kNaN, 0.0f, 0.0f);
+  EXPECT_TRUE(std::isnan(bad.conjugate().q[1]));
+  EXPECT_TRUE(std::isnan(bad.dot(Quaternion())));  // NaN·0 is NaN in IEEE arithmetic
+  float m[9];
+  bad.toRotationMatrix(m);
+  EXPECT_TRUE(std::isnan(m[4]));
+  float pitch = 0.0f, yaw = 0.0f, roll = 0.0f;
+  bad.toEulerYXZ(pitch, yaw, roll);
+  EXPECT_TRUE(std::isnan(pitch) || std::isnan(yaw) || std::isnan(roll));
+}

@@ -5,7 +5,11 @@ void ImuStatistics::clear() {
   for (int i = 0; i < 3; ++i) gMean[i] = aMean[i] = gM2[i] = aM2[i] = 0.0f;
 }
 
-void ImuStatistics::add(const ImuSample& s) {
+bool ImuStatistics::add(const ImuSample& s) {
+  for (int i = 0; i < 3; ++i) {
+    // v − v is 0 for every finite v and NaN for NaN and ±inf.
+    if (!(s.gyr[i] - s.gyr[i] == 0.0f) || !(s.acc[i] - s.acc[i] == 0.0f)) return false;
+  }
   ++n;
   const Scalar inv = 1.0f / static_cast<Scalar>(n);
   for (int i = 0; i < 3; ++i) {
@@ -16,6 +20,7 @@ void ImuStatistics::add(const ImuSample& s) {
     aMean[i] += da * inv;
     aM2[i] += da * (s.acc[i] - aMean[i]);
   }
+  return true;
 }
 
 void ImuStatistics::copy(const Scalar in[3], Scalar out[3]) {

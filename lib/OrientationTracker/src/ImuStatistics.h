@@ -12,7 +12,9 @@ class ImuStatistics {
   ImuStatistics() { clear(); }
 
   void clear();
-  void add(const ImuSample& s);
+  // Adds one sample; a sample with a non-finite component is refused (returns false, nothing
+  // changes), so one bad read cannot turn every mean into NaN.
+  bool add(const ImuSample& s);
   uint32_t count() const { return n; }
 
   // Means (deg/s, m/s²) and unbiased variances ((deg/s)², (m/s²)²) of what was added;

@@ -40,12 +40,14 @@ bool OrientationTracker::measureImuBiasVariance() {
   return true;
 }
 
-void OrientationTracker::setImuBiasVariance(const ImuStatistics& stats) {
+bool OrientationTracker::setImuBiasVariance(const ImuStatistics& stats) {
+  if (stats.count() == 0) return false;
   stats.gyrMean(gyrBias);
   stats.gyrVariance(gyrVariance);
   stats.accMean(accBias);
   stats.accVariance(accVariance);
   haveTimeImu = false;
+  return true;
 }
 
 bool OrientationTracker::setImuBias(const Scalar bias[3]) {

@@ -35,8 +35,9 @@ class OrientationTracker {
   // or with a non-finite one). After a success the next sample starts a new time base.
   bool measureImuBiasVariance();
 
-  // Stores a bias/variance measured elsewhere (an incremental calibration, EEPROM).
-  void setImuBiasVariance(const ImuStatistics& stats);
+  // Stores a bias/variance measured elsewhere (an incremental calibration, EEPROM) and starts a
+  // new time base. Empty statistics are refused (returns false, the previous values are kept).
+  bool setImuBiasVariance(const ImuStatistics& stats);
 
   // Sets the gyro bias (deg/s) by hand, e.g. from the sketch's gyrBiasSet. A bias with a
   // non-finite component is refused (returns false, the previous bias is kept).

@@ -5,7 +5,9 @@
 //
 // Operations that change the quaternion (setFromAngleAxis, normalize, inverse) change *this and
 // return a reference to it, so they chain: Quaternion().setFromAngleAxis(90, 0, 1, 0).inverse().
-// Degenerate input never gives NaN: each function says what it does with it.
+// Degenerate input (zero, non-finite, huge or tiny) never makes setFromAngleAxis, normalize,
+// inverse or rotate give NaN: each says what it does instead. The plain arithmetic (multiply,
+// conjugate, dot, toRotationMatrix, toEulerYXZ) passes a NaN component through.
 #ifndef VRDUINO_QUATERNION_H
 #define VRDUINO_QUATERNION_H
 
