@@ -58,6 +58,18 @@ function parseArgs(argv) {
   return o;
 }
 
+// Delay of each line above the fastest one: arrival − board time − min(arrival − board time).
+function delaysAboveMinimum(boardUs, arrivalMs) {
+  const offsets = [];
+  let wraps = 0;
+  for (let i = 0; i < boardUs.length; i++) {
+    if (i > 0 && boardUs[i] < boardUs[i - 1] && boardUs[i - 1] - boardUs[i] > 2 ** 31) wraps += 1;
+    offsets.push(arrivalMs[i] - (wraps * 2 ** 32 + boardUs[i]) / 1000);
+  }
+  const min = offsets.reduce((a, b) => Math.min(a, b), Infinity);
+  return offsets.map((x) => x - min);
+}
+
 const percentile = (sorted, p) => sorted[Math.min(sorted.length - 1, Math.max(0, Math.ceil(p * sorted.length) - 1))];
 const median = (sorted) => percentile(sorted, 0.5);
 function slope(xs, ys) {
@@ -99,6 +111,7 @@ async function measure(o, rateHz, browser, dir) {
     if (window.vrduinoRender) { window.vrduinoRender.appliedAgeMs.length = 0; window.vrduinoRender.frames = 0; }
   });
   const sentAtStart = board ? board.sent : 0;
+  const tapStart = tap.messages.length;
   await new Promise((r) => setTimeout(r, o.duration * 1000));
   const result = await page.evaluate(() => {
     const r = window.vrduinoRender;
@@ -109,6 +122,13 @@ async function measure(o, rateHz, browser, dir) {
     };
   });
   const sent = board ? board.sent - sentAtStart : null;
+  // The same lines as seen by a plain WebSocket client in this process (bridge side of the browser).
+  const tapBoardUs = [];
+  const tapArrivalMs = [];
+  for (let i = tapStart; i < tap.messages.length; i++) {
+    const m = /^(?:HEAD|RAW) (\d+) /.exec(tap.messages[i]);
+    if (m) { tapBoardUs.push(Number(m[1])); tapArrivalMs.push(tap.arrivals[i]); }
+  }
   const lastStatus = [...tap.messages].reverse().map(parseBridgeStatus).find((s) => s && 'skipped' in s) ?? {};
   await page.close();
   await tap.close();
@@ -118,6 +138,7 @@ async function measure(o, rateHz, browser, dir) {
   const simSummary = /vrduino-sim: (stopped.*)/.exec(server.stderr);
   if (simSummary) process.stderr.write(`  virtual board: ${simSummary[1]}\n`);
 
+  const tapDelays = delaysAboveMinimum(tapBoardUs, tapArrivalMs).sort((a, b) => a - b);
   const n = result.boardUs.length;
   if (n < 10) throw new Error(`only ${n} timestamped lines reached the page at ${rateHz} Hz`);
   // Unwrap the board's uint32 µs counter, then offset = arrival − board time for every line.
@@ -147,6 +168,8 @@ async function measure(o, rateHz, browser, dir) {
     lastTenth: median(delays.slice(-Math.ceil(n / 10)).sort((a, b) => a - b)),
     skipped: lastStatus.skipped ?? 0,
     fps: result.frames / o.duration,
+    tapMedian: tapDelays.length ? median(tapDelays) : undefined,
+    tapP99: tapDelays.length ? percentile(tapDelays, 0.99) : undefined,
     boardSecondsPerSecond: n > 1 ? ((result.boardUs.at(-1) - result.boardUs[0] + 2 ** 32) % 2 ** 32) / 1000 / (result.arrivalMs.at(-1) - result.arrivalMs[0]) : 0,
   };
   if (result.applied.length > 0) {
@@ -182,10 +205,10 @@ async function main() {
   const f = (x, d = 2) => (x === undefined ? '-' : x.toFixed(d));
   console.log(`\nboard ${o.board}, page ${o.page}, ${o.duration} s per rate, ${os.cpus().length} CPUs, ${new Date().toISOString()}`);
   console.log('delay = board sample time → arrival in the page, ms, above the fastest line (minimum-offset clock mapping)');
-  console.log('rate Hz | board s per wall s | lines/s in page | lost | delay median | p99 | max | abs median | abs p99 | drift ms/min | first→last 10% median | skipped | fps | shown-sample age median / p99');
+  console.log('rate Hz | board s per wall s | lines/s in page | lost | delay median | p99 | max | abs median | abs p99 | drift ms/min | first→last 10% median | skipped | fps | shown-sample age median / p99 | ws client in bench median / p99');
   for (const r of rows) {
     console.log(`${r.rateHz} | ${f(r.boardSecondsPerSecond, 3)} | ${f(r.linesPerS, 1)} | ${r.missing} | ${f(r.median)} | ${f(r.p99)} | ${f(r.max)} | ${f(r.absMedian)} | ${f(r.absP99)}`
-      + ` | ${f(r.slopeMsPerMin, 3)} | ${f(r.firstTenth)} → ${f(r.lastTenth)} | ${r.skipped} | ${f(r.fps, 1)} | ${f(r.appliedMedian)} / ${f(r.appliedP99)}`);
+      + ` | ${f(r.slopeMsPerMin, 3)} | ${f(r.firstTenth)} → ${f(r.lastTenth)} | ${r.skipped} | ${f(r.fps, 1)} | ${f(r.appliedMedian)} / ${f(r.appliedP99)} | ${f(r.tapMedian)} / ${f(r.tapP99)}`);
   }
 }
 

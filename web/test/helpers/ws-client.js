@@ -4,16 +4,19 @@ import WebSocket from 'ws';
 export async function connectClient(url) {
   const socket = new WebSocket(url);
   const messages = [];
+  const arrivals = []; // wall-clock ms of each message
   const waiters = new Set();
   socket.on('message', (data) => {
     const text = data.toString();
     messages.push(text);
+    arrivals.push(performance.timeOrigin + performance.now());
     for (const w of waiters) if (w.test(text)) { waiters.delete(w); w.resolve(text); }
   });
   await new Promise((resolve, reject) => { socket.once('open', resolve); socket.once('error', reject); });
   return {
     socket,
     messages,
+    arrivals,
     /** Resolves with the first message (from now on) matching predicate. */
     next(predicate, ms = 5000, what = String(predicate)) {
       return new Promise((resolve, reject) => {
