@@ -131,6 +131,24 @@ TEST(FlatlandCompFilter, TracksAConsistentRotationThroughTheSeam) {
   }
 }
 
+// A board rolled by 25° about z, turning about world +y at 90 deg/s: its body rate
+// Rz(−25°)·(0, ω, 0) has no z component and gravity stays put in the sensor frame, so the
+// flatland estimates stay on the roll (gyro-only stays at its start, the filter at 25°).
+TEST(FlatlandCompFilter, StaysPutUnderYaw) {
+  const double roll = 25.0, rate = 90.0;
+  float gyr[3], acc[3];
+  const Eigen::Matrix3d rz = Eigen::AngleAxisd(roll * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  toFloat3(rz.transpose() * Eigen::Vector3d(0.0, rate, 0.0), gyr);
+  toFloat3(rz.transpose() * Eigen::Vector3d(0.0, double(kG), 0.0), acc);
+  float rollGyr = 25.0f, rollComp = 25.0f;
+  for (int n = 0; n < 400; ++n) {
+    rollGyr = computeFlatlandRollGyr(rollGyr, gyr, 0.01f);
+    rollComp = computeFlatlandRollComp(rollComp, gyr, computeFlatlandRollAcc(acc), 0.01f, 0.9f);
+    ASSERT_NEAR(rollComp, roll, 1e-4) << "step " << n;
+  }
+  EXPECT_NEAR(rollGyr, roll, 1e-4);
+}
+
 // ---- quaternion complementary filter: convergence ---------------------------------------------
 
 // At rest, from a wrong start, the tilt error (angle between the estimated world gravity
