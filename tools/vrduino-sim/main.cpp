@@ -55,8 +55,12 @@ class Simulation {
       const double simS = static_cast<double>(elapsedUs) * 1e-6 / options_.speed;
       const double wallS = secondsSince(wallStart_);
       if (wallS - simS > kMaxLagS) {
-        // Too slow to keep up: continue from here instead of racing to catch up.
+        // Too slow to keep up (a loaded machine): continue from here instead of racing to catch
+        // up, and say so, since board time then runs slower than the wall clock.
         wallStart_ = std::chrono::steady_clock::now() - std::chrono::microseconds(static_cast<int64_t>(simS * 1e6));
+        if (++lagResets_ == 1 || lagResets_ % 100 == 0)
+          std::fprintf(stderr, "vrduino-sim: warning: cannot keep up with real time (%lu times %.2f s behind so far); board time runs slow\n",
+                       static_cast<unsigned long>(lagResets_), kMaxLagS);
       }
       waitUs = static_cast<int64_t>((simS - wallS) * 1e6);
     }
@@ -87,6 +91,7 @@ class Simulation {
   const SimOptions& options_;
   HostPort& port_;
   std::chrono::steady_clock::time_point wallStart_;
+  uint64_t lagResets_ = 0;
 };
 
 // The recording file as the simulated chip's input (truth is not needed to drive the board).
