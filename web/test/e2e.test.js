@@ -2,7 +2,7 @@
 // The board is the virtual VRduino (build/vrduino-sim, or $VRDUINO_SIM_BIN) when it is built,
 // otherwise the fake board of helpers/ on a socat pty; VRDUINO_E2E_BOARD=fake|sim forces one.
 // Checks that the pages apply the streamed orientations, that the render page's view follows the
-// board and its keys work, and saves the screenshots of docs/screenshots/ after pixel checks.
+// board and its keys work, and saves screenshots (those of docs/screenshots/ when asked) after pixel checks.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { existsSync, mkdirSync, mkdtempSync, rmSync, statSync } from 'node:fs';
@@ -17,7 +17,10 @@ import { connectClient } from './helpers/ws-client.js';
 import { angleBetween, multiply, normalize } from '../shared/quaternion.js';
 
 const REPO = fileURLToPath(new URL('../../', import.meta.url));
-const SHOTS = path.join(REPO, 'docs', 'screenshots');
+// Screenshots go to build/screenshots (not tracked); the README's are refreshed with
+// VRDUINO_SCREENSHOT_DIR=docs/screenshots npm test.
+const SHOTS = process.env.VRDUINO_SCREENSHOT_DIR
+  ? path.resolve(process.env.VRDUINO_SCREENSHOT_DIR) : path.join(REPO, 'build', 'screenshots');
 const SIM_BIN = process.env.VRDUINO_SIM_BIN ?? path.join(REPO, 'build', 'vrduino-sim');
 const choice = process.env.VRDUINO_E2E_BOARD ?? 'auto';
 const useSim = choice === 'sim' || (choice === 'auto' && existsSync(SIM_BIN));
