@@ -1,7 +1,7 @@
-// HeadTracker's online gyro sensitivity estimation (GyroSensitivityEstimator) on synthetic
-// motion with a known injected scale and cross-axis error: it converges to the injected matrix,
-// reduces the tilt error it causes, does not move at rest or wander with little motion, respects
-// its clamps, and never produces NaN.
+// HeadTracker's online estimation of the gyro's common scale error (GyroSensitivityEstimator) on
+// synthetic motion with a known injected error: it converges to it, removes the heading drift it
+// causes, does not move at rest or wander with little motion, respects its clamp, applies a set
+// matrix, and never produces NaN.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -29,14 +29,11 @@ void rotate(const Q& q, const double v[3], double out[3]) {
   out[1] = r.y;
   out[2] = r.z;
 }
-double tiltErrorDeg(const Quaternion& estimate, const Q& truth) {
-  const double up[3] = {0, 1, 0};
-  double a[3], b[3];
-  rotate(conj(Q{estimate.q[0], estimate.q[1], estimate.q[2], estimate.q[3]}), up, a);
-  rotate(conj(truth), up, b);
-  const double c = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-  const double cx = a[1] * b[2] - a[2] * b[1], cy = a[2] * b[0] - a[0] * b[2], cz = a[0] * b[1] - a[1] * b[0];
-  return std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), c) * kDeg;
+
+// Angle of the rotation between estimate and truth (tilt and heading), degrees.
+double totalErrorDeg(const Quaternion& estimate, const Q& truth) {
+  const Q e = mul(Q{estimate.q[0], estimate.q[1], estimate.q[2], estimate.q[3]}, conj(truth));
+  return 2.0 * std::acos(std::min(1.0, std::fabs(e.w))) * kDeg;
 }
 
 // A board whose gyro has a sensitivity error: it reads (I + E)⁻¹·(true rate) (+ noise), so the
@@ -98,9 +95,9 @@ class Board {
   SeededRandom rng;
 };
 
-// Scale errors +1 %, −0.8 %, +0.5 % and cross-axis terms up to 0.6 % (MPU-9250 datasheet
-// limits: ±3 %, ±2 %).
-const double kInjected[9] = {0.010, 0.004, -0.003, -0.002, -0.008, 0.006, 0.005, -0.004, 0.005};
+// The gyro reads 1.5 % low on every axis (MPU-9250 datasheet: scale tolerance ±3 %).
+const double kScale = 0.015;
+const double kInjected[9] = {kScale, 0, 0, 0, kScale, 0, 0, 0, kScale};
 
 double frobenius(const double a[9]) {
   double s = 0;
@@ -119,45 +116,54 @@ HeadTrackerSettings withTau(double tauS) {
   return s;
 }
 
-TEST(HeadTrackerSensitivity, ConvergesToAnInjectedScaleAndCrossAxisError) {
+TEST(HeadTrackerSensitivity, ConvergesToAnInjectedScaleError) {
   const double tau = 10.0;
   HeadTracker tracker(withTau(tau));
   Board board(285.714);
   board.setError(kInjected);
   board.rest(tracker, 3.0);
   board.tumble(tracker, 0.2 * tau);
-  const double early = distance(tracker.gyroSensitivityError(), kInjected);
-  board.tumble(tracker, 30.0 * tau);
-  const double late = distance(tracker.gyroSensitivityError(), kInjected);
-  const double size = frobenius(kInjected);
-  EXPECT_GT(early, 0.5 * size);  // learns with its time constant, not at once
-  EXPECT_LT(late, 0.15 * size);  // and then gets the whole matrix, scale and cross-axis terms
-  for (int i = 0; i < 9; ++i)
-    EXPECT_NEAR(static_cast<double>(tracker.gyroSensitivityError()[i]), kInjected[i], 0.002) << "element " << i;
+  const double early = static_cast<double>(tracker.gyroSensitivityError()[0]);
+  board.tumble(tracker, 20.0 * tau);
+  const Scalar* e = tracker.gyroSensitivityError();
+  EXPECT_LT(early, 0.5 * kScale);  // learns with its time constant, not at once
+  for (int i = 0; i < 9; ++i)       // then the scale on the diagonal, nothing off it
+    EXPECT_NEAR(static_cast<double>(e[i]), kInjected[i], 0.1 * kScale) << "element " << i;
 }
 
-TEST(HeadTrackerSensitivity, ReducesTheTiltErrorOfAScaleError) {
-  // With a 2 % scale error on every axis the integration tilts away all the time; the estimate's
-  // tilt part predicts what the correction has to do.
+TEST(HeadTrackerSensitivity, ConvergesFromAboveAndBelow) {
+  for (double scale : {-0.02, 0.008}) {
+    const double injected[9] = {scale, 0, 0, 0, scale, 0, 0, 0, scale};
+    HeadTracker tracker(withTau(10.0));
+    Board board(1000.0, 5);
+    board.setError(injected);
+    board.rest(tracker, 3.0);
+    board.tumble(tracker, 200.0);
+    EXPECT_NEAR(static_cast<double>(tracker.gyroSensitivityError()[4]), scale, 0.1 * std::fabs(scale));
+  }
+}
+
+TEST(HeadTrackerSensitivity, RemovesTheHeadingDriftOfAScaleError) {
+  // A 2 % scale error turns the heading by 2 % of every turn about the vertical, which the tilt
+  // correction never sees; learnt from the pitch and roll movements, the common scale fixes it.
   const double e[9] = {0.02, 0, 0, 0, 0.02, 0, 0, 0, 0.02};
-  double rms[2];
+  double growth[2];
   for (int on = 0; on < 2; ++on) {
     HeadTracker tracker(withTau(on ? 10.0 : 0.0));
     Board board(285.714);
     board.setError(e);
     board.rest(tracker, 3.0);
     board.tumble(tracker, 200.0);
-    double sum = 0;
-    int n = 0;
-    for (int i = 0; i < 60 * 285; ++i, ++n) {
-      board.tumble(tracker, 1.0 / 285.714);
-      const double err = tiltErrorDeg(tracker.orientation(), board.truth);
-      sum += err * err;
+    const double before = totalErrorDeg(tracker.orientation(), board.truth);
+    double worst = 0;
+    for (int second = 0; second < 120; ++second) {
+      board.tumble(tracker, 1.0);
+      worst = std::max(worst, std::fabs(totalErrorDeg(tracker.orientation(), board.truth) - before));
     }
-    rms[on] = std::sqrt(sum / n);
+    growth[on] = worst;
   }
-  EXPECT_GT(rms[0], 0.2);          // the error is there without the estimation
-  EXPECT_LT(rms[1], 0.5 * rms[0]);  // and much smaller with it
+  EXPECT_GT(growth[0], 5.0);              // without the estimation the error keeps growing
+  EXPECT_LT(growth[1], 0.1 * growth[0]);  // with it, hardly at all
 }
 
 TEST(HeadTrackerSensitivity, DoesNotMoveAtRestNorWanderWithLittleMotion) {
@@ -197,8 +203,8 @@ TEST(HeadTrackerSensitivity, DoesNotMoveAtRestNorWanderWithLittleMotion) {
   }
 }
 
-TEST(HeadTrackerSensitivity, StaysWithinThePhysicalLimits) {
-  const double huge[9] = {0.10, 0.05, 0, 0, -0.10, 0, -0.05, 0, 0.10};  // beyond any MPU-9250
+TEST(HeadTrackerSensitivity, StaysWithinThePhysicalLimit) {
+  const double huge[9] = {0.10, 0, 0, 0, 0.10, 0, 0, 0, 0.10};  // beyond any MPU-9250
   HeadTrackerSettings s = withTau(5.0);
   HeadTracker tracker(s);
   Board board(285.714);
@@ -207,36 +213,38 @@ TEST(HeadTrackerSensitivity, StaysWithinThePhysicalLimits) {
   board.tumble(tracker, 200.0);
   const Scalar* e = tracker.gyroSensitivityError();
   for (int i = 0; i < 9; ++i) {
-    const Scalar limit = (i % 4 == 0) ? s.sensitivityScaleClip : s.sensitivityCrossClip;
+    const Scalar limit = (i % 4 == 0) ? s.sensitivityScaleClip : 0.0f;
     EXPECT_LE(std::fabs(e[i]), limit) << "element " << i;
   }
-  EXPECT_GT(e[0], 0.5f * s.sensitivityScaleClip);  // moved the right way, towards the limit
-  EXPECT_LT(e[4], -0.5f * s.sensitivityScaleClip);
+  EXPECT_GT(e[0], 0.9f * s.sensitivityScaleClip);  // moved the right way, up to the limit
+  // A set matrix is clamped too: diagonal to the scale limit, the rest to the cross-axis limit.
+  const Scalar big[9] = {0.5f, 0.5f, -0.5f, 0, 0, 0, 0, 0, -0.5f};
+  tracker.setGyroSensitivityError(big);
+  EXPECT_EQ(tracker.gyroSensitivityError()[0], s.sensitivityScaleClip);
+  EXPECT_EQ(tracker.gyroSensitivityError()[1], s.sensitivityCrossClip);
+  EXPECT_EQ(tracker.gyroSensitivityError()[2], -s.sensitivityCrossClip);
+  EXPECT_EQ(tracker.gyroSensitivityError()[8], -s.sensitivityScaleClip);
 }
 
 TEST(HeadTrackerSensitivity, OffMeansZeroAndASetMatrixIsApplied) {
-  const double e[9] = {0.02, 0, 0, 0, 0.02, 0, 0, 0, 0.02};
+  // Per-axis scale and cross-axis errors, as a calibration would give them.
+  const double e[9] = {0.010, 0.004, -0.003, -0.002, -0.008, 0.006, 0.005, -0.004, 0.015};
   Scalar set[9];
   for (int i = 0; i < 9; ++i) set[i] = static_cast<Scalar>(e[i]);
-  double rms[2];
+  double err[2];
   for (int useSet = 0; useSet < 2; ++useSet) {
     HeadTracker tracker(withTau(0.0));
     if (useSet) tracker.setGyroSensitivityError(set);
     Board board(285.714);
     board.setError(e);
     board.rest(tracker, 3.0);
-    double sum = 0;
-    int n = 0;
-    for (int i = 0; i < 60 * 285; ++i, ++n) {
-      board.tumble(tracker, 1.0 / 285.714);
-      const double err = tiltErrorDeg(tracker.orientation(), board.truth);
-      sum += err * err;
-    }
-    rms[useSet] = std::sqrt(sum / n);
+    board.tumble(tracker, 120.0);
+    err[useSet] = totalErrorDeg(tracker.orientation(), board.truth);
     for (int i = 0; i < 9; ++i)
       EXPECT_EQ(tracker.gyroSensitivityError()[i], useSet ? set[i] : 0.0f);  // never learnt when off
   }
-  EXPECT_LT(rms[1], 0.5 * rms[0]);
+  EXPECT_GT(err[0], 2.0);
+  EXPECT_LT(err[1], 0.1 * err[0]);
 }
 
 TEST(HeadTrackerSensitivity, DegenerateInputNeverGivesNaN) {

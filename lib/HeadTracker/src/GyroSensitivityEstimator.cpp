@@ -20,9 +20,9 @@ GyroSensitivityEstimator::GyroSensitivityEstimator(const HeadTrackerSettings& s)
       invTau_(s.tauSensitivityS > 0.0f ? 1.0f / s.tauSensitivityS : 0.0f),
       scaleClip_(s.sensitivityScaleClip > 0.0f ? s.sensitivityScaleClip : 0.0f),
       crossClip_(s.sensitivityCrossClip > 0.0f ? s.sensitivityCrossClip : 0.0f) {
-  // A turn at rate w about a random axis gives Σ|ψ|² ≈ 2·w² over the 9 elements.
+  // A turn at rate w about a random axis has a horizontal world rate of |ψ|² ≈ (2/3)·w².
   const Scalar w = s.sensitivityMinRateDps * vrmath::kRadPerDeg;
-  minPower_ = (2.0f / 9.0f) * w * w;
+  minPower_ = (2.0f / 3.0f) * w * w;
   if (!(minPower_ > 1e-12f)) minPower_ = 1e-12f;
   reset();
 }
@@ -34,7 +34,7 @@ void GyroSensitivityEstimator::reset() {
 }
 
 void GyroSensitivityEstimator::clearRegressor() {
-  for (int i = 0; i < 18; ++i) psi1_[i] = psi2_[i] = 0.0f;
+  for (int i = 0; i < 2; ++i) psi1_[i] = psi2_[i] = 0.0f;
   power_ = 0.0f;
 }
 
@@ -54,17 +54,13 @@ void GyroSensitivityEstimator::apply(const Scalar v[3], Scalar out[3]) const {
 void GyroSensitivityEstimator::trackRegressor(const Scalar rows[6], const Scalar rate[3], Scalar gain) {
   Scalar p = 0.0f;
   for (int h = 0; h < 2; ++h) {
-    for (int a = 0; a < 3; ++a) {
-      const Scalar r = rows[3 * h + a];
-      for (int b = 0; b < 3; ++b) {
-        const int i = 9 * h + 3 * a + b;
-        psi1_[i] += gain * (r * rate[b] - psi1_[i]);
-        psi2_[i] += gain * (psi1_[i] - psi2_[i]);
-        p += psi2_[i] * psi2_[i];
-      }
-    }
+    const Scalar* r = rows + 3 * h;
+    const Scalar worldRate = r[0] * rate[0] + r[1] * rate[1] + r[2] * rate[2];
+    psi1_[h] += gain * (worldRate - psi1_[h]);
+    psi2_[h] += gain * (psi1_[h] - psi2_[h]);
+    p += psi2_[h] * psi2_[h];
   }
-  power_ += gain * ((1.0f / 9.0f) * p - power_);
+  power_ += gain * (p - power_);
 }
 
 void GyroSensitivityEstimator::update(const Scalar correctionRad[3], Scalar blockS) {
@@ -73,11 +69,13 @@ void GyroSensitivityEstimator::update(const Scalar correctionRad[3], Scalar bloc
   // excitation the corrections are mostly sensor noise and linear acceleration, and the step
   // would be a random walk.
   if (power_ < 0.25f * minPower_) return;
-  // Correction rate (rad/s) times the step (T/τ), normalised by the regressor power.
+  // Correction rate (rad/s) times the step (T/τ), normalised by the regressor power:
+  // (T/τ)·(c/T)/P = c/(τ·P).
   const Scalar norm = power_ > minPower_ ? power_ : minPower_;
-  const Scalar k = invTau_ / norm;  // T/τ · (1/T) for the correction rate
-  const Scalar cx = k * correctionRad[0], cz = k * correctionRad[2];
-  for (int i = 0; i < 9; ++i) e_[i] += psi2_[i] * cx + psi2_[9 + i] * cz;
+  const Scalar step = (psi2_[0] * correctionRad[0] + psi2_[1] * correctionRad[2]) * (invTau_ / norm);
+  e_[0] += step;
+  e_[4] += step;
+  e_[8] += step;
   clamp();
 }
 

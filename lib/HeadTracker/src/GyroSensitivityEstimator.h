@@ -1,23 +1,28 @@
-// Online estimation of the gyro's sensitivity error: a 3×3 matrix E (scale errors on the
-// diagonal, cross-axis sensitivity and gyro-to-accelerometer misalignment off it) such that the
-// true rate is (I + E)·ω for the measured, bias-corrected rate ω.
+// Online estimation of the gyro's common scale error, and the application of a sensitivity
+// matrix: true rate = (I + E)·ω for the measured, bias-corrected rate ω.
 //
-// Why it is observable without a magnetometer: with an error Ẽ = E − Ê left, the integrated
-// orientation drifts away from the truth at the world-frame rate −R·Ẽ·ω (R = sensor → world).
-// The tilt corrector removes the horizontal part of that drift; its correction is minus the
+// What is learnt is the isotropic part E = s·I (all three axes reading too high or too low by the
+// same fraction s), which on real recordings is most of what turns the heading. Why it is
+// observable without a magnetometer: with an error s̃ = s − ŝ left, the integrated orientation
+// drifts away from the truth at the world-frame rate −s̃·R·ω (R = sensor → world). The tilt
+// corrector removes the horizontal part of that drift, and its correction is minus the
 // two-stage low-pass of the drift (the corrector's closed loop is exactly that filter, see
 // docs/head-tracker.md), so per block, in rad/s,
-//     c ≈ Σ_ab Ẽ_ab · ψ_ab,   ψ_ab = LP2(R[:,a]·ω_b) (horizontal world rows only).
-// A normalised LMS step Ê_ab += (T/τ)·ψ_abᵀ·c / max(P, P_min) then moves Ê towards E with time
-// constant τ (tauSensitivityS) at typical excitation, where P is a low-pass of the mean
-// regressor power and P_min that of a turn at sensitivityMinRateDps: with less motion the step
-// shrinks with the power, below half that rate it is zero, and at rest it is not taken at all,
-// so the estimate cannot wander with sensor noise when there is little to learn from.
-// At any instant only the rows of E for the body axes that lie horizontal are seen; as the head
-// turns, all of them are. Elements are clamped to the physical limits (MPU-9250: scale ±3 %,
-// cross-axis ±2 %).
+//     c ≈ s̃·ψ,   ψ = LP2((R·ω)_horizontal),
+// i.e. every pitch or roll movement shows the scale error, and because it is the same on every
+// axis, it also corrects the heading (turns about the vertical). A normalised LMS step
+// ŝ += (T/τ)·ψᵀc / max(P, P_min) moves ŝ towards s with time constant τ (tauSensitivityS) at
+// typical excitation; P is a low-pass of |ψ|² and P_min that of a turn at sensitivityMinRateDps.
+// With less motion the step shrinks with the power, below half that rate it is zero, and at rest
+// it is not taken at all, so the estimate cannot wander with sensor noise when there is little
+// to learn from. The estimate is clamped to the physical limit (MPU-9250: scale ±3 %).
 //
-// The estimate is applied by the tracker once per block, as the small rotation Ê·∫ω dt.
+// A full 3×3 matrix (per-axis scale, cross-axis terms; e.g. from a calibration) can be set; it is
+// applied as it is, and the learning adds to its diagonal. Learning all nine elements from the
+// tilt corrections was tried: its tilt part is right, but on BROAD its heading part is not, and
+// the drift got worse (docs/head-tracker.md).
+//
+// The tracker applies the estimate once per block, as the small rotation E·∫ω dt.
 #ifndef VRDUINO_HEAD_TRACKER_GYRO_SENSITIVITY_ESTIMATOR_H
 #define VRDUINO_HEAD_TRACKER_GYRO_SENSITIVITY_ESTIMATOR_H
 
@@ -54,19 +59,20 @@ class GyroSensitivityEstimator {
   // Ê, row-major (true rate = (I + Ê)·measured).
   const Scalar* matrix() const { return e_; }
 
-  // Sets Ê (row-major, clamped to the limits), e.g. from a previous session.
+  // Sets Ê (row-major; diagonal clamped to the scale limit, the rest to the cross-axis limit,
+  // non-finite elements to 0), e.g. from a calibration or a previous session.
   void set(const Scalar matrix[9]);
 
  private:
   void clamp();
   bool enabled_;
-  bool set_;  // a non-zero Ê was set
+  bool set_;             // a non-zero Ê was set
   Scalar invTau_;        // 1/tauSensitivityS
   Scalar minPower_;      // P_min, (rad/s)²
   Scalar scaleClip_, crossClip_;
   Scalar e_[9];
-  Scalar psi1_[18], psi2_[18];  // two-stage low-pass of the regressors, [h][a][b], h = x, z
-  Scalar power_;                // low-pass of the mean regressor power, (rad/s)²
+  Scalar psi1_[2], psi2_[2];  // two-stage low-pass of the horizontal world rate (x, z), rad/s
+  Scalar power_;              // low-pass of |ψ|², (rad/s)²
 };
 
 }  // namespace headtracker

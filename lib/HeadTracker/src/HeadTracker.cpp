@@ -169,25 +169,17 @@ void HeadTracker::accelerometerBlockMeanWorld(const Scalar* rateRadPerS, Scalar 
 }
 
 void HeadTracker::applySensitivity(const Scalar rateRadPerS[3]) {
-  // The block's rotation error Ê·ω̄·T (sensor frame), turned into the world; only its horizontal
-  // part is applied, as a small rotation about a horizontal world axis (a few hundredths of a
-  // degree per block; renormalise() follows). The tilt corrections teach Ê's effect on the
-  // horizontal part only: its vertical part (heading) is not observed directly, and on real
-  // sensors the accelerometer's own scale and axis errors bias it, so applying it made the
-  // heading drift worse on BROAD (docs/head-tracker.md).
+  // q ← q ⊗ (1, ½·Ê·ω̄·T): the block's rotation error, applied once as a small body rotation
+  // (a few hundredths of a degree per block; renormalise() follows).
   Scalar e[3];
   sensitivity_.apply(rateRadPerS, e);
   const Scalar s = 0.5f * blockS_;
-  const Scalar h[3] = {e[0] * s, e[1] * s, e[2] * s};
-  Scalar hw[3];
-  headtracker::rotate3(q_, h, hw);
-  const Scalar hx = hw[0], hz = hw[2];
-  // q ← (1, hx, 0, hz) ⊗ q, first order in the half angle.
+  const Scalar hx = e[0] * s, hy = e[1] * s, hz = e[2] * s;
   const Scalar w = q_.q[0], x = q_.q[1], y = q_.q[2], z = q_.q[3];
-  q_.q[0] = w - hx * x - hz * z;
-  q_.q[1] = x + hx * w - hz * y;
-  q_.q[2] = y + hz * x - hx * z;
-  q_.q[3] = z + hz * w + hx * y;
+  q_.q[0] = w - x * hx - y * hy - z * hz;
+  q_.q[1] = x + w * hx + y * hz - z * hy;
+  q_.q[2] = y + w * hy - x * hz + z * hx;
+  q_.q[3] = z + w * hz + x * hy - y * hx;
 }
 
 void HeadTracker::slowStep() {

@@ -48,7 +48,7 @@ class HeadTracker {
   void gyroBias(Scalar outDps[3]) const;
 
   // The current gyro sensitivity error estimate Ê, row-major: true rate = (I + Ê)·measured
-  // (zero unless HeadTrackerSettings::tauSensitivityS > 0).
+  // (the learnt common scale error on the diagonal, plus whatever was set).
   const Scalar* gyroSensitivityError() const { return sensitivity_.matrix(); }
 
   // True while the board is detected at rest.

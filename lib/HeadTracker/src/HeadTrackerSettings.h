@@ -49,14 +49,14 @@ struct HeadTrackerSettings {
   // low-pass-filtered gyro exceeds it on some axis.
   Scalar biasClipDps = 5.0f;
 
-  // --- gyro sensitivity (scale and cross-axis errors), GyroSensitivityEstimator --------------
-  // Time constant of the online estimation in motion (s), at typical excitation; 0 disables it.
-  // Only the estimate's effect on tilt is applied (see GyroSensitivityEstimator.h).
-  Scalar tauSensitivityS = 30.0f;
+  // --- gyro sensitivity (common scale error), GyroSensitivityEstimator -----------------------
+  // Time constant of the online estimation of the gyro's common scale error in motion (s), at
+  // typical excitation; 0 disables it (a matrix set with setGyroSensitivityError still applies).
+  Scalar tauSensitivityS = 10.0f;
   // Excitation below which the learning step shrinks with the regressor power (deg/s): slow or
-  // no motion teaches little, and at rest nothing.
+  // no motion teaches little, below half of it nothing is learnt, and at rest nothing.
   Scalar sensitivityMinRateDps = 30.0f;
-  // Largest scale error and largest cross-axis term (fractions; MPU-9250: ±3 % and ±2 %).
+  // Largest scale error and largest cross-axis term accepted (fractions; MPU-9250: ±3 %, ±2 %).
   Scalar sensitivityScaleClip = 0.03f;
   Scalar sensitivityCrossClip = 0.02f;
 
