@@ -6,11 +6,11 @@
 #   bench-target        builds that and runs both under qemu-system-arm, printing the table;
 #   bench-host          the Google Benchmark program (ns per update, replay throughput);
 #   bench-samples       regenerates bench/common/BenchSamples.inc (committed).
-# BenchReference (bench/reference: Madgwick IMU, the straightforward course filter; bench/experimental:
-# the fixed-point course filter experiment) is a host library other tools may link.
+# BenchReference (bench/reference: Madgwick IMU, the straightforward course filter) is a host library
+# other tools may link.
 
-add_library(BenchReference STATIC reference/MadgwickImu.cpp experimental/FixedPointCourseFilter.cpp)
-target_include_directories(BenchReference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/reference ${CMAKE_CURRENT_SOURCE_DIR}/experimental)
+add_library(BenchReference STATIC reference/MadgwickImu.cpp)
+target_include_directories(BenchReference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/reference)
 target_link_libraries(BenchReference PUBLIC Quaternion OrientationMath)
 vrduino_warnings(BenchReference)
 

@@ -1,7 +1,10 @@
 // The trigonometry-free steps of the course's filters (lib/OrientationMath/src/FastOrientationSteps.h,
 // the Newton step in Quaternion::normalize) against the straightforward trigonometric filter
 // (bench/reference/CourseFilterTrig.h), in float as the benchmark runs it and in double as the exact
-// answer, over seeded random inputs and over the benchmark's sample table.
+// answer, over seeded random inputs and over the benchmark's sample table. On the host (and the
+// Teensy 3.2) updateQuaternionComp runs these steps in Q30 integer arithmetic
+// (FixedPointKernels.h, VRDUINO_FIXED_POINT_KERNELS), so the comparisons through it below hold for
+// that kernel too; test_fixed_point_kernels.cpp checks that the kernel actually runs on these inputs.
 //
 // Analytic bounds (derived in FastOrientationSteps.h and Quaternion.cpp):
 //  - gyro increment: rotation-angle error ≤ (4/15)·h⁵·1.01 for h = |ω|Δt/2 < 1/16 rad (≤ 2.6e-7 rad);

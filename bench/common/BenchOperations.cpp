@@ -4,7 +4,6 @@
 
 #include "BenchSamples.h"
 #include "CourseFilterTrig.h"
-#include "FixedPointCourseFilter.h"
 #include "MadgwickImu.h"
 #include "OrientationMath.h"
 #include "OrientationTracker.h"
@@ -121,15 +120,6 @@ void runQuatComp(uint32_t n) {
   }
   gSinkQ = gQ;
 }
-void runFixedComp(uint32_t n) {
-  uint32_t i = 0;
-  const Scalar alpha = gAlpha;
-  while (n--) {
-    const BenchSample& s = sampleAt(i);
-    updateQuaternionCompFixedPoint(gQ, s.gyr, s.acc, s.dtS, alpha);
-  }
-  gSinkQ = gQ;
-}
 void runRefGyr(uint32_t n) {
   uint32_t i = 0;
   while (n--) {
@@ -233,7 +223,6 @@ VRDUINO_BENCH_ENTRY(flat_acc, runFlatAcc)
 VRDUINO_BENCH_ENTRY(flat_comp, runFlatComp)
 VRDUINO_BENCH_ENTRY(quat_gyr, runQuatGyr)
 VRDUINO_BENCH_ENTRY(quat_comp, runQuatComp)
-VRDUINO_BENCH_ENTRY(fixed_comp, runFixedComp)
 VRDUINO_BENCH_ENTRY(trig_gyr, runRefGyr)
 VRDUINO_BENCH_ENTRY(trig_comp, runRefComp)
 VRDUINO_BENCH_ENTRY(madgwick, runMadgwick)
@@ -251,11 +240,10 @@ const BenchOperation kBenchOperations[] = {
     {"quat_normalize", "Quaternion::normalize of a near-unit quaternion", resetQuaternionTables,
      bench_run_quat_normalize},
     {"flat_gyr", "computeFlatlandRollGyr", resetFlat, bench_run_flat_gyr},
-    {"flat_acc", "computeFlatlandRollAcc", resetFlat, bench_run_flat_acc},
+    {"flat_acc", "computeFlatlandRollAcc (integer atan2)", resetFlat, bench_run_flat_acc},
     {"flat_comp", "computeFlatlandRollComp", resetFlat, bench_run_flat_comp},
-    {"quat_gyr", "updateQuaternionGyr (optimised)", resetQuat, bench_run_quat_gyr},
-    {"quat_comp", "updateQuaternionComp (optimised course filter)", resetQuat, bench_run_quat_comp},
-    {"fixed_comp", "experiment: the same course filter in Q30 fixed point", resetQuat, bench_run_fixed_comp},
+    {"quat_gyr", "updateQuaternionGyr (Q30 kernel on the M4, float on the M7)", resetQuat, bench_run_quat_gyr},
+    {"quat_comp", "updateQuaternionComp (course filter, Q30 kernel on the M4, float on the M7)", resetQuat, bench_run_quat_comp},
     {"trig_gyr", "reference: gyro step with sinf/cosf/sqrtf", resetQuat, bench_run_trig_gyr},
     {"trig_comp", "reference: straightforward course filter (sinf/cosf/acosf/sqrtf)", resetQuat,
      bench_run_trig_comp},

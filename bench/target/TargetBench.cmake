@@ -37,17 +37,15 @@ foreach(d ${lib_dirs})
   list(APPEND include_flags -I${CMAKE_SOURCE_DIR}/lib/${d}/src)
 endforeach()
 list(APPEND project_sources ${CMAKE_CURRENT_SOURCE_DIR}/common/BenchSamples.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/common/BenchOperations.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reference/MadgwickImu.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/experimental/FixedPointCourseFilter.cpp)
-list(APPEND include_flags -I${CMAKE_CURRENT_SOURCE_DIR}/common -I${CMAKE_CURRENT_SOURCE_DIR}/reference
-     -I${CMAKE_CURRENT_SOURCE_DIR}/experimental)
+     ${CMAKE_CURRENT_SOURCE_DIR}/common/BenchOperations.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reference/MadgwickImu.cpp)
+list(APPEND include_flags -I${CMAKE_CURRENT_SOURCE_DIR}/common -I${CMAKE_CURRENT_SOURCE_DIR}/reference)
 set(def_flags "")
 foreach(def ${VRDUINO_BENCH_DEFINITIONS})
   list(APPEND def_flags -D${def})
 endforeach()
 
 # The operations, as named in BenchOperations.cpp (their C entry points are bench_run_<id>).
-set(bench_ops empty quat_multiply quat_normalize flat_gyr flat_acc flat_comp quat_gyr quat_comp fixed_comp trig_gyr trig_comp madgwick)
+set(bench_ops empty quat_multiply quat_normalize flat_gyr flat_acc flat_comp quat_gyr quat_comp trig_gyr trig_comp madgwick)
 if(VRDUINO_BENCH_HAVE_HEAD_TRACKER IN_LIST VRDUINO_BENCH_DEFINITIONS)
   list(APPEND bench_ops head_tracker)
 endif()

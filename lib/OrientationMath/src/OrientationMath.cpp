@@ -3,6 +3,7 @@
 #include <math.h>
 
 #include "FastOrientationSteps.h"
+#include "FixedPointKernels.h"
 #include "FloatBits.h"
 
 namespace {
@@ -65,7 +66,10 @@ Scalar computeFlatlandRollGyr(Scalar flatlandRollGyrPrev, const Scalar gyr[3], S
 
 Scalar computeFlatlandRollAcc(const Scalar acc[3]) {
   if (!isFinite(acc[0]) || !isFinite(acc[1])) return 0.0f;
-  return atan2f(acc[0], acc[1]) * vrmath::kDegPerRad;  // atan2f(0, 0) is 0
+  if (floatbits::isZero(acc[0]) && floatbits::isZero(acc[1])) return 0.0f;
+  // atan2 in integer arithmetic (FixedPointKernels.h): within 1e-5° of atan2 (atan2f costs about
+  // 1,600 instructions on the Teensy 3.2).
+  return fixedpoint::atan2Degrees(acc[0], acc[1]);
 }
 
 Scalar computeFlatlandRollComp(Scalar flatlandRollCompPrev, const Scalar gyr[3], Scalar flatlandRollAcc,
@@ -88,18 +92,39 @@ Scalar computeAccPitch(const Scalar acc[3]) {
   // (The course's sign(ay)·√(ax² + ay²) belongs with a roll limited to ±90°; with the full-range
   // roll it gives a pitch 180° off whenever ay < 0.)
   const Scalar horizontal = sqrtf(acc[0] * acc[0] + acc[1] * acc[1]);
-  return -atan2f(acc[2], horizontal) * vrmath::kDegPerRad;
+  if (floatbits::isZero(acc[2]) && floatbits::isZero(horizontal)) return 0.0f;
+  return -fixedpoint::atan2Degrees(acc[2], horizontal);
 }
 
 Scalar computeAccRoll(const Scalar acc[3]) { return computeFlatlandRollAcc(acc); }
 
 void updateQuaternionGyr(Quaternion& q, const Scalar gyr[3], Scalar deltaT) {
+#if VRDUINO_FIXED_POINT_KERNELS
+  // The integer kernel (FixedPointKernels.h) for the usual sample; the cases it leaves (tiny or
+  // huge rates, |q| far from 1, bad input) take the float path below, which decides them.
+  if (allFinite3(gyr) && validStep(deltaT) && !floatbits::isZero(deltaT) &&
+      floatbits::maxAbsBits3(gyr) >= floatbits::kBits1em8 && fixedpoint::gyroStep(q, gyr, deltaT))
+    return;
+#endif
   if (integrateGyroFast(q, gyr, deltaT)) q.normalize();
 }
 
 void updateQuaternionComp(Quaternion& q, const Scalar gyr[3], const Scalar acc[3], Scalar deltaT, Scalar alpha) {
   // A non-finite gyro sample or time step, or a negative one, is ignored: q is kept.
   if (!allFinite3(gyr) || !validStep(deltaT)) return;
+#if VRDUINO_FIXED_POINT_KERNELS
+  // The whole step in integer arithmetic (FixedPointKernels.h) for the usual sample; whatever it
+  // leaves (free fall, tilt ≥ 10°, acc along −y, fast turns, |q| far from 1, bad acc or alpha)
+  // goes through the float steps below, unchanged. A rate below 1e-8 deg/s is left to the float
+  // path too, which integrates nothing then.
+  if (allFinite3(acc) && isFinite(alpha) && floatbits::maxAbsBits3(gyr) >= floatbits::kBits1em8) {
+    Quaternion next = q;
+    if (fixedpoint::courseFilterStep(next, gyr, acc, deltaT, 1.0f - clampAlpha(alpha))) {
+      q = next;
+      return;
+    }
+  }
+#endif
   // (i)-(ii) gyro update.
   integrateGyroFast(q, gyr, deltaT);
   if (!allFinite3(acc) || !isFinite(alpha)) {
