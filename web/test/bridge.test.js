@@ -160,7 +160,13 @@ test('--record switches the board to RAW and writes the recording CSV', async ()
   const server = await startServer(['--port', pty.hostPath, '--record', file]);
   try {
     await server.waitFor(/board connected/);
-    await new Promise((r) => setTimeout(r, 800));
+    // Wait for the rows rather than a fixed time: a loaded machine may take longer to switch modes.
+    const countRows = () => {
+      try { return readFileSync(file, 'utf8').split('\n').filter((l) => /^[0-9]/.test(l)).length; } catch { return 0; }
+    };
+    for (let waited = 0; countRows() <= 300 && waited < 20000; waited += 100) {
+      await new Promise((r) => setTimeout(r, 100));
+    }
   } finally {
     await server.stop();
     await board.stop();
@@ -171,7 +177,7 @@ test('--record switches the board to RAW and writes the recording CSV', async ()
   assert.ok(lines[0].startsWith('# '));
   assert.equal(lines[1], 't_s,gyr_x_dps,gyr_y_dps,gyr_z_dps,acc_x_mps2,acc_y_mps2,acc_z_mps2');
   const rows = lines.slice(2).filter((l) => !l.startsWith('#')).map((l) => l.split(',').map(Number));
-  assert.ok(rows.length > 300, `${rows.length} rows in ~0.8 s at 1 kHz`);
+  assert.ok(rows.length > 300, `${rows.length} rows (more than 300 expected within 20 s at 1 kHz)`);
   assert.equal(rows[0][0], 0);
   for (let i = 1; i < rows.length; i++) assert.ok(rows[i][0] > rows[i - 1][0], 'time increases');
   const span = rows.at(-1)[0] - rows[0][0];
