@@ -240,7 +240,7 @@ const BenchOperation kBenchOperations[] = {
     {"quat_normalize", "Quaternion::normalize of a near-unit quaternion", resetQuaternionTables,
      bench_run_quat_normalize},
     {"flat_gyr", "computeFlatlandRollGyr", resetFlat, bench_run_flat_gyr},
-    {"flat_acc", "computeFlatlandRollAcc (integer atan2)", resetFlat, bench_run_flat_acc},
+    {"flat_acc", "computeFlatlandRollAcc (integer atan2 on the M4, atan2f on the M7)", resetFlat, bench_run_flat_acc},
     {"flat_comp", "computeFlatlandRollComp", resetFlat, bench_run_flat_comp},
     {"quat_gyr", "updateQuaternionGyr (Q30 kernel on the M4, float on the M7)", resetQuat, bench_run_quat_gyr},
     {"quat_comp", "updateQuaternionComp (course filter, Q30 kernel on the M4, float on the M7)", resetQuat, bench_run_quat_comp},

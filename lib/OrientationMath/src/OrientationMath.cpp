@@ -8,6 +8,18 @@
 
 namespace {
 
+// atan2(y, x) in degrees in (−180°, 180°], y and x finite and not both zero: the integer kernel
+// (FixedPointKernels.h, within 1e-5°; atan2f costs about 1,600 instructions on the Teensy 3.2),
+// atan2f where a hardware FPU makes it cheap (libm gives −180° for y = −0, x < 0: folded to 180°).
+Scalar atan2Deg(Scalar y, Scalar x) {
+#if VRDUINO_FIXED_POINT_KERNELS
+  return fixedpoint::atan2Degrees(y, x);
+#else
+  const Scalar deg = atan2f(y, x) * vrmath::kDegPerRad;
+  return deg <= -180.0f ? 180.0f : deg;
+#endif
+}
+
 // Tests on the bits (FloatBits.h): a float comparison costs about 40 instructions on the Teensy 3.2.
 bool isFinite(Scalar v) { return floatbits::isFinite(v); }
 bool allFinite3(const Scalar v[3]) { return isFinite(v[0]) && isFinite(v[1]) && isFinite(v[2]); }
@@ -67,9 +79,7 @@ Scalar computeFlatlandRollGyr(Scalar flatlandRollGyrPrev, const Scalar gyr[3], S
 Scalar computeFlatlandRollAcc(const Scalar acc[3]) {
   if (!isFinite(acc[0]) || !isFinite(acc[1])) return 0.0f;
   if (floatbits::isZero(acc[0]) && floatbits::isZero(acc[1])) return 0.0f;
-  // atan2 in integer arithmetic (FixedPointKernels.h): within 1e-5° of atan2 (atan2f costs about
-  // 1,600 instructions on the Teensy 3.2).
-  return fixedpoint::atan2Degrees(acc[0], acc[1]);
+  return atan2Deg(acc[0], acc[1]);
 }
 
 Scalar computeFlatlandRollComp(Scalar flatlandRollCompPrev, const Scalar gyr[3], Scalar flatlandRollAcc,
@@ -93,7 +103,7 @@ Scalar computeAccPitch(const Scalar acc[3]) {
   // roll it gives a pitch 180° off whenever ay < 0.)
   const Scalar horizontal = sqrtf(acc[0] * acc[0] + acc[1] * acc[1]);
   if (floatbits::isZero(acc[2]) && floatbits::isZero(horizontal)) return 0.0f;
-  return -fixedpoint::atan2Degrees(acc[2], horizontal);
+  return -atan2Deg(acc[2], horizontal);
 }
 
 Scalar computeAccRoll(const Scalar acc[3]) { return computeFlatlandRollAcc(acc); }
