@@ -34,6 +34,10 @@ const SettingField kFields[] = {
     {"tau_bias_rest_s", "s", "bias: memory of the running mean at rest", &HeadTrackerSettings::tauBiasRestS, 0.001, 100000.0},
     {"tau_bias_motion_s", "s", "bias: time constant in motion (0: no estimation in motion)", &HeadTrackerSettings::tauBiasMotionS, 0.0, 1e6},
     {"bias_clip_dps", "deg/s", "bias: largest accepted bias per axis", &HeadTrackerSettings::biasClipDps, 0.0, 1000.0},
+    {"tau_sensitivity_s", "s", "gyro scale: time constant of the common scale error estimation in motion (0: off)", &HeadTrackerSettings::tauSensitivityS, 0.0, 1e6},
+    {"sensitivity_min_rate_dps", "deg/s", "gyro scale: below this excitation the learning step shrinks, below half of it none", &HeadTrackerSettings::sensitivityMinRateDps, 0.0, 10000.0},
+    {"sensitivity_scale_clip", "1", "gyro scale: largest scale error, learnt or set (fraction)", &HeadTrackerSettings::sensitivityScaleClip, 0.0, 1.0},
+    {"sensitivity_cross_clip", "1", "gyro scale: largest cross-axis term of a set matrix (fraction)", &HeadTrackerSettings::sensitivityCrossClip, 0.0, 1.0},
     {"slow_period_s", "s", "period of the slow parts (rest detection, bias)", &HeadTrackerSettings::slowPeriodS, 0.0001, 10.0},
     {"max_delta_t_s", "s", "longer time steps are clamped to this", &HeadTrackerSettings::maxDeltaTS, 0.0001, 10.0},
 };
