@@ -304,6 +304,28 @@ TEST(FixedPointKernels, AccelerometerAnglesKeepTheirDocumentedBadInputBehaviour)
     ASSERT_NEAR(computeAccPitch(a), pitch, 5e-5) << k;
     ASSERT_NEAR(computeFlatlandRollAcc(a), atan2DegExact(a[0], a[1]), atan2Tolerance(atan2DegExact(a[0], a[1])));
   }
+  // The integer square root at any scale (the float path's ax² + ay² would overflow above 1.8e19
+  // and underflow below 1e-19), and with subnormal components.
+  std::uniform_real_distribution<float> sym(-1.0f, 1.0f);
+  std::uniform_int_distribution<int> exponent(-148, 127);
+  for (int k = 0; k < 100000; ++k) {
+    const int e = exponent(gen);
+    const float a[3] = {std::ldexp(sym(gen), e), std::ldexp(sym(gen), e + (k % 3) - 1), std::ldexp(sym(gen), e)};
+    if (a[0] == 0.0f && a[1] == 0.0f) continue;
+    const double h = std::hypot(static_cast<double>(a[0]), static_cast<double>(a[1]));
+    const double pitch = -std::atan2(static_cast<double>(a[2]), h) * (180.0 / 3.14159265358979323846);
+    ASSERT_NEAR(computeAccPitch(a), pitch, 5e-5) << a[0] << " " << a[1] << " " << a[2];
+  }
+  const float tiny = std::numeric_limits<float>::denorm_min();
+  const float subnormalFlat[3] = {tiny, -tiny, 0.0f}, subnormalUp[3] = {tiny, 0.0f, 1.0f};
+  const float level[3] = {0.0f, 9.81f, 0.0f}, upsideDown[3] = {0.0f, -9.81f, 0.0f};
+  const float noseUp[3] = {0.0f, 0.0f, -9.81f}, halfway[3] = {3.0f, -4.0f, -5.0f};
+  EXPECT_NEAR(computeAccPitch(subnormalFlat), 0.0f, 1e-5f);
+  EXPECT_NEAR(computeAccPitch(subnormalUp), -90.0f, 1e-5f);
+  EXPECT_EQ(computeAccPitch(level), 0.0f);
+  EXPECT_EQ(computeAccPitch(upsideDown), 0.0f);
+  EXPECT_EQ(computeAccPitch(noseUp), 90.0f);
+  EXPECT_NEAR(computeAccPitch(halfway), 45.0f, 2e-5f);
 }
 
 }  // namespace

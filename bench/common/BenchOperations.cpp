@@ -84,6 +84,10 @@ void runFlatAcc(uint32_t n) {
   uint32_t i = 0;
   while (n--) gSinkS = computeFlatlandRollAcc(sampleAt(i).acc);
 }
+void runAccPitch(uint32_t n) {
+  uint32_t i = 0;
+  while (n--) gSinkS = computeAccPitch(sampleAt(i).acc);
+}
 void runFlatComp(uint32_t n) {
   uint32_t i = 0;
   Scalar roll = gRoll;
@@ -221,6 +225,7 @@ VRDUINO_BENCH_ENTRY(quat_normalize, runNormalize)
 VRDUINO_BENCH_ENTRY(flat_gyr, runFlatGyr)
 VRDUINO_BENCH_ENTRY(flat_acc, runFlatAcc)
 VRDUINO_BENCH_ENTRY(flat_comp, runFlatComp)
+VRDUINO_BENCH_ENTRY(acc_pitch, runAccPitch)
 VRDUINO_BENCH_ENTRY(quat_gyr, runQuatGyr)
 VRDUINO_BENCH_ENTRY(quat_comp, runQuatComp)
 VRDUINO_BENCH_ENTRY(trig_gyr, runRefGyr)
@@ -242,6 +247,7 @@ const BenchOperation kBenchOperations[] = {
     {"flat_gyr", "computeFlatlandRollGyr", resetFlat, bench_run_flat_gyr},
     {"flat_acc", "computeFlatlandRollAcc (integer atan2 on the M4, atan2f on the M7)", resetFlat, bench_run_flat_acc},
     {"flat_comp", "computeFlatlandRollComp", resetFlat, bench_run_flat_comp},
+    {"acc_pitch", "computeAccPitch (integer sqrt + atan2 on the M4, sqrtf + atan2f on the M7)", resetNothing, bench_run_acc_pitch},
     {"quat_gyr", "updateQuaternionGyr (Q30 kernel on the M4, float on the M7)", resetQuat, bench_run_quat_gyr},
     {"quat_comp", "updateQuaternionComp (course filter, Q30 kernel on the M4, float on the M7)", resetQuat, bench_run_quat_comp},
     {"trig_gyr", "reference: gyro step with sinf/cosf/sqrtf", resetQuat, bench_run_trig_gyr},

@@ -45,7 +45,7 @@ foreach(def ${VRDUINO_BENCH_DEFINITIONS})
 endforeach()
 
 # The operations, as named in BenchOperations.cpp (their C entry points are bench_run_<id>).
-set(bench_ops empty quat_multiply quat_normalize flat_gyr flat_acc flat_comp quat_gyr quat_comp trig_gyr trig_comp madgwick)
+set(bench_ops empty quat_multiply quat_normalize flat_gyr flat_acc flat_comp acc_pitch quat_gyr quat_comp trig_gyr trig_comp madgwick)
 if(VRDUINO_BENCH_HAVE_HEAD_TRACKER IN_LIST VRDUINO_BENCH_DEFINITIONS)
   list(APPEND bench_ops head_tracker)
 endif()

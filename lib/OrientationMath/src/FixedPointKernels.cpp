@@ -192,15 +192,28 @@ inline void split(uint32_t b, uint32_t& m, int& e) {
 
 }  // namespace
 
-Scalar atan2Degrees(Scalar y, Scalar x) {
-  const uint32_t yb = floatbits::absBits(y), xb = floatbits::absBits(x);
-  const bool steep = yb > xb;  // |y| > |x|: atan2 = 90° − atan(|x|/|y|)
-  uint32_t ms, mb;
-  int es, eb;
-  split(steep ? xb : yb, ms, es);
-  split(steep ? yb : xb, mb, eb);
+namespace {
+
+// m·2^e with m brought into [2²³, 2²⁴) (subnormal mantissas are smaller); zero stays zero.
+inline void normalise(uint32_t& m, int& e) {
+  if (m == 0u || m >= 0x800000u) return;
+  const int shift = __builtin_clz(m) - 8;
+  m <<= shift;
+  e -= shift;
+}
+
+// atan2 of y = my·2^(ey − 150) ≥ 0 and x = mx·2^(ex − 150) ≥ 0 (mantissas ≤ 2²⁴, not both zero),
+// then reflected for a negative x or y.
+Scalar atan2FromParts(uint32_t my, int ey, uint32_t mx, int ex, bool xNegative, bool yNegative) {
+  normalise(my, ey);
+  normalise(mx, ex);
+  // |y| > |x|: atan2 = 90° − atan(|x|/|y|). With both mantissas normalised (or zero) the
+  // magnitudes compare like (exponent, mantissa).
+  const bool steep = my != 0u && (mx == 0u || ey > ex || (ey == ex && my > mx));
+  const uint32_t ms = steep ? mx : my, mb = steep ? my : mx;
+  const int es = steep ? ex : ey, eb = steep ? ey : ex;
   // r = small/big in Q30 by long division: 1 + 8 + 8 + 8 + 6 quotient bits (the hardware 32-bit
-  // division of the M4); the remainder stays below mb < 2²⁴, so each shifted remainder fits 32 bits.
+  // division of the M4); the remainder stays below mb ≤ 2²⁴, so each shifted remainder fits 32 bits.
   uint32_t quo = ms / mb, rem = ms - quo * mb;
   static const int kSteps[4] = {8, 8, 8, 6};
   for (int i = 0; i < 4; ++i) {
@@ -214,13 +227,76 @@ Scalar atan2Degrees(Scalar y, Scalar x) {
   const int32_t s = static_cast<int32_t>(mul(r, r) >> kFrac);
   int32_t p = kAtanCoeffQ30[7];
   for (int k = 6; k >= 0; --k) p = kAtanCoeffQ30[k] + static_cast<int32_t>(mul(p, s) >> kFrac);
-  const int32_t atanRad = static_cast<int32_t>(mul(r, p) >> kFrac);  // Q30, ≤ π/4
+  const int32_t atanRad = static_cast<int32_t>(mul(r, p) >> kFrac);           // Q30, ≤ π/4
   int32_t deg = static_cast<int32_t>(mul(atanRad, kDegPerRadQ23) >> kFrac);  // Q23
   if (steep) deg = k90DegQ23 - deg;
-  if (floatbits::bits(x) & 0x80000000u && xb != 0u) deg = k180DegQ23 - deg;
+  if (xNegative) deg = k180DegQ23 - deg;
   if (deg == k180DegQ23) return 180.0f;  // the range is (−180°, 180°]
   const Scalar magnitude = fromFixed(deg, 23);
-  return (floatbits::bits(y) & 0x80000000u) ? -magnitude : magnitude;
+  return yNegative ? -magnitude : magnitude;
+}
+
+// √n to within ±1 for n in [2³⁰, 2³²): from the secant of √ over the interval (below the curve,
+// within 6 %), three Newton steps (6 % → 0.2 % → 2e-6 → 1e-12), hardware division.
+uint32_t sqrt16(uint32_t n) {
+  uint32_t y = 32768u + (n - (1u << 30)) / 98304u;
+  for (int i = 0; i < 3; ++i) y = (y + n / y) >> 1;
+  return y;
+}
+
+}  // namespace
+
+Scalar atan2Degrees(Scalar y, Scalar x) {
+  uint32_t my, mx;
+  int ey, ex;
+  split(floatbits::absBits(y), my, ey);
+  split(floatbits::absBits(x), mx, ex);
+  const bool xNegative = (floatbits::bits(x) & 0x80000000u) && floatbits::absBits(x) != 0u;
+  return atan2FromParts(my, ey, mx, ex, xNegative, (floatbits::bits(y) & 0x80000000u) != 0u);
+}
+
+bool pitchDegrees(const Scalar acc[3], Scalar& pitch) {
+  // h = √(ax² + ay²) with ax, ay as integers on the exponent of the larger one.
+  const uint32_t bx = floatbits::absBits(acc[0]), by = floatbits::absBits(acc[1]);
+  const uint32_t bb = bx > by ? bx : by, bs = bx > by ? by : bx;
+  if (bb == 0u) return false;  // ax and ay zero: the float path decides
+  uint32_t mb, msm;
+  int eb, esm;
+  split(bb, mb, eb);
+  split(bs, msm, esm);
+  normalise(mb, eb);
+  normalise(msm, esm);
+  const int drop = eb - esm;
+  const uint32_t a = mb, b = drop > 31 ? 0u : msm >> drop;      // both < 2²⁴
+  uint64_t n = static_cast<uint64_t>(a) * a + static_cast<uint64_t>(b) * b;  // [2⁴⁶, 2⁴⁹)
+  int eh = eb;
+  if (n >> 48) {  // √n ≥ 2²⁴: halve the root
+    n >>= 2;
+    ++eh;
+  }
+  // Start with 16 bits from the top 32 bits of n, then one Newton step at full width:
+  // y ← (y + n/y)/2, n/y by long division (each 32-bit step gives 8 quotient bits).
+  uint32_t y = sqrt16(static_cast<uint32_t>(n >> 16)) << 8;  // within 2⁻¹⁵ of √n, in [2²³, 2²⁴]
+  const uint32_t top = static_cast<uint32_t>(n >> 24);        // < 2²⁴
+  uint32_t quo = top / y, rem = top - quo * y;
+  for (int i = 2; i >= 0; --i) {
+    rem = (rem << 8) | (static_cast<uint32_t>(n >> (8 * i)) & 0xFFu);
+    const uint32_t digit = rem / y;
+    rem -= digit * y;
+    quo = (quo << 8) | digit;
+  }
+  y = (y + quo + 1u) >> 1;  // rounded; relative error ≤ 2⁻³⁰ + 2⁻²⁴
+  if (y >= (1u << 24)) {
+    y >>= 1;
+    ++eh;
+  }
+  uint32_t mz;
+  int ez;
+  split(floatbits::absBits(acc[2]), mz, ez);
+  // pitch = −atan2(az, h)
+  const Scalar angle = atan2FromParts(mz, ez, y, eh, false, (floatbits::bits(acc[2]) & 0x80000000u) != 0u);
+  pitch = -angle;
+  return true;
 }
 
 }  // namespace fixedpoint

@@ -51,6 +51,11 @@ bool gyroStep(Quaternion& q, const Scalar gyrDps[3], Scalar deltaT);
 // ≈ 6e-6° plus the float rounding of the result (≤ 1e-5° at 180°), checked.
 Scalar atan2Degrees(Scalar y, Scalar x);
 
+// The accelerometer pitch −atan2(az, √(ax² + ay²)) in degrees: the square root in integers (16 bits
+// by Newton's iteration, then one Newton step at 48 bits: relative error ≤ 2⁻²⁴), then the same
+// atan2. acc finite; false (the caller's float path) when ax and ay are both zero.
+bool pitchDegrees(const Scalar acc[3], Scalar& pitch);
+
 }  // namespace fixedpoint
 
 #endif

@@ -101,6 +101,10 @@ Scalar computeAccPitch(const Scalar acc[3]) {
   // g·(cos p·sin r, cos p·cos r, −sin p): √(ax² + ay²) = g·cos p ≥ 0 for pitch in [−90°, 90°].
   // (The course's sign(ay)·√(ax² + ay²) belongs with a roll limited to ±90°; with the full-range
   // roll it gives a pitch 180° off whenever ay < 0.)
+#if VRDUINO_FIXED_POINT_KERNELS
+  Scalar pitch;
+  if (fixedpoint::pitchDegrees(acc, pitch)) return pitch;  // integer square root and atan2
+#endif
   const Scalar horizontal = sqrtf(acc[0] * acc[0] + acc[1] * acc[1]);
   if (floatbits::isZero(acc[2]) && floatbits::isZero(horizontal)) return 0.0f;
   return -atan2Deg(acc[2], horizontal);
