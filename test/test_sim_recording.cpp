@@ -1,4 +1,5 @@
-// Recordings: generation with truth, the CSV format (z-up truth in the file), reading errors, replay.
+// Recordings: generation with truth, conversion to and from vrrec::Recording (z-up truth in the
+// file), replay. The reader's error cases are tested in test_recording_reader.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,6 +7,7 @@
 #include <string>
 
 #include "Recording.h"
+#include "RecordingFile.h"
 #include "RecordingSampleSource.h"
 #include "SimMath.h"
 
@@ -54,11 +56,11 @@ TEST(Recording, WorldChangeTakesYUpToZUp) {
   for (int k = 0; k < 4; ++k) EXPECT_NEAR(back[k], q[k], 1e-12);
 }
 
-TEST(Recording, CsvRoundTrip) {
+TEST(Recording, CsvRoundTripThroughVrrec) {
   const std::vector<RecordedSample> r =
       generateRecording(SyntheticMotionSettings(), SensorModelSettings(), 1000.0, 6.0);
-  std::stringstream file;
-  ASSERT_TRUE(writeRecordingCsv(file, r, "unit test", 1000.0));
+  std::ostringstream file;
+  vrrec::writeRecording(file, toRecording(r, 1000.0, "unit test"));
   const std::string text = file.str();
   std::istringstream lines(text);
   std::string comment, header, row;
@@ -68,98 +70,78 @@ TEST(Recording, CsvRoundTrip) {
   EXPECT_EQ(comment.rfind("# source: unit test; sample rate 1000 Hz;", 0), 0u) << comment;
   EXPECT_NE(comment.find("z-up"), std::string::npos);
   EXPECT_EQ(header, kHeader);
-  EXPECT_EQ(row.substr(0, 9), "0.000000,");
-
-  // The file holds the z-up truth.
+  EXPECT_EQ(row.substr(0, 2), "0,");
+  // Values are written at the files' precision (at most 5 decimals for the sensor columns).
   std::istringstream rowIn(row);
   std::string field;
   double values[12];
-  for (double& x : values) {
+  for (int c = 0; c < 12; ++c) {
     std::getline(rowIn, field, ',');
-    x = std::stod(field);
+    values[c] = std::stod(field);
+    const std::size_t dot = field.find('.');
+    if (c >= 1 && c <= 6 && dot != std::string::npos) {
+      EXPECT_LE(field.size() - dot - 1, 5u) << field;
+    }
   }
+  // The file holds the z-up truth.
   double qz[4];
   truthYupToZup(r[0].truth, qz);
   for (int k = 0; k < 4; ++k) EXPECT_NEAR(values[7 + k], qz[k], 1e-7);
 
-  std::vector<RecordedSample> back;
-  std::string error;
-  double rate = 0;
-  file.clear();
-  file.seekg(0);
-  ASSERT_TRUE(readRecordingCsv(file, back, &error, &rate)) << error;
-  EXPECT_DOUBLE_EQ(rate, 1000.0);
+  const vrrec::Recording rec = vrrec::parseRecording(text, "unit.csv");
+  EXPECT_TRUE(rec.hasTruth);
+  EXPECT_TRUE(rec.hasScored);
+  EXPECT_FALSE(rec.hasMag);
+  EXPECT_DOUBLE_EQ(rec.sampleRateHz(), 1000.0);
+  const std::vector<RecordedSample> back = fromRecording(rec);
   ASSERT_EQ(back.size(), r.size());
+  std::size_t scored = 0;
   for (size_t i = 0; i < r.size(); ++i) {
-    EXPECT_NEAR(back[i].t_s, r[i].t_s, 1e-6);
+    EXPECT_NEAR(back[i].t_s, r[i].t_s, 0.5e-6);
     for (int k = 0; k < 3; ++k) {
-      EXPECT_NEAR(back[i].gyr_dps[k], r[i].gyr_dps[k], 1e-5);
-      EXPECT_NEAR(back[i].acc_mps2[k], r[i].acc_mps2[k], 1e-5);
+      EXPECT_NEAR(back[i].gyr_dps[k], r[i].gyr_dps[k], 0.5e-5 + 1e-12);
+      EXPECT_NEAR(back[i].acc_mps2[k], r[i].acc_mps2[k], 0.5e-5 + 1e-12);
     }
     for (int k = 0; k < 4; ++k) EXPECT_NEAR(back[i].truth[k], r[i].truth[k], 2e-7);
     EXPECT_EQ(back[i].scored, r[i].scored);
+    scored += r[i].scored ? 1 : 0;
   }
+  EXPECT_GT(scored, 0u);
+  EXPECT_LT(scored, r.size());  // both phases were compared
 }
 
-TEST(Recording, ReadsBroadStyleFilesWithExtraColumnsAndMissingTruth) {
-  std::istringstream in(
-      "# source: a trial; sample rate 285.714286 Hz\n"
-      "t_s,gyr_x_dps,gyr_y_dps,gyr_z_dps,acc_x_mps2,acc_y_mps2,acc_z_mps2,mag_x_uT,mag_y_uT,"
-      "mag_z_uT,truth_w,truth_x,truth_y,truth_z,scored\n"
-      "0.000000,0.1,0.2,0.3,0.4,0.5,9.8,1,2,3,0.7071068,0.7071068,0,0,0\n"
-      "0.003500,0.1,0.2,0.3,0.4,0.5,9.8,1,2,3,nan,nan,nan,nan,1\n");
-  std::vector<RecordedSample> r;
-  std::string error;
-  double rate = 0;
-  ASSERT_TRUE(readRecordingCsv(in, r, &error, &rate)) << error;
-  EXPECT_NEAR(rate, 285.714286, 1e-6);
+TEST(Recording, UnknownTruthIsWrittenAsNanAndReadBack) {
+  std::vector<RecordedSample> r(2);
+  r[1].t_s = 0.01;
+  r[1].truth[2] = std::nan("");
+  r[1].scored = false;
+  std::ostringstream file;
+  vrrec::writeRecording(file, toRecording(r, 100.0, "nan test"));
+  EXPECT_NE(file.str().find(",nan,nan,nan,nan,0\n"), std::string::npos) << file.str();
+  const std::vector<RecordedSample> back = fromRecording(vrrec::parseRecording(file.str(), "nan.csv"));
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_NEAR(back[0].truth[0], 1.0, 1e-7);  // identity in y-up survives the z-up file
+  EXPECT_NEAR(back[0].truth[1], 0.0, 1e-7);
+  EXPECT_TRUE(back[0].scored);
+  for (double q : back[1].truth) EXPECT_TRUE(std::isnan(q));
+  EXPECT_FALSE(back[1].scored);
+}
+
+TEST(Recording, FromBroadStyleRecordingWithoutTruthOrScored) {
+  const vrrec::Recording rec = vrrec::parseRecording(
+      "# a trial; sample rate 285.714286 Hz\n"
+      "t_s,gyr_x_dps,gyr_y_dps,gyr_z_dps,acc_x_mps2,acc_y_mps2,acc_z_mps2,mag_x_uT,mag_y_uT,mag_z_uT\n"
+      "2.5,0.1,0.2,0.3,0.4,0.5,9.8,1,2,3\n"
+      "2.5035,0.1,0.2,0.3,0.4,0.5,9.7,1,2,3\n",
+      "broad.csv");
+  const std::vector<RecordedSample> r = fromRecording(rec);
   ASSERT_EQ(r.size(), 2u);
-  EXPECT_DOUBLE_EQ(r[0].acc_mps2[2], 9.8);
-  // (cos45, sin45, 0, 0) in z-up is the identity in y-up.
-  EXPECT_NEAR(r[0].truth[0], 1.0, 1e-7);
-  EXPECT_NEAR(r[0].truth[1], 0.0, 1e-7);
-  EXPECT_FALSE(r[0].scored);
-  EXPECT_TRUE(std::isnan(r[1].truth[0]));
-  EXPECT_TRUE(r[1].scored);
-}
-
-TEST(Recording, RateFromTheMedianStepWithoutAComment) {
-  std::istringstream in(
-      "t_s,gyr_x_dps,gyr_y_dps,gyr_z_dps,acc_x_mps2,acc_y_mps2,acc_z_mps2\n"
-      "0,0,0,0,0,0,9.8\n0.01,0,0,0,0,0,9.8\n0.02,0,0,0,0,0,9.8\n0.05,0,0,0,0,0,9.8\n");
-  std::vector<RecordedSample> r;
-  double rate = 0;
-  ASSERT_TRUE(readRecordingCsv(in, r, nullptr, &rate));
-  EXPECT_NEAR(rate, 100.0, 1e-9);
-  EXPECT_TRUE(r[0].scored);  // no scored column: everything counts
-}
-
-TEST(Recording, MalformedInputIsRejectedWithTheLine) {
-  struct Case {
-    const char* text;
-    const char* message;
-  } cases[] = {
-      {"", "no header"},
-      {"t_s,gyr_x_dps\n0,1\n", "no column gyr_y_dps"},
-      {"t_s,gyr_x_dps,gyr_y_dps,gyr_z_dps,acc_x_mps2,acc_y_mps2,acc_z_mps2\n0,0,0,0,0,0\n",
-       "line 2: expected 7 fields, found 6"},
-      {"# x\nt_s,gyr_x_dps,gyr_y_dps,gyr_z_dps,acc_x_mps2,acc_y_mps2,acc_z_mps2\n0,0,0,abc,0,0,0\n",
-       "line 3: 'abc' in column gyr_z_dps is not a number"},
-      {"t_s,gyr_x_dps,gyr_y_dps,gyr_z_dps,acc_x_mps2,acc_y_mps2,acc_z_mps2\n0,0,nan,0,0,0,0\n",
-       "non-finite value in column gyr_y_dps"},
-  };
-  for (const Case& c : cases) {
-    std::istringstream in(c.text);
-    std::vector<RecordedSample> r;
-    std::string error;
-    EXPECT_FALSE(readRecordingCsv(in, r, &error));
-    EXPECT_NE(error.find(c.message), std::string::npos) << error;
-    EXPECT_TRUE(r.empty());
-  }
-  std::vector<RecordedSample> r;
-  std::string error;
-  EXPECT_FALSE(readRecordingCsvFile("/nonexistent/recording.csv", r, &error));
-  EXPECT_NE(error.find("cannot open"), std::string::npos);
+  EXPECT_EQ(r[0].t_s, 0.0);  // from the first sample's time
+  EXPECT_NEAR(r[1].t_s, 0.0035, 1e-12);
+  EXPECT_EQ(r[1].acc_mps2[2], 9.7);
+  EXPECT_EQ(r[0].gyr_dps[1], 0.2);
+  EXPECT_TRUE(std::isnan(r[0].truth[0]));
+  EXPECT_TRUE(r[0].scored && r[1].scored);  // no scored column: everything counts
 }
 
 TEST(RecordingSampleSource, HoldsTheLatestSampleAndLoops) {

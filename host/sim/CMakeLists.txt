@@ -1,8 +1,8 @@
 # vr_sim: the host simulation of the VRduino's IMU (register-level MPU-9250, sensor model,
-# synthetic head motion with truth, recordings). Host-only: uses the STL.
+# synthetic head motion with truth, recordings converted to and from vr_recording). Host-only: uses the STL.
 file(GLOB vr_sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(vr_sim STATIC ${vr_sim_sources})
 target_include_directories(vr_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vr_sim PUBLIC Mpu9250 OrientationTracker)
+target_link_libraries(vr_sim PUBLIC Mpu9250 OrientationTracker vr_recording)
 vrduino_warnings(vr_sim)
 set_property(GLOBAL APPEND PROPERTY VRDUINO_HOST_LIBRARIES vr_sim)

@@ -1,20 +1,21 @@
-// Recordings with truth: generated from SyntheticMotion + SensorModel, and read/written as the CSV
-// format of the project's recordings (the columns of the BROAD benchmark trials as plain CSV):
+// Recordings with truth generated from SyntheticMotion + SensorModel, and their conversion to and
+// from vrrec::Recording (host/recording), the one reader and writer of the project's recording CSV
+// format (docs/evaluation.md):
 //
 //   # source: <description>; sample rate <R> Hz; truth ...
 //   t_s,gyr_x_dps,gyr_y_dps,gyr_z_dps,acc_x_mps2,acc_y_mps2,acc_z_mps2,truth_w,truth_x,truth_y,truth_z,scored
 //
 // Worlds: in memory (RecordedSample::truth) the truth maps sensor axes to the project's y-up world,
-// like every filter. In the CSV file it maps to an ENU z-up world like the BROAD files, so one
-// evaluation tool scores both: truth_zup = (cos 45°, sin 45°, 0, 0) ⊗ q_yup (+90° about x, taking
-// +y to +z). The writer applies that change and the reader undoes it.
+// like every filter. In a vrrec::Recording (and so in the file) it maps to an ENU z-up world like
+// the BROAD files, so one evaluation tool scores both: truth_zup = (cos 45°, sin 45°, 0, 0) ⊗ q_yup
+// (+90° about x, taking +y to +z). toRecording applies that change and fromRecording undoes it.
 #ifndef VRDUINO_SIM_RECORDING_H
 #define VRDUINO_SIM_RECORDING_H
 
-#include <iosfwd>
 #include <string>
 #include <vector>
 
+#include "RecordingFile.h"
 #include "SensorModel.h"
 #include "SyntheticMotion.h"
 
@@ -36,20 +37,18 @@ std::vector<RecordedSample> generateRecording(const SyntheticMotionSettings& mot
 void truthYupToZup(const double qYup[4], double qZup[4]);
 void truthZupToYup(const double qZup[4], double qYup[4]);
 
-// Writes the comment line ("# source: <description>; sample rate <rateHz> Hz; truth ..."), the
-// header and one row per sample. Returns false when the stream failed.
-bool writeRecordingCsv(std::ostream& out, const std::vector<RecordedSample>& samples,
-                       const std::string& description, double rateHz);
-bool writeRecordingCsvFile(const std::string& path, const std::vector<RecordedSample>& samples,
-                           const std::string& description, double rateHz, std::string* error);
+// A recording to write with vrrec::writeRecording / writeRecordingFile: the first comment is
+// "source: <source>; sample rate <rateHz> Hz; truth maps sensor axes to an ENU z-up world ...",
+// columns t_s, gyr, acc, truth (z-up; NaN when any component is unknown), scored; no mag.
+// Values are rounded to the precision of the files: t to 1 µs, gyr and acc to 1e-5, truth to 1e-7
+// (far below the sensor's resolution; short rows: a minute at 1 kHz is about 6 MB).
+vrrec::Recording toRecording(const std::vector<RecordedSample>& samples, double rateHz,
+                             const std::string& source);
 
-// Reads a recording in that format (also the BROAD files: extra columns such as mag_* are ignored;
-// truth and scored are optional). Columns are found by their header names. Truth is converted to
-// the y-up world. rateHz (optional) gets the rate named in a comment, or 1 / median step.
-// Returns false with a message naming the line on malformed input.
-bool readRecordingCsv(std::istream& in, std::vector<RecordedSample>& samples, std::string* error,
-                      double* rateHz = nullptr);
-bool readRecordingCsvFile(const std::string& path, std::vector<RecordedSample>& samples,
-                          std::string* error, double* rateHz = nullptr);
+// The samples of a recording read with vrrec::readRecording / parseRecording: t_s from the first
+// sample's time, truth changed to the y-up world (NaN when the recording has none or it is
+// unknown), scored true for every sample when the recording has no scored column. The rate is
+// recording.sampleRateHz().
+std::vector<RecordedSample> fromRecording(const vrrec::Recording& recording);
 
 #endif

@@ -1,4 +1,43 @@
 # vrduino-synth: synthetic head-motion recordings with truth, and the sketch's built-in recording.
 add_executable(vrduino-synth main.cpp)
-target_link_libraries(vrduino-synth PRIVATE vr_sim)
+target_link_libraries(vrduino-synth PRIVATE vr_sim vr_recording)
 vrduino_warnings(vrduino-synth)
+
+# Command-line tests (tools/replay/RunTool.cmake): help, a bad option, and a recording that
+# vrduino-eval reads and scores (z-up truth, scored column, the rate in the first comment).
+set(synth_out ${CMAKE_CURRENT_BINARY_DIR}/synth_test.csv)
+add_test(NAME synth_help COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-synth> -DEXPECT_RC=0
+                                 "-DARGS=--help" "-DSTDOUT_REGEX=usage: vrduino-synth.*--out FILE\\.csv.*--seed N"
+                                 -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
+add_test(NAME synth_bad_option COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-synth> -DEXPECT_RC=2
+                                       "-DARGS=--out|${synth_out}.unused|--rate|fast"
+                                       "-DSTDERR_REGEX=--rate must be a number of Hz"
+                                       -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
+add_test(NAME synth_unknown_option COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-synth> -DEXPECT_RC=2
+                                           "-DARGS=--bogus" "-DSTDERR_REGEX=unknown argument '--bogus'"
+                                           -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
+add_test(NAME synth_write COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-synth> -DEXPECT_RC=0
+                                  "-DARGS=--out|${synth_out}|--duration|12|--rate|200"
+                                  "-DSTDOUT_REGEX=wrote 2400 samples \\(12\\.000 s at 200 Hz\\)"
+                                  -DFILE_CHECK=${synth_out}
+                                  "-DFILE_REGEX=^# source: vrduino-synth [^\n]*; sample rate 200 Hz;[^\n]*z-up[^\n]*\nt_s,gyr_x_dps,gyr_y_dps,gyr_z_dps,acc_x_mps2,acc_y_mps2,acc_z_mps2,truth_w,truth_x,truth_y,truth_z,scored\n0,"
+                                  -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
+set_tests_properties(synth_write PROPERTIES FIXTURES_SETUP synth_recording)
+add_test(NAME synth_eval_scores COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-eval> -DEXPECT_RC=0
+                                        "-DARGS=--filter|comp:alpha=0.9995|--json|${synth_out}"
+                                        -DJSON_CHECK=ON
+                                        -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
+set_tests_properties(synth_eval_scores PROPERTIES FIXTURES_REQUIRED synth_recording)
+# With a perfect sensor, integrating the gyro from the first sample follows the written truth:
+# checks the truth's world (z-up), its time base and the sample rate together.
+set(synth_ideal ${CMAKE_CURRENT_BINARY_DIR}/synth_test_ideal.csv)
+add_test(NAME synth_write_ideal COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-synth> -DEXPECT_RC=0
+                                        "-DARGS=--out|${synth_ideal}|--duration|12|--rate|200|--ideal"
+                                        -DFILE_CHECK=${synth_ideal} "-DFILE_REGEX=\\(ideal sensor\\)"
+                                        -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
+set_tests_properties(synth_write_ideal PROPERTIES FIXTURES_SETUP synth_recording_ideal)
+add_test(NAME synth_eval_ideal_follows_truth COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-eval> -DEXPECT_RC=0
+                                                     "-DARGS=--filter|gyro|--json|${synth_ideal}"
+                                                     -DJSON_CHECK=ON -DJSON_GYRO_INCLINATION_BELOW=0.5
+                                                     -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
+set_tests_properties(synth_eval_ideal_follows_truth PROPERTIES FIXTURES_REQUIRED synth_recording_ideal)

@@ -10,6 +10,7 @@
 
 #include "BuiltinRecordingWriter.h"
 #include "Recording.h"
+#include "RecordingFile.h"
 #include "SensorModel.h"
 #include "SyntheticMotion.h"
 
@@ -132,9 +133,10 @@ int main(int argc, char** argv) {
                   "%lu%s",
                   motion.script == MotionScript::kShort ? "short" : "full", speed, seed,
                   ideal ? " (ideal sensor)" : "");
-    std::string error;
-    if (!writeRecordingCsvFile(outPath, samples, description, r, &error)) {
-      std::fprintf(stderr, "vrduino-synth: %s\n", error.c_str());
+    try {
+      vrrec::writeRecordingFile(outPath, toRecording(samples, r, description));
+    } catch (const vrrec::RecordingError& e) {
+      std::fprintf(stderr, "vrduino-synth: %s\n", e.what());
       return 1;
     }
     std::printf("wrote %zu samples (%.3f s at %g Hz) to %s\n", samples.size(),
