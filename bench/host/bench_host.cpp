@@ -13,14 +13,13 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "BenchOperations.h"
 #include "BenchSamples.h"
 #include "OrientationTracker.h"
+#include "RecordingFile.h"
 #ifdef VRDUINO_BENCH_HAVE_HEAD_TRACKER
 #include "HeadTracker.h"
 #endif
@@ -60,63 +59,22 @@ std::vector<RecordedSample> syntheticRecording() {
   return r;
 }
 
-// Returns false with a message when the file cannot be used.
+// Reads a recording with the project's reader (host/recording); false with its message (file, line,
+// column) when the file cannot be used.
 bool loadCsv(const std::string& path, std::vector<RecordedSample>& out, std::string& error) {
-  std::ifstream in(path);
-  if (!in) {
-    error = "cannot open " + path;
-    return false;
-  }
-  const char* names[7] = {"t_s", "gyr_x_dps", "gyr_y_dps", "gyr_z_dps", "acc_x_mps2", "acc_y_mps2", "acc_z_mps2"};
-  int column[7] = {-1, -1, -1, -1, -1, -1, -1};
-  std::string line;
-  bool haveHeader = false;
-  size_t lineNo = 0;
-  while (std::getline(in, line)) {
-    ++lineNo;
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> fields;
-    std::stringstream ss(line);
-    std::string f;
-    while (std::getline(ss, f, ',')) fields.push_back(f);
-    if (!haveHeader) {
-      for (size_t c = 0; c < fields.size(); ++c)
-        for (int k = 0; k < 7; ++k)
-          if (fields[c] == names[k]) column[k] = static_cast<int>(c);
-      for (int k = 0; k < 7; ++k)
-        if (column[k] < 0) {
-          error = path + ": the header has no column " + names[k];
-          return false;
-        }
-      haveHeader = true;
-      continue;
-    }
-    double v[7];
-    for (int k = 0; k < 7; ++k) {
-      const size_t c = static_cast<size_t>(column[k]);
-      char* end = nullptr;
-      v[k] = c < fields.size() ? std::strtod(fields[c].c_str(), &end) : 0.0;
-      const bool whole = c < fields.size() && end != fields[c].c_str() &&
-                         std::strspn(end, " \t\r") == std::strlen(end);
-      if (!whole) {
-        error = path + ":" + std::to_string(lineNo) + ": column " + names[k] + " is not a number";
-        return false;
+  try {
+    const vrrec::Recording rec = vrrec::readRecording(path);
+    for (const vrrec::RecordingSample& r : rec.samples) {
+      RecordedSample s;
+      s.timeUs = static_cast<uint32_t>(static_cast<uint64_t>(std::llround(r.t * 1e6)));  // wraps like micros()
+      for (int k = 0; k < 3; ++k) {
+        s.gyr[k] = static_cast<Scalar>(r.gyr[k]);
+        s.acc[k] = static_cast<Scalar>(r.acc[k]);
       }
+      out.push_back(s);
     }
-    if (!(v[0] >= 0.0 && v[0] < 1e12)) {
-      error = path + ":" + std::to_string(lineNo) + ": t_s must be a non-negative time in seconds";
-      return false;
-    }
-    RecordedSample s;
-    s.timeUs = static_cast<uint32_t>(static_cast<uint64_t>(std::llround(v[0] * 1e6)));  // wraps like micros()
-    for (int k = 0; k < 3; ++k) {
-      s.gyr[k] = static_cast<Scalar>(v[1 + k]);
-      s.acc[k] = static_cast<Scalar>(v[4 + k]);
-    }
-    out.push_back(s);
-  }
-  if (out.empty()) {
-    error = path + ": no samples";
+  } catch (const vrrec::RecordingError& e) {
+    error = e.what();
     return false;
   }
   return true;
