@@ -102,18 +102,7 @@ bool loadReplay(const std::string& path, std::vector<RecordedSample>& samples, s
       error = path + ": a recording needs at least 2 samples";
       return false;
     }
-    samples.clear();
-    samples.reserve(rec.samples.size());
-    for (const vrrec::RecordingSample& s : rec.samples) {
-      RecordedSample r;
-      r.t_s = s.t - rec.samples.front().t;
-      for (int i = 0; i < 3; ++i) {
-        r.gyr_dps[i] = s.gyr[i];
-        r.acc_mps2[i] = s.acc[i];
-      }
-      r.scored = s.scored;
-      samples.push_back(r);
-    }
+    samples = fromRecording(rec);  // times from 0, truth back in the y-up world
     if (!(samples[1].t_s > 0)) {
       error = path + ": the first two samples have the same time; the sample rate is unknown";
       return false;
