@@ -222,8 +222,10 @@ Scalar atan2FromParts(uint32_t my, int ey, uint32_t mx, int ex, bool xNegative, 
     rem -= digit * mb;
     quo = (quo << kSteps[i]) | digit;
   }
-  const int shift = eb - es;  // ≥ 0: small ≤ big
-  const int32_t r = shift > 31 ? 0 : static_cast<int32_t>(quo >> shift);  // Q30, ≤ 1
+  // shift ≥ 0 when small ≤ big, except for a zero small part, whose exponent means nothing (it can
+  // exceed a subnormal big part's normalised one): r is 0 then, without a negative shift.
+  const int shift = eb - es;
+  const int32_t r = (ms == 0u || shift > 31) ? 0 : static_cast<int32_t>(quo >> shift);  // Q30, ≤ 1
   const int32_t s = static_cast<int32_t>(mul(r, r) >> kFrac);
   int32_t p = kAtanCoeffQ30[7];
   for (int k = 6; k >= 0; --k) p = kAtanCoeffQ30[k] + static_cast<int32_t>(mul(p, s) >> kFrac);
@@ -267,7 +269,8 @@ bool pitchDegrees(const Scalar acc[3], Scalar& pitch) {
   normalise(mb, eb);
   normalise(msm, esm);
   const int drop = eb - esm;
-  const uint32_t a = mb, b = drop > 31 ? 0u : msm >> drop;      // both < 2²⁴
+  // (a zero smaller part has a meaningless exponent, so drop may be negative then: b is 0)
+  const uint32_t a = mb, b = (msm == 0u || drop > 31) ? 0u : msm >> drop;  // both < 2²⁴
   uint64_t n = static_cast<uint64_t>(a) * a + static_cast<uint64_t>(b) * b;  // [2⁴⁶, 2⁴⁹)
   int eh = eb;
   if (n >> 48) {  // √n ≥ 2²⁴: halve the root
