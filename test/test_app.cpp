@@ -470,10 +470,15 @@ TEST(App, SelfTestsPrintTotalPasses) {
   EXPECT_TRUE(containsLine(lines, "# test A ok"));
   EXPECT_TRUE(containsLine(lines, "total passes: 5/7"));
   EXPECT_EQ(rig.app->selfTestPasses(), 5u);
-  Rig none(s);
-  none.start();
-  lines = none.serial.takeLines();
-  EXPECT_TRUE(containsLine(lines, "total passes: 0/0"));
+  // By default the built-in quaternion and math cases run, each reported on a "# " line.
+  Rig builtin(s);
+  builtin.start();
+  lines = builtin.serial.takeLines();
+  const uint32_t total = builtin.app->selfTestTotal();
+  EXPECT_GE(total, 10u);
+  EXPECT_EQ(builtin.app->selfTestPasses(), total) << "an on-board self-test fails on the host";
+  EXPECT_TRUE(containsLine(lines, "total passes: " + std::to_string(total) + "/" + std::to_string(total)));
+  EXPECT_EQ(countPrefix(lines, "# PASS ") + countPrefix(lines, "# FAIL "), static_cast<int>(total));
   // Without test = true nothing runs.
   Rig off;
   off.start(&runner);

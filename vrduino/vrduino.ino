@@ -16,7 +16,6 @@
 #include "VrduinoApp.h"
 #include "src/ArduinoClock.h"
 #include "src/EepromStorage.h"
-#include "src/SelfTests.h"
 #include "src/SerialByteStream.h"
 #include "src/TeensyWireBus.h"
 
@@ -37,7 +36,9 @@ const bool simulateImu = false;
 const bool measureImuBias = true;
 const float gyrBiasSet[3] = {0.0f, 0.0f, 0.0f};
 
-// true: run the quaternion and math self-tests at start-up and print "total passes: N/M".
+// true: run the quaternion and math self-tests at start-up (the cases of lib/OrientationSelfTest,
+// which the host suite runs too), one "# PASS name" / "# FAIL name: ..." line each, then
+// "total passes: N/M"; the sketch then carries on as usual.
 const bool test = false;
 
 // Stream mode at start-up; send 0..7 to change it: 0 INFO, 1 FLAT, 2 THREED, 3 GYR, 4 ACC, 5 QC,
@@ -81,7 +82,7 @@ ImuDevice& chosenImu() {
   return realImu;
 }
 
-VrduinoApp app(chosenImu(), sampleClock, serialStream, eepromStorage, makeSettings(), sketchSelfTests());
+VrduinoApp app(chosenImu(), sampleClock, serialStream, eepromStorage, makeSettings());
 
 void setup() {
   Serial.begin(baud);

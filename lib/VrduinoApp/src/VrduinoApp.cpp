@@ -16,7 +16,7 @@ VrduinoApp::VrduinoApp(ImuDevice& imu, Clock& clock, ByteStream& serial, ByteSto
       serial_(serial),
       storage_(storage),
       settings_(settings),
-      selfTest_(selfTest),
+      selfTest_(selfTest != nullptr ? selfTest : &builtinSelfTest_),
       tee_(imu),
       tracker_(tee_, clock, settings.alphaImuFilter),
       mode_(settings.streamMode),
@@ -60,11 +60,7 @@ void VrduinoApp::setup() {
 
   if (settings_.test) {
     testPassed_ = testTotal_ = 0;
-    if (selfTest_ != nullptr) {
-      selfTest_->run(serial_, testPassed_, testTotal_);
-    } else {
-      sendText("# WARNING: no self-tests built into this sketch\n");
-    }
+    selfTest_->run(serial_, testPassed_, testTotal_);
     LineWriter w(line_, sizeof line_);
     w.text("total passes: ").unsignedInt(testPassed_).character('/').unsignedInt(testTotal_);
     send(w.finishLine());

@@ -1,6 +1,6 @@
 // All of the VRduino sketch's logic, free of hardware. The sketch only creates the adapters:
 //
-//   VrduinoApp app(imuDevice, clock, serial, eeprom, settings);   // optional 6th: a SelfTestRunner
+//   VrduinoApp app(imuDevice, clock, serial, eeprom, settings);
 //   void setup() { app.setup(); }
 //   void loop()  { app.loop(); }    // call as often as possible: never blocks, never delay()s
 //
@@ -26,6 +26,7 @@
 #include "CalibrationValues.h"
 #include "Clock.h"
 #include "ImuDevice.h"
+#include "OrientationSelfTestRunner.h"
 #include "OrientationTracker.h"
 #include "RestCalibration.h"
 #include "SelfTestRunner.h"
@@ -45,6 +46,7 @@
 
 class VrduinoApp {
  public:
+  // selfTest: what test = true runs; nullptr (the default) runs the built-in OrientationSelfTest cases.
   VrduinoApp(ImuDevice& imu, Clock& clock, ByteStream& serial, ByteStorage& storage,
              const VrduinoSettings& settings = VrduinoSettings(), SelfTestRunner* selfTest = nullptr);
 
@@ -101,6 +103,7 @@ class VrduinoApp {
   ByteStream& serial_;
   ByteStorage& storage_;
   VrduinoSettings settings_;
+  OrientationSelfTestRunner builtinSelfTest_;
   SelfTestRunner* selfTest_;
 
   TeeImu tee_;

@@ -1,3 +1,0 @@
-#include "SelfTests.h"
-
-SelfTestRunner* sketchSelfTests() { return nullptr; }
