@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "Evaluation.h"
+#include "CommandLine.h"
 #include "FilterRegistry.h"
 #include "Report.h"
 
@@ -39,9 +40,7 @@ const char* const kUsage =
     "Exit status: 0 on success, 1 for a bad recording (the message names file, line and column),\n"
     "2 for a bad command line.\n\n";
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using vrfilters::UsageError;
 
 std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> parts;
@@ -110,52 +109,31 @@ int run(int argc, char** argv) {
   bool json = false, quiet = false;
   std::string plotPath;
   int threads = 2;
-  for (int i = 1; i < argc; ++i) {
-    std::string arg = argv[i];
-    std::string value;
-    bool hasInlineValue = false;
-    if (arg.rfind("--", 0) == 0) {
-      const std::size_t eq = arg.find('=');
-      if (eq != std::string::npos) {
-        value = arg.substr(eq + 1);
-        arg = arg.substr(0, eq);
-        hasInlineValue = true;
-      }
-    }
-    auto needValue = [&]() -> std::string {
-      if (hasInlineValue) return value;
-      if (i + 1 >= argc) throw UsageError(arg + " needs a value");
-      return argv[++i];
-    };
+  vrfilters::ArgCursor args(argc, argv);
+  while (args.next()) {
+    const std::string& arg = args.arg();
     if (arg == "--help" || arg == "-h") {
       std::cout << kUsage << vrfilters::describeFilters();
       return 0;
     } else if (arg == "--filter") {
-      for (const std::string& s : split(needValue(), ',')) specs.push_back(s);
+      for (const std::string& s : split(args.value(), ',')) specs.push_back(s);
     } else if (arg == "--json") {
       json = true;
     } else if (arg == "--quiet") {
       quiet = true;
     } else if (arg == "--plot") {
-      plotPath = needValue();
+      plotPath = args.value();
       if (plotPath.empty()) throw UsageError("--plot needs a file name");
     } else if (arg == "--threads") {
-      const std::string v = needValue();
+      const std::string v = args.value();
       char* end = nullptr;
       const long n = std::strtol(v.c_str(), &end, 10);
       if (v.empty() || *end != '\0' || n < 1 || n > 64) throw UsageError("--threads: expected 1 to 64, got '" + v + "'");
       threads = static_cast<int>(n);
-    } else if (arg.rfind("--", 0) == 0 && arg.size() > 2) {
-      const std::string name = arg.substr(2);
-      if (!vrfilters::isFilterOption(name)) throw UsageError("unknown option " + arg + " (see --help)");
-      try {
-        global[name] = vrfilters::parseOptionValue(name, needValue());
-      } catch (const std::invalid_argument& e) {
-        throw UsageError(e.what());
-      }
-      globalNames.push_back(name);
-    } else if (arg == "-" || arg.rfind("-", 0) != 0) {
-      inputs.push_back(argv[i]);
+    } else if (args.isLongOption()) {
+      args.takeFilterSetting(global, globalNames);
+    } else if (args.isPositional()) {
+      inputs.push_back(args.raw());
     } else {
       throw UsageError("unknown option " + arg + " (see --help)");
     }

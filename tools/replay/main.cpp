@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "CommandLine.h"
 #include "FilterRegistry.h"
 #include "RecordingFile.h"
 
@@ -25,9 +26,7 @@ const char* const kUsage =
     "Exit status: 0 on success, 1 for a bad recording (the message names file, line and column),\n"
     "2 for a bad command line.\n\n";
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using vrfilters::UsageError;
 
 int run(int argc, char** argv) {
   std::string filterName = vrfilters::defaultFilterName();
@@ -35,38 +34,17 @@ int run(int argc, char** argv) {
   std::string input;
   vrfilters::OptionValues given;
   std::vector<std::string> givenNames;
-  for (int i = 1; i < argc; ++i) {
-    std::string arg = argv[i];
-    std::string value;
-    bool hasInlineValue = false;
-    if (arg.rfind("--", 0) == 0) {
-      const std::size_t eq = arg.find('=');
-      if (eq != std::string::npos) {
-        value = arg.substr(eq + 1);
-        arg = arg.substr(0, eq);
-        hasInlineValue = true;
-      }
-    }
-    auto needValue = [&]() -> std::string {
-      if (hasInlineValue) return value;
-      if (i + 1 >= argc) throw UsageError(arg + " needs a value");
-      return argv[++i];
-    };
+  vrfilters::ArgCursor args(argc, argv);
+  while (args.next()) {
+    const std::string& arg = args.arg();
     if (arg == "--help" || arg == "-h") {
       std::cout << usage;
       return 0;
     } else if (arg == "--filter") {
-      filterName = needValue();
-    } else if (arg.rfind("--", 0) == 0 && arg.size() > 2) {
-      const std::string name = arg.substr(2);
-      if (!vrfilters::isFilterOption(name)) throw UsageError("unknown option " + arg + " (see --help)");
-      try {
-        given[name] = vrfilters::parseOptionValue(name, needValue());
-      } catch (const std::invalid_argument& e) {
-        throw UsageError(e.what());
-      }
-      givenNames.push_back(name);
-    } else if (arg.rfind("-", 0) == 0 && arg != "-") {
+      filterName = args.value();
+    } else if (args.isLongOption()) {
+      args.takeFilterSetting(given, givenNames);
+    } else if (!args.isPositional()) {
       throw UsageError("unknown option " + arg + " (see --help)");
     } else {
       if (!input.empty()) throw UsageError("one recording only (got " + input + " and " + arg + ")");
