@@ -486,7 +486,6 @@ TEST(App, SelfTestsPrintTotalPasses) {
 }
 
 TEST(App, QhIsTheRecommendedTrackerNotTheCourseFilter) {
-  ASSERT_EQ(VRDUINO_APP_HAS_HEAD_TRACKER, 1) << "lib/HeadTracker missing: QH falls back to the course filter";
   Rig rig(withMode(StreamMode::ThreeD));
   rig.imu.motion = [](double t, ImuSample& s) {
     // A 90 degree nod about x after the calibration, gravity turning with the board.

@@ -25,11 +25,7 @@ VrduinoApp::VrduinoApp(ImuDevice& imu, Clock& clock, ByteStream& serial, ByteSto
 }
 
 const Quaternion& VrduinoApp::headOrientation() const {
-#if VRDUINO_APP_HAS_HEAD_TRACKER
   return head_.orientation();
-#else
-  return tracker_.getQuaternionComp();  // TEMPORARY stand-in until lib/HeadTracker is present
-#endif
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -188,9 +184,7 @@ void VrduinoApp::onSample() {
   lastSampleUs_ = t;
 
   tracker_.updateOrientation();
-#if VRDUINO_APP_HAS_HEAD_TRACKER
   head_.update(raw.gyr, raw.acc, tracker_.getDeltaT());
-#endif
   ++samplesFiltered_;
 
   if (calibration_.running() && calibration_.add(raw)) finishCalibration();
@@ -260,14 +254,10 @@ void VrduinoApp::streamLines() {
       send(protocol::formatQuaternionComp(line_, sizeof line_, tracker_.getQuaternionComp()));
       break;
     case protocol::StreamMode::Head: {
-      Scalar rate[3];
-#if VRDUINO_APP_HAS_HEAD_TRACKER
-      Scalar bias[3];
+      // The rate with the head tracker's own bias estimate removed, consistent with QH for prediction.
+      Scalar rate[3], bias[3];
       head_.gyroBias(bias);
       for (int i = 0; i < 3; ++i) rate[i] = tee_.last.gyr[i] - bias[i];
-#else
-      for (int i = 0; i < 3; ++i) rate[i] = tracker_.getGyr()[i];
-#endif
       send(protocol::formatHead(line_, sizeof line_, tracker_.getPreviousTimeImu(), headOrientation(),
                                 tracker_.getQuaternionComp(), rate));
       break;
@@ -284,16 +274,12 @@ void VrduinoApp::streamLines() {
 void VrduinoApp::applyCalibration(const CalibrationValues& values) {
   calib_ = values;
   tracker_.setImuBias(values.gyrBias);
-#if VRDUINO_APP_HAS_HEAD_TRACKER
   head_.setGyroBias(values.gyrBias);
-#endif
 }
 
 void VrduinoApp::resetEstimates() {
   tracker_.resetOrientation();
-#if VRDUINO_APP_HAS_HEAD_TRACKER
   head_.reset();
-#endif
 }
 
 void VrduinoApp::finishCalibration() {

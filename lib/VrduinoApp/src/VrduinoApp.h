@@ -35,14 +35,8 @@
 
 // The recommended tracker (lib/HeadTracker) runs beside the course's filters; QH and HEAD show it.
 // (Included unconditionally: the Arduino IDE discovers libraries from failed includes, so an
-// optional include would silently leave it out.) Set to 0 only to build without lib/HeadTracker:
-// QH and HEAD then repeat the course filter.
-#ifndef VRDUINO_APP_HAS_HEAD_TRACKER
-#define VRDUINO_APP_HAS_HEAD_TRACKER 1
-#endif
-#if VRDUINO_APP_HAS_HEAD_TRACKER
+// optional include would silently leave it out.)
 #include "HeadTracker.h"
-#endif
 
 class VrduinoApp {
  public:
@@ -108,9 +102,7 @@ class VrduinoApp {
 
   TeeImu tee_;
   OrientationTracker tracker_;
-#if VRDUINO_APP_HAS_HEAD_TRACKER
   HeadTracker head_;
-#endif
   RestCalibration calibration_;
   CalibrationValues calib_;
   bool startupCalibration_ = false;
