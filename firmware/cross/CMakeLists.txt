@@ -13,15 +13,10 @@ set(FIRMWARE_DIR ${VRDUINO_SOURCE_DIR}/firmware)
 set(API_DIR ${FIRMWARE_DIR}/arduino-api)
 
 # --- the project's code: the sketch, its src/ folder, and every Arduino library under lib/ ---------
-file(GLOB sketch_ino CONFIGURE_DEPENDS ${VRDUINO_SOURCE_DIR}/vrduino/vrduino.ino)
-if(sketch_ino)
-  set(SKETCH_DIR ${VRDUINO_SOURCE_DIR}/vrduino)
-  set(SKETCH_NAME vrduino)
-else()
-  # Until the real sketch exists: a small sketch that exercises the libraries the same way.
-  set(SKETCH_DIR ${FIRMWARE_DIR}/placeholder)
-  set(SKETCH_NAME placeholder)
-  message(STATUS "vrduino/vrduino.ino not found: building the placeholder sketch ${SKETCH_DIR}")
+set(SKETCH_DIR ${VRDUINO_SOURCE_DIR}/vrduino)
+set(SKETCH_NAME vrduino)
+if(NOT EXISTS ${SKETCH_DIR}/${SKETCH_NAME}.ino)
+  message(FATAL_ERROR "the sketch ${SKETCH_DIR}/${SKETCH_NAME}.ino is missing")
 endif()
 set(SKETCH_INO ${SKETCH_DIR}/${SKETCH_NAME}.ino)
 

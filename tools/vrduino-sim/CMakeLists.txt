@@ -1,15 +1,8 @@
 # build/vrduino-sim: the virtual VRduino — the real sketch (vrduino/vrduino.ino + vrduino/src/ + the
 # lib/ libraries) compiled for the host against host/arduino, driven by the simulated MPU-9250 of
-# host/sim. Until vrduino/vrduino.ino exists, the firmware pipeline's placeholder sketch is used.
-file(GLOB sim_sketch_ino CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/vrduino/vrduino.ino)
-if(sim_sketch_ino)
-  set(sim_sketch_dir ${CMAKE_SOURCE_DIR}/vrduino)
-  set(sim_sketch_name vrduino)
-else()
-  set(sim_sketch_dir ${CMAKE_SOURCE_DIR}/firmware/placeholder)
-  set(sim_sketch_name placeholder)
-  message(STATUS "vrduino-sim: vrduino/vrduino.ino not found, using the placeholder sketch")
-endif()
+# host/sim.
+set(sim_sketch_dir ${CMAKE_SOURCE_DIR}/vrduino)
+set(sim_sketch_name vrduino)
 
 # The .ino compiled as C++ after Arduino.h, as the Arduino IDE does (without its generated
 # prototypes: the sketch declares what it uses before using it).
