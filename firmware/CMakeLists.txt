@@ -24,3 +24,11 @@ ExternalProject_Add(firmware
 add_test(NAME firmware_double_check
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/check-image-selftest.sh ${CMAKE_CURRENT_BINARY_DIR}/check-selftest)
 set_tests_properties(firmware_double_check PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# ctest firmware_ide_build: the sketch built the way the Arduino IDE builds it, with Debian's
+# arduino-builder (library discovery by header name, generated prototypes, Teensyduino's flags), in a
+# sketchbook crowded with decoy libraries that own generic header names; no warning from the
+# project's code (firmware/ide/ide-build.sh --help). Skipped (77) without arduino-builder or the ARM
+# toolchain; scripts/install-deps.sh firmware installs both.
+add_test(NAME firmware_ide_build COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ide/ide-build.sh)
+set_tests_properties(firmware_ide_build PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)

@@ -2,18 +2,19 @@
 # Installs what the VRduino toolkit needs on a Debian 12 machine, and nothing that is already there.
 # Usage: scripts/install-deps.sh [host|firmware|web|run|all]   (default: all)
 #   host      compilers, CMake, GoogleTest, Google Benchmark, Eigen, GLM
-#   firmware  the arm-none-eabi cross toolchain and qemu-system-arm (target builds and benchmarks)
+#   firmware  the arm-none-eabi cross toolchain, qemu-system-arm (target builds and benchmarks) and
+#             Debian's arduino-builder (the IDE-build check of the sketch)
 #   web       Node.js packages of web/ (npm ci), Chromium and socat (browser tests)
 #   run       what scripts/start.sh needs: host plus the Node.js packages
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 want=${1:-all}
-case "$want" in host|firmware|web|run|all) ;; -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
+case "$want" in host|firmware|web|run|all) ;; -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
   *) echo "install-deps: unknown part '$want' (host, firmware, web, run or all)" >&2; exit 2 ;; esac
 
 host_pkgs="cmake g++ make libgtest-dev libgmock-dev libbenchmark-dev libeigen3-dev libglm-dev"
-firmware_pkgs="gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm"
+firmware_pkgs="gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm arduino-builder"
 web_pkgs="chromium socat"
 
 pkgs=""

@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "ByteStorage.h"
-#include "ByteStream.h"
-#include "Clock.h"
-#include "ImuDevice.h"
+#include "VrduinoByteStorage.h"
+#include "VrduinoByteStream.h"
+#include "VrduinoClock.h"
+#include "VrduinoImuDevice.h"
 
 class FakeSerial : public ByteStream {
  public:

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "CalibrationStore.h"
-#include "SerialProtocol.h"
-#include "SimulatedImu.h"
+#include "VrduinoCalibrationStore.h"
+#include "VrduinoSerialProtocol.h"
+#include "VrduinoSimulatedImu.h"
 #include "VrduinoApp.h"
 #include "app_fakes.h"
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "Mpu9250.h"
-#include "Mpu9250Device.h"
+#include "VrduinoMpu9250.h"
+#include "VrduinoMpu9250Device.h"
 #include "SampleSource.h"
 #include "SimClock.h"
 #include "SimulatedMpu9250.h"

@@ -7,9 +7,9 @@
 #include <random>
 #include <vector>
 
-#include "CalibrationStore.h"
-#include "Crc16.h"
-#include "RestCalibration.h"
+#include "VrduinoCalibrationStore.h"
+#include "VrduinoCrc16.h"
+#include "VrduinoRestCalibration.h"
 
 namespace {
 

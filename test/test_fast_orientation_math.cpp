@@ -1,12 +1,12 @@
-// The trigonometry-free steps of the course's filters (lib/OrientationMath/src/FastOrientationSteps.h,
+// The trigonometry-free steps of the course's filters (lib/OrientationMath/src/VrduinoFastOrientationSteps.h,
 // the Newton step in Quaternion::normalize) against the straightforward trigonometric filter
 // (bench/reference/CourseFilterTrig.h), in float as the benchmark runs it and in double as the exact
 // answer, over seeded random inputs and over the benchmark's sample table. On the host (and the
 // Teensy 3.2) updateQuaternionComp runs these steps in Q30 integer arithmetic
-// (FixedPointKernels.h, VRDUINO_FIXED_POINT_KERNELS), so the comparisons through it below hold for
+// (VrduinoFixedPointKernels.h, VRDUINO_FIXED_POINT_KERNELS), so the comparisons through it below hold for
 // that kernel too; test_fixed_point_kernels.cpp checks that the kernel actually runs on these inputs.
 //
-// Analytic bounds (derived in FastOrientationSteps.h and Quaternion.cpp):
+// Analytic bounds (derived in VrduinoFastOrientationSteps.h and VrduinoQuaternion.cpp):
 //  - gyro increment: rotation-angle error ≤ (4/15)·h⁵·1.01 for h = |ω|Δt/2 < 1/16 rad (≤ 2.6e-7 rad);
 //  - tilt increment: |δv| ≤ 3.4e-7 for τ = tan²φ < 2⁻⁵ (φ < 10°) with 1, 2 or 3 terms of the series
 //    as τ needs, a rotation error ≤ 7e-7 rad, i.e. ≤ 3.4e-7 per quaternion component;
@@ -25,10 +25,10 @@
 
 #include "../bench/common/BenchSamples.h"
 #include "../bench/reference/CourseFilterTrig.h"
-#include "FastOrientationSteps.h"
-#include "FloatBits.h"
-#include "OrientationMath.h"
-#include "Quaternion.h"
+#include "VrduinoFastOrientationSteps.h"
+#include "VrduinoFloatBits.h"
+#include "VrduinoOrientationMath.h"
+#include "VrduinoQuaternion.h"
 
 namespace {
 

@@ -8,8 +8,8 @@
 
 #include "BuiltinFilters.h"
 #include "FilterRegistry.h"
-#include "HeadTrackerSettings.h"
-#include "OrientationMath.h"
+#include "VrduinoHeadTrackerSettings.h"
+#include "VrduinoOrientationMath.h"
 
 namespace {
 

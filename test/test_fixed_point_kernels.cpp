@@ -10,8 +10,8 @@
 
 #include "../bench/common/BenchSamples.h"
 #include "../bench/reference/CourseFilterTrig.h"
-#include "FixedPointKernels.h"
-#include "OrientationMath.h"
+#include "VrduinoFixedPointKernels.h"
+#include "VrduinoOrientationMath.h"
 
 namespace {
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <functional>
 
-#include "HeadTracker.h"
+#include "VrduinoHeadTracker.h"
 #include "support/SeededRandom.h"
 
 namespace {

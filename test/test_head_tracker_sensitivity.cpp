@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "GyroSensitivityEstimator.h"
-#include "HeadTracker.h"
+#include "VrduinoGyroSensitivityEstimator.h"
+#include "VrduinoHeadTracker.h"
 #include "support/SeededRandom.h"
 
 namespace {

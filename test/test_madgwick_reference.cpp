@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "MadgwickImu.h"
-#include "Quaternion.h"
+#include "VrduinoQuaternion.h"
 
 namespace {
 

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "ModelSampleSource.h"
-#include "Mpu9250.h"
+#include "VrduinoMpu9250.h"
 #include "SimClock.h"
 #include "SimulatedMpu9250.h"
 

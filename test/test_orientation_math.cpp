@@ -10,7 +10,7 @@
 #include <cmath>
 #include <limits>
 
-#include "OrientationMath.h"
+#include "VrduinoOrientationMath.h"
 #include "support/SeededRandom.h"
 
 namespace {

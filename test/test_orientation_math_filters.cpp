@@ -9,7 +9,7 @@
 #include <limits>
 #include <vector>
 
-#include "OrientationMath.h"
+#include "VrduinoOrientationMath.h"
 #include "support/SeededRandom.h"
 
 namespace {

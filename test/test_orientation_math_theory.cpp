@@ -17,7 +17,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "OrientationMath.h"
+#include "VrduinoOrientationMath.h"
 
 namespace {
 

@@ -7,8 +7,8 @@
 #include <limits>
 #include <vector>
 
-#include "OrientationMath.h"
-#include "OrientationTracker.h"
+#include "VrduinoOrientationMath.h"
+#include "VrduinoOrientationTracker.h"
 #include "support/ScriptedImu.h"
 #include "support/SeededRandom.h"
 #include "support/SettableClock.h"

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "LineWriter.h"
-#include "SerialProtocol.h"
+#include "VrduinoLineWriter.h"
+#include "VrduinoSerialProtocol.h"
 
 using protocol::Command;
 using protocol::StreamMode;

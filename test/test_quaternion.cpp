@@ -20,7 +20,7 @@
 #include <glm/gtx/euler_angles.hpp>
 #include <glm/gtx/quaternion.hpp>
 
-#include "Quaternion.h"
+#include "VrduinoQuaternion.h"
 #include "support/SeededRandom.h"
 
 namespace {

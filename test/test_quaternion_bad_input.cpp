@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "Quaternion.h"
+#include "VrduinoQuaternion.h"
 
 namespace {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "OrientationSelfTest.h"
+#include "VrduinoOrientationSelfTest.h"
 
 namespace {
 

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <vector>
 
-#include "BuiltinRecording.h"
+#include "VrduinoBuiltinRecording.h"
 #include "BuiltinRecordingWriter.h"
 #include "SensorModel.h"
 #include "SimClock.h"
-#include "SimulatedImu.h"
+#include "VrduinoSimulatedImu.h"
 #include "SyntheticMotion.h"
 
 namespace {
@@ -139,7 +139,7 @@ TEST(BuiltinRecording, FitsTheFlashBudgetAndLoopsSeamlessly) {
 
 TEST(BuiltinRecording, IsUpToDateWithTheGenerator) {
   // The header holds the quiet sensor model's words of the short script at 100 Hz. If this fails,
-  // regenerate it: build/vrduino-synth --header lib/SimulatedImu/src/BuiltinRecording.h
+  // regenerate it: build/vrduino-synth --header lib/SimulatedImu/src/VrduinoBuiltinRecording.h
   SyntheticMotionSettings motionSettings;
   motionSettings.script = MotionScript::kShort;
   const SyntheticMotion motion(motionSettings);

@@ -10,9 +10,9 @@
 #include <EEPROM.h>
 #include <Wire.h>
 
-#include "Mpu9250.h"
-#include "Mpu9250Device.h"
-#include "SimulatedImu.h"
+#include "VrduinoMpu9250.h"
+#include "VrduinoMpu9250Device.h"
+#include "VrduinoSimulatedImu.h"
 #include "VrduinoApp.h"
 #include "src/ArduinoClock.h"
 #include "src/EepromStorage.h"

@@ -5,14 +5,14 @@
 #include "BenchSamples.h"
 #include "CourseFilterTrig.h"
 #include "MadgwickImu.h"
-#include "OrientationMath.h"
-#include "OrientationTracker.h"
-#include "Quaternion.h"
+#include "VrduinoOrientationMath.h"
+#include "VrduinoOrientationTracker.h"
+#include "VrduinoQuaternion.h"
 #ifdef VRDUINO_BENCH_HAVE_HEAD_TRACKER
-#include "HeadTracker.h"
+#include "VrduinoHeadTracker.h"
 #endif
 #ifdef VRDUINO_BENCH_HAVE_SERIAL_PROTOCOL
-#include "SerialProtocol.h"
+#include "VrduinoSerialProtocol.h"
 #endif
 
 namespace {

@@ -6,7 +6,7 @@
 
 #include <stdint.h>
 
-#include "Scalar.h"
+#include "VrduinoScalar.h"
 
 struct BenchSample {
   Scalar gyr[3];  // deg/s, bias not removed

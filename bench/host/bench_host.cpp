@@ -18,10 +18,10 @@
 
 #include "BenchOperations.h"
 #include "BenchSamples.h"
-#include "OrientationTracker.h"
+#include "VrduinoOrientationTracker.h"
 #include "RecordingFile.h"
 #ifdef VRDUINO_BENCH_HAVE_HEAD_TRACKER
-#include "HeadTracker.h"
+#include "VrduinoHeadTracker.h"
 #endif
 
 namespace {

@@ -13,7 +13,7 @@
 #ifndef VRDUINO_BENCH_MADGWICK_IMU_H
 #define VRDUINO_BENCH_MADGWICK_IMU_H
 
-#include "Quaternion.h"
+#include "VrduinoQuaternion.h"
 
 class MadgwickImu {
  public:

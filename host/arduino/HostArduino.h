@@ -30,8 +30,8 @@
 #include <functional>
 #include <string>
 
-#include "Clock.h"
-#include "I2cBus.h"
+#include "VrduinoClock.h"
+#include "VrduinoI2cBus.h"
 
 namespace hostarduino {
 

@@ -3,9 +3,9 @@
 // 1000 samples (OrientationTracker's calibration, which the board runs at rest before tracking),
 // subtracted from every sample; starting at the identity.
 #include "BuiltinFilters.h"
-#include "ImuStatistics.h"
-#include "OrientationMath.h"
-#include "OrientationTracker.h"
+#include "VrduinoImuStatistics.h"
+#include "VrduinoOrientationMath.h"
+#include "VrduinoOrientationTracker.h"
 
 namespace vrfilters {
 

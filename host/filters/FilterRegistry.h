@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "Quaternion.h"
+#include "VrduinoQuaternion.h"
 #include "RecordingFile.h"
 
 namespace vrfilters {

@@ -7,7 +7,7 @@
 #include <math.h>
 
 #include "BuiltinFilters.h"
-#include "OrientationMath.h"
+#include "VrduinoOrientationMath.h"
 
 namespace vrfilters {
 

@@ -3,7 +3,7 @@
 #include <cstddef>
 
 #include "BuiltinFilters.h"
-#include "HeadTracker.h"
+#include "VrduinoHeadTracker.h"
 
 namespace vrfilters {
 

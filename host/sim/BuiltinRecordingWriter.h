@@ -1,5 +1,5 @@
-// Writes lib/SimulatedImu/src/BuiltinRecording.h: the recording the sketch replays from flash when
-// simulateImu is true (see SimulatedImu.h for how the board replays it).
+// Writes lib/SimulatedImu/src/VrduinoBuiltinRecording.h: the recording the sketch replays from flash when
+// simulateImu is true (see VrduinoSimulatedImu.h for how the board replays it).
 //
 // The samples are the sensor model's measurement of the synthetic motion without its white noise
 // (bias, random walk, scale, quantisation and saturation included), as raw MPU-9250 words at

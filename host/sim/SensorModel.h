@@ -13,7 +13,7 @@
 
 #include <random>
 
-#include "Mpu9250Registers.h"
+#include "VrduinoMpu9250Registers.h"
 #include "SampleSource.h"
 #include "SyntheticMotion.h"
 

@@ -8,7 +8,7 @@
 
 #include <stdint.h>
 
-#include "Clock.h"
+#include "VrduinoClock.h"
 
 class SimClock : public Clock {
  public:

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "Mpu9250Registers.h"
+#include "VrduinoMpu9250Registers.h"
 
 using namespace mpu9250;
 

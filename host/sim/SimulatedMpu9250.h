@@ -22,8 +22,8 @@
 
 #include <vector>
 
-#include "Clock.h"
-#include "I2cBus.h"
+#include "VrduinoClock.h"
+#include "VrduinoI2cBus.h"
 #include "SampleSource.h"
 
 class SimulatedMpu9250 : public I2cBus {

@@ -15,7 +15,7 @@
 #include <utility>
 #include <vector>
 
-#include "ImuSource.h"
+#include "VrduinoImuSource.h"
 
 class ScriptedImu : public ImuSource {
  public:

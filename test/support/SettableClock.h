@@ -12,7 +12,7 @@
 
 #include <stdint.h>
 
-#include "Clock.h"
+#include "VrduinoClock.h"
 
 class SettableClock : public Clock {
  public:

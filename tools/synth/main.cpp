@@ -27,7 +27,7 @@ const char* const kUsage =
     "                     truth_w..truth_z, scored). The truth maps sensor axes to an ENU z-up\n"
     "                     world like the BROAD files: truth = (cos45, sin45, 0, 0) * q_yup.\n"
     "  --header FILE.h    write the sketch's built-in recording (lib/SimulatedImu/src/\n"
-    "                     BuiltinRecording.h): raw words without white noise, at most 40 KB.\n"
+    "                     VrduinoBuiltinRecording.h): raw words without white noise, at most 40 KB.\n"
     "  --duration S       seconds to generate (default: one pass of the script, 60 s for\n"
     "                     'full', 25 s for 'short'); the motion loops for longer durations\n"
     "  --rate HZ          sample rate (default 1000 for --out, 100 for --header)\n"

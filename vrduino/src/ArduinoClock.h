@@ -4,7 +4,7 @@
 
 #include <Arduino.h>
 
-#include "Clock.h"
+#include "VrduinoClock.h"
 
 class ArduinoClock : public Clock {
  public:

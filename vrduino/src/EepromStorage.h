@@ -4,7 +4,7 @@
 
 #include <EEPROM.h>
 
-#include "ByteStorage.h"
+#include "VrduinoByteStorage.h"
 
 class EepromStorage : public ByteStorage {
  public:

@@ -4,7 +4,7 @@
 
 #include <Arduino.h>
 
-#include "ByteStream.h"
+#include "VrduinoByteStream.h"
 
 class SerialByteStream : public ByteStream {
  public:

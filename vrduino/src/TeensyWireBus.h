@@ -6,7 +6,7 @@
 #include <Arduino.h>
 #include <Wire.h>
 
-#include "I2cBus.h"
+#include "VrduinoI2cBus.h"
 
 class TeensyWireBus : public I2cBus {
  public:

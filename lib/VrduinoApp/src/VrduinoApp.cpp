@@ -1,7 +1,7 @@
 #include "VrduinoApp.h"
 
-#include "CalibrationStore.h"
-#include "LineWriter.h"
+#include "VrduinoCalibrationStore.h"
+#include "VrduinoLineWriter.h"
 
 namespace {
 // Command bytes handled per loop() at most, so a flood of input cannot starve the IMU.

@@ -21,22 +21,22 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include "ByteStorage.h"
-#include "ByteStream.h"
-#include "CalibrationValues.h"
-#include "Clock.h"
-#include "ImuDevice.h"
-#include "OrientationSelfTestRunner.h"
-#include "OrientationTracker.h"
-#include "RestCalibration.h"
-#include "SelfTestRunner.h"
-#include "SerialProtocol.h"
+#include "VrduinoByteStorage.h"
+#include "VrduinoByteStream.h"
+#include "VrduinoCalibrationValues.h"
+#include "VrduinoClock.h"
+#include "VrduinoImuDevice.h"
+#include "VrduinoOrientationSelfTestRunner.h"
+#include "VrduinoOrientationTracker.h"
+#include "VrduinoRestCalibration.h"
+#include "VrduinoSelfTestRunner.h"
+#include "VrduinoSerialProtocol.h"
 #include "VrduinoSettings.h"
 
 // The recommended tracker (lib/HeadTracker) runs beside the course's filters; QH and HEAD show it.
 // (Included unconditionally: the Arduino IDE discovers libraries from failed includes, so an
 // optional include would silently leave it out.)
-#include "HeadTracker.h"
+#include "VrduinoHeadTracker.h"
 
 class VrduinoApp {
  public:

@@ -4,8 +4,8 @@
 
 #include <stdint.h>
 
-#include "Scalar.h"
-#include "SerialProtocol.h"
+#include "VrduinoScalar.h"
+#include "VrduinoSerialProtocol.h"
 
 struct VrduinoSettings {
   // Gyro weight per sample of the course's complementary filters (FLAT comp and QC), 0..1.

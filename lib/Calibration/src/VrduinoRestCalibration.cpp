@@ -1,0 +1,62 @@
+#include "VrduinoRestCalibration.h"
+
+#include <math.h>
+
+namespace {
+bool isFinite(Scalar v) { return v - v == 0.0f; }
+Scalar maxOf(const Scalar v[3]) {
+  Scalar m = v[0];
+  if (v[1] > m) m = v[1];
+  if (v[2] > m) m = v[2];
+  return m;
+}
+}  // namespace
+
+RestCalibration::RestCalibration(const RestCalibrationSettings& settings) : settings_(settings) {
+  if (settings_.samples < 2) settings_.samples = 2;
+}
+
+void RestCalibration::start() {
+  stats_.clear();
+  state_ = Running;
+}
+
+void RestCalibration::abort() {
+  stats_.clear();
+  state_ = Idle;
+}
+
+bool RestCalibration::add(const ImuSample& s) {
+  if (state_ != Running) return false;
+  for (int i = 0; i < 3; ++i)
+    if (!isFinite(s.gyr[i]) || !isFinite(s.acc[i])) return false;
+  stats_.add(s);
+  if (stats_.count() < settings_.samples) return false;
+  finish();
+  return true;
+}
+
+void RestCalibration::finish() {
+  stats_.gyrMean(values_.gyrBias);
+  stats_.gyrVariance(values_.gyrVariance);
+  stats_.accMean(values_.accBias);
+  stats_.accVariance(values_.accVariance);
+  // Compare variances with squared limits: no square root needed for the decision.
+  const Scalar gyrVarMax = maxOf(values_.gyrVariance);
+  const Scalar accVarMax = maxOf(values_.accVariance);
+  gyrStdMax_ = sqrtf(gyrVarMax);
+  accStdMax_ = sqrtf(accVarMax);
+  const Scalar* a = values_.accBias;
+  const Scalar g2 = a[0] * a[0] + a[1] * a[1] + a[2] * a[2];
+  gravity_ = sqrtf(g2);
+  if (!(gyrVarMax <= settings_.maxGyrStdDps * settings_.maxGyrStdDps)) {
+    state_ = RejectedGyrMotion;
+  } else if (!(accVarMax <= settings_.maxAccStdMps2 * settings_.maxAccStdMps2)) {
+    state_ = RejectedAccMotion;
+  } else if (!(g2 >= settings_.minGravityMps2 * settings_.minGravityMps2 &&
+               g2 <= settings_.maxGravityMps2 * settings_.maxGravityMps2)) {
+    state_ = RejectedGravity;
+  } else {
+    state_ = Accepted;
+  }
+}

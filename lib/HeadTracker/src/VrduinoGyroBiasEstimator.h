@@ -1,0 +1,57 @@
+// Continuous gyro bias estimation, at rest and in motion.
+//
+// At rest the gyro reads its bias plus noise: the estimate is a running mean of the block means,
+// weighted by how many seconds of rest it already rests on (at most tauBiasRestS, so a slowly
+// changing bias is followed); in motion that weight fades with the same time constant, so the
+// next rest counts for more the longer the motion lasted.
+//
+// In motion a bias error Δb makes the integrated orientation R drift away from gravity at the
+// world-frame rate R·Δb, and the tilt corrector rotates it back. Because the corrector works on
+// low-pass-filtered gravity, its correction rate is the low-pass-filtered drift, LP(R·Δb) =
+// LP(R)·Δb for a constant bias: so the estimator keeps the same low-pass filter of the two
+// horizontal rows of R, and moves the estimate along LP(R)ᵀ·(−correction) with time constant
+// tauBiasMotionS. Using LP(R) instead of R matters under fast rotation: the correction lags the
+// drift, and R would map it onto the wrong sensor axes. Only the bias components perpendicular to
+// gravity show up at any instant; as the board turns, they sweep through the sensor axes.
+#ifndef VRDUINO_HEAD_TRACKER_GYRO_BIAS_ESTIMATOR_H
+#define VRDUINO_HEAD_TRACKER_GYRO_BIAS_ESTIMATOR_H
+
+#include "VrduinoHeadTrackerSettings.h"
+#include "VrduinoQuaternion.h"
+
+namespace headtracker {
+
+class GyroBiasEstimator {
+ public:
+  explicit GyroBiasEstimator(const HeadTrackerSettings& settings);
+
+  // Bias to the given value (deg/s, clipped), with no rest behind it yet.
+  void set(const Scalar biasDps[3]);
+
+  // A block at rest: blockMeanDps the block's mean gyro, lowPassDps the rest detector's low-pass
+  // gyro (used when a rest begins), blockS the block's length.
+  void updateAtRest(const Scalar blockMeanDps[3], const Scalar lowPassDps[3], Scalar blockS);
+
+  // Every block: feeds the horizontal rows of the orientation (horizontalRows()) into their
+  // low-pass filter; gain is the tilt corrector's per-stage gain for a step of the block's length.
+  void trackOrientation(const Scalar rows[6], Scalar gain);
+
+  // A block in motion: correctionWorldRad the tilt correction applied over the block, in world
+  // coordinates (rad; the y component is 0), blockS its length.
+  void updateInMotion(const Scalar correctionWorldRad[3], Scalar blockS);
+
+  const Scalar* bias() const { return bias_; }
+
+ private:
+  void clip();
+  Scalar bias_[3];
+  Scalar weightS_;  // seconds of rest behind the estimate
+  // Two-stage low-pass filter of rows x and z of the rotation matrix (sensor → world).
+  Scalar rows1_[6], rows2_[6];
+  bool resting_;
+  Scalar restTauS_, maxWeightS_, invMaxWeight_, motionGainDegPerRad_, clip_;
+};
+
+}  // namespace headtracker
+
+#endif

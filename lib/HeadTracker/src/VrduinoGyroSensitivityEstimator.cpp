@@ -1,0 +1,86 @@
+#include "VrduinoGyroSensitivityEstimator.h"
+
+#include "VrduinoLowPassGain.h"
+#include "VrduinoQuaternion.h"
+#include "VrduinoVec3.h"
+
+namespace headtracker {
+
+namespace {
+// Clamp v to [−limit, limit] (limit ≥ 0) on the float's bits; NaN becomes 0.
+Scalar clampBits(Scalar v, Scalar limit) {
+  if (!isFinite(v)) return 0.0f;
+  if (absBits(v) > absBits(limit)) return v > 0.0f ? limit : -limit;
+  return v;
+}
+}  // namespace
+
+GyroSensitivityEstimator::GyroSensitivityEstimator(const HeadTrackerSettings& s)
+    : enabled_(s.tauSensitivityS > 0.0f),
+      invTau_(s.tauSensitivityS > 0.0f ? 1.0f / s.tauSensitivityS : 0.0f),
+      scaleClip_(s.sensitivityScaleClip > 0.0f ? s.sensitivityScaleClip : 0.0f),
+      crossClip_(s.sensitivityCrossClip > 0.0f ? s.sensitivityCrossClip : 0.0f) {
+  // A turn at rate w about a random axis has a horizontal world rate of |ψ|² ≈ (2/3)·w².
+  const Scalar w = s.sensitivityMinRateDps * vrmath::kRadPerDeg;
+  minPower_ = (2.0f / 3.0f) * w * w;
+  if (!(minPower_ > 1e-12f)) minPower_ = 1e-12f;
+  reset();
+}
+
+void GyroSensitivityEstimator::reset() {
+  for (int i = 0; i < 9; ++i) e_[i] = 0.0f;
+  set_ = false;
+  clearRegressor();
+}
+
+void GyroSensitivityEstimator::clearRegressor() {
+  for (int i = 0; i < 2; ++i) psi1_[i] = psi2_[i] = 0.0f;
+  power_ = 0.0f;
+}
+
+void GyroSensitivityEstimator::set(const Scalar m[9]) {
+  for (int i = 0; i < 9; ++i) e_[i] = m[i];
+  clamp();
+  set_ = false;
+  for (int i = 0; i < 9; ++i) set_ = set_ || e_[i] != 0.0f;
+}
+
+void GyroSensitivityEstimator::apply(const Scalar v[3], Scalar out[3]) const {
+  out[0] = e_[0] * v[0] + e_[1] * v[1] + e_[2] * v[2];
+  out[1] = e_[3] * v[0] + e_[4] * v[1] + e_[5] * v[2];
+  out[2] = e_[6] * v[0] + e_[7] * v[1] + e_[8] * v[2];
+}
+
+void GyroSensitivityEstimator::trackRegressor(const Scalar rows[6], const Scalar rate[3], Scalar gain) {
+  Scalar p = 0.0f;
+  for (int h = 0; h < 2; ++h) {
+    const Scalar* r = rows + 3 * h;
+    const Scalar worldRate = r[0] * rate[0] + r[1] * rate[1] + r[2] * rate[2];
+    psi1_[h] += gain * (worldRate - psi1_[h]);
+    psi2_[h] += gain * (psi1_[h] - psi2_[h]);
+    p += psi2_[h] * psi2_[h];
+  }
+  power_ += gain * (p - power_);
+}
+
+void GyroSensitivityEstimator::update(const Scalar correctionRad[3], Scalar blockS) {
+  if (!enabled_ || !(blockS > 0.0f)) return;
+  // Below half the minimum rate (a quarter of its power) nothing is learnt: with so little
+  // excitation the corrections are mostly sensor noise and linear acceleration, and the step
+  // would be a random walk.
+  if (power_ < 0.25f * minPower_) return;
+  // Correction rate (rad/s) times the step (T/τ), normalised by the regressor power:
+  // (T/τ)·(c/T)/P = c/(τ·P).
+  const Scalar norm = power_ > minPower_ ? power_ : minPower_;
+  const Scalar step = (psi2_[0] * correctionRad[0] + psi2_[1] * correctionRad[2]) * (invTau_ / norm);
+  e_[0] += step;
+  e_[4] += step;
+  e_[8] += step;
+  clamp();
+}
+
+void GyroSensitivityEstimator::clamp() {
+  for (int i = 0; i < 9; ++i) e_[i] = clampBits(e_[i], (i % 4 == 0) ? scaleClip_ : crossClip_);
+}
+
+}  // namespace headtracker

@@ -1,0 +1,91 @@
+// The VRduino toolkit's recommended 6D head tracker (gyro + accelerometer, no magnetometer).
+//
+//  - The orientation is integrated from the bias-corrected gyro by a first-order quaternion step
+//    (no trigonometry) and renormalised by one Newton step.
+//  - It starts level at once: the first usable accelerometer sample sets the tilt (heading 0).
+//  - Tilt follows gravity low-pass-filtered in the world frame (TiltCorrector); samples with an
+//    implausible magnitude or a saturated axis are left out.
+//  - The gyro bias is estimated all the time (GyroBiasEstimator): quickly while RestDetector says
+//    the board is at rest, slowly from the tilt corrections in motion.
+// All gains are time constants in seconds (HeadTrackerSettings), so the result hardly depends on
+// the sample rate. See docs/head-tracker.md.
+#ifndef VRDUINO_HEAD_TRACKER_H
+#define VRDUINO_HEAD_TRACKER_H
+
+#include "VrduinoGyroBiasEstimator.h"
+#include "VrduinoGyroSensitivityEstimator.h"
+#include "VrduinoHeadTrackerSettings.h"
+#include "VrduinoQuaternion.h"
+#include "VrduinoRestDetector.h"
+#include "VrduinoTiltCorrector.h"
+
+class HeadTracker {
+ public:
+  explicit HeadTracker(const HeadTrackerSettings& settings = HeadTrackerSettings());
+
+  // Forget the orientation (the next sample starts from the accelerometer's tilt, heading 0);
+  // keeps the gyro bias and sensitivity estimates.
+  void reset();
+
+  // Sets the gyro bias estimate (deg/s), e.g. from the board's calibration at rest.
+  void setGyroBias(const Scalar biasDps[3]);
+
+  // One sample: angular rate in deg/s (bias may or may not be removed: the filter estimates what
+  // is left), specific force in m/s², time since the previous sample in s.
+  // A non-finite or negative deltaT ignores the sample; a non-finite gyro skips the rotation, a
+  // non-finite, saturated or implausible accelerometer sample skips the tilt correction.
+  void update(const Scalar gyrDps[3], const Scalar accMps2[3], Scalar deltaT);
+
+  // The orientation, mapping sensor coordinates to the y-up world (identity before the first
+  // usable accelerometer sample).
+  const Quaternion& orientation() const { return q_; }
+
+  // Sets the gyro sensitivity error estimate Ê (row-major, clamped to the settings' limits), e.g.
+  // from a previous session or a calibration: true rate = (I + Ê)·measured.
+  void setGyroSensitivityError(const Scalar matrix[9]) { sensitivity_.set(matrix); }
+
+  // The current gyro bias estimate, deg/s.
+  void gyroBias(Scalar outDps[3]) const;
+
+  // The current gyro sensitivity error estimate Ê, row-major: true rate = (I + Ê)·measured
+  // (the learnt common scale error on the diagonal, plus whatever was set).
+  const Scalar* gyroSensitivityError() const { return sensitivity_.matrix(); }
+
+  // True while the board is detected at rest.
+  bool atRest() const { return rest_.atRest(); }
+
+  // True once the tilt has been set from the accelerometer.
+  bool initialised() const { return initialised_; }
+
+  const HeadTrackerSettings& settings() const { return settings_; }
+
+ private:
+  void levelFromAccelerometer(const Scalar accMps2[3]);
+  void integrateGyro(const Scalar gyrDps[3], Scalar deltaT);
+  void renormalise();
+  void slowStep();
+  void accelerometerBlockMeanWorld(const Scalar* rateRadPerS, Scalar out[3]) const;
+  void applySensitivity(const Scalar rateRadPerS[3]);
+  Scalar tiltInverseTau() const;
+
+  HeadTrackerSettings settings_;
+  headtracker::TiltCorrector tilt_;
+  headtracker::RestDetector rest_;
+  headtracker::GyroBiasEstimator bias_;
+  headtracker::GyroSensitivityEstimator sensitivity_;
+  Quaternion q_;
+  bool initialised_;
+  // Coefficients derived once from the settings.
+  Scalar invTauAcc_, invTauAccRest_, invTauAccRecovery_;
+  Scalar accMin2_, accMax2_;
+  // Slow-part bookkeeping.
+  Scalar blockS_;
+  Scalar correctionSumRad_[3];
+  Scalar accSensorSum_[3];  // usable accelerometer samples of the block, sensor frame
+  int accCount_;
+  int blockSamples_;
+  Scalar recoveryLeftS_;
+  Scalar sinceStartS_;  // time since the first sample, up to tauAccS (start-up ramp)
+};
+
+#endif

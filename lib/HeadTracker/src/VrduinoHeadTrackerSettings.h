@@ -1,0 +1,71 @@
+// Parameters of the HeadTracker, with units. The defaults are the recommended values (see
+// docs/head-tracker.md for what each one does and how they were chosen).
+//
+// Every gain is a time constant in seconds, so the filter behaves the same at any sample rate.
+#ifndef VRDUINO_HEAD_TRACKER_SETTINGS_H
+#define VRDUINO_HEAD_TRACKER_SETTINGS_H
+
+#include "VrduinoScalar.h"
+
+struct HeadTrackerSettings {
+  // --- tilt correction -----------------------------------------------------------------------
+  // Time constant of the low-pass filter on the world-frame accelerometer, in motion (s). The tilt
+  // follows gravity with this time constant; linear acceleration shorter than it is averaged out.
+  Scalar tauAccS = 1.5f;
+  // The same while the board is at rest (s): no linear acceleration, so gravity can be trusted more.
+  Scalar tauAccRestS = 1.5f;
+  // Expected magnitude of gravity (m/s²) and the largest deviation of |acc| from it that a sample
+  // may have to be used for tilt (m/s²); samples further off (impacts, strong linear acceleration,
+  // free fall) are not used for tilt.
+  Scalar gravityMps2 = 9.81f;
+  Scalar accMagnitudeToleranceMps2 = 100.0f;
+  // An accelerometer axis at or beyond this magnitude is saturated: the sample is not used for tilt
+  // (m/s²; the MPU-9250 at ±16 g saturates at 157 m/s²).
+  Scalar accSaturationMps2 = 156.0f;
+  // A gyro axis at or beyond this magnitude is saturated (deg/s; ±2000 °/s range): the rotation of
+  // that sample is unknown, so the tilt is then re-learnt with tauAccRecoveryS for recoveryS.
+  Scalar gyroSaturationDps = 1990.0f;
+  Scalar tauAccRecoveryS = 0.3f;
+  Scalar recoveryS = 1.0f;
+
+  // --- rest detection ------------------------------------------------------------------------
+  // The board is at rest after gyro and accelerometer stayed within the thresholds for restMinS.
+  Scalar restMinS = 1.5f;
+  // Time constant of the low-pass filters the rest detector compares the samples with (s).
+  Scalar restTauS = 0.5f;
+  // Largest RMS deviation of the gyro (deg/s) and accelerometer (m/s²) from their low-pass
+  // values that still counts as rest.
+  Scalar restGyroThresholdDps = 2.0f;
+  Scalar restAccThresholdMps2 = 0.5f;
+
+  // --- gyro bias -----------------------------------------------------------------------------
+  // At rest the bias is the running mean of the gyro over the rest, with this much memory at most (s).
+  Scalar tauBiasRestS = 10.0f;
+  // In motion the bias follows what the tilt correction says with this time constant (s); only the
+  // components perpendicular to gravity are seen at any instant, the rest as the board turns.
+  // 0 disables the estimation in motion.
+  Scalar tauBiasMotionS = 300.0f;
+  // Largest bias the estimator accepts (deg/s per axis); rest is not detected while the
+  // low-pass-filtered gyro exceeds it on some axis.
+  Scalar biasClipDps = 5.0f;
+
+  // --- gyro sensitivity (common scale error), GyroSensitivityEstimator -----------------------
+  // Time constant of the online estimation of the gyro's common scale error in motion (s), at
+  // typical excitation; 0 disables it (a matrix set with setGyroSensitivityError still applies).
+  Scalar tauSensitivityS = 10.0f;
+  // Excitation below which the learning step shrinks with the regressor power (deg/s): slow or
+  // no motion teaches little, below half of it nothing is learnt, and at rest nothing.
+  Scalar sensitivityMinRateDps = 30.0f;
+  // Largest scale error and largest cross-axis term accepted (fractions; MPU-9250: ±3 %, ±2 %).
+  Scalar sensitivityScaleClip = 0.03f;
+  Scalar sensitivityCrossClip = 0.02f;
+
+  // --- bookkeeping ---------------------------------------------------------------------------
+  // The slow parts (gravity low-pass and tilt correction, rest detection, bias) run once per this
+  // period (s), on block averages; at time constants of seconds that changes nothing.
+  Scalar slowPeriodS = 0.01f;
+  // Longer time steps (s) are clamped to this, e.g. after the sketch was paused.
+  Scalar maxDeltaTS = 0.1f;
+};
+
+#endif

@@ -1,0 +1,66 @@
+// The few 3-vector operations the head tracker needs, on plain Scalar[3] arrays.
+#ifndef VRDUINO_HEAD_TRACKER_VEC3_H
+#define VRDUINO_HEAD_TRACKER_VEC3_H
+
+#include <stdint.h>
+#include <string.h>
+
+#include "VrduinoQuaternion.h"
+
+namespace headtracker {
+
+// The IEEE-754 bits of |v|. For non-negative floats the integer order is the float order, so
+// comparisons on these bits cost a few integer instructions instead of a soft-float call.
+inline uint32_t absBits(Scalar v) {
+  uint32_t u;
+  memcpy(&u, &v, sizeof u);
+  return u & 0x7fffffffu;
+}
+inline bool isFinite(Scalar v) { return absBits(v) < 0x7f800000u; }  // false for NaN and ±inf
+// True if some |v[i]| ≥ limit (limit ≥ 0), or v[i] is NaN.
+inline bool anyAtOrBeyond(const Scalar v[3], Scalar limit) {
+  const uint32_t l = absBits(limit);
+  return absBits(v[0]) >= l || absBits(v[1]) >= l || absBits(v[2]) >= l;
+}
+inline bool allFinite3(const Scalar v[3]) { return isFinite(v[0]) && isFinite(v[1]) && isFinite(v[2]); }
+inline Scalar dot3(const Scalar a[3], const Scalar b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline void set3(Scalar out[3], Scalar x, Scalar y, Scalar z) {
+  out[0] = x;
+  out[1] = y;
+  out[2] = z;
+}
+inline void copy3(Scalar out[3], const Scalar in[3]) { set3(out, in[0], in[1], in[2]); }
+
+// out = q · v · q⁻¹ for a unit quaternion q (sensor → world for the tracker's q), without building
+// quaternions: t = 2 (q_v × v), out = v + w t + q_v × t. 15 multiplications, 15 additions.
+inline void rotate3(const Quaternion& q, const Scalar v[3], Scalar out[3]) {
+  const Scalar w = q.q[0], x = q.q[1], y = q.q[2], z = q.q[3];
+  const Scalar tx = 2.0f * (y * v[2] - z * v[1]);
+  const Scalar ty = 2.0f * (z * v[0] - x * v[2]);
+  const Scalar tz = 2.0f * (x * v[1] - y * v[0]);
+  out[0] = v[0] + w * tx + (y * tz - z * ty);
+  out[1] = v[1] + w * ty + (z * tx - x * tz);
+  out[2] = v[2] + w * tz + (x * ty - y * tx);
+}
+
+// out = q⁻¹ · v · q for a unit quaternion q (world → sensor for the tracker's q).
+inline void rotateInverse3(const Quaternion& q, const Scalar v[3], Scalar out[3]) {
+  const Quaternion c(q.q[0], -q.q[1], -q.q[2], -q.q[3]);
+  rotate3(c, v, out);
+}
+
+// Rows x and z (the horizontal world axes) of the rotation matrix of a unit q (sensor → world):
+// rows = [x0 x1 x2 z0 z1 z2].
+inline void horizontalRows(const Quaternion& q, Scalar rows[6]) {
+  const Scalar w = q.q[0], x = q.q[1], y = q.q[2], z = q.q[3];
+  rows[0] = 1.0f - 2.0f * (y * y + z * z);
+  rows[1] = 2.0f * (x * y - w * z);
+  rows[2] = 2.0f * (x * z + w * y);
+  rows[3] = 2.0f * (x * z - w * y);
+  rows[4] = 2.0f * (y * z + w * x);
+  rows[5] = 1.0f - 2.0f * (x * x + y * y);
+}
+
+}  // namespace headtracker
+
+#endif

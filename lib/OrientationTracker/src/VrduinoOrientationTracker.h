@@ -1,0 +1,103 @@
+// The VRduino's tracking state and the course's update cycle:
+//
+//   tracker.measureImuBiasVariance();        // once at start, board at rest
+//   loop: if (tracker.updateImuVariables())  // one sample, bias removed, deltaT updated
+//           tracker.updateOrientation();     // every tracker advanced by that sample
+//
+// Samples come from an ImuSource and time from a Clock, so the host feeds the same code.
+#ifndef VRDUINO_ORIENTATION_TRACKER_H
+#define VRDUINO_ORIENTATION_TRACKER_H
+
+#include <stdint.h>
+
+#include "VrduinoClock.h"
+#include "VrduinoImuSource.h"
+#include "VrduinoImuStatistics.h"
+#include "VrduinoQuaternion.h"
+
+class OrientationTracker {
+ public:
+  // Samples averaged by measureImuBiasVariance().
+  static const uint32_t kCalibrationSamples = 1000;
+  // measureImuBiasVariance() gives up after this many reads in a row that return no sample.
+  static const uint32_t kMaxFailedReads = 100000;
+  // A gap between samples longer than this (s) is integrated as this long: after a stall the
+  // latest rate says little about the gap, and a huge step would throw the estimate away.
+  static constexpr Scalar kMaxDeltaT = 0.1f;
+
+  // alphaImuFilter: the gyro's weight per sample in the complementary filters (0..1).
+  OrientationTracker(ImuSource& imu, Clock& clock, Scalar alphaImuFilter);
+
+  // Reads kCalibrationSamples consecutive samples (the board must be at rest) and stores the mean
+  // and unbiased variance of each gyro and accelerometer axis. Only the gyro bias is subtracted
+  // from later samples. Non-finite samples are skipped. Returns false, keeping the previous values,
+  // when the IMU stops delivering usable samples (kMaxFailedReads reads in a row without a sample
+  // or with a non-finite one). After a success the next sample starts a new time base.
+  bool measureImuBiasVariance();
+
+  // Stores a bias/variance measured elsewhere (an incremental calibration, EEPROM) and starts a
+  // new time base. Empty statistics are refused (returns false, the previous values are kept).
+  bool setImuBiasVariance(const ImuStatistics& stats);
+
+  // Sets the gyro bias (deg/s) by hand, e.g. from the sketch's gyrBiasSet. A bias with a
+  // non-finite component is refused (returns false, the previous bias is kept).
+  bool setImuBias(const Scalar gyrBias[3]);
+
+  // Reads one sample, subtracts the gyro bias and updates deltaT (s) from the clock, read once.
+  // The first sample after start, calibration or resetTime() has deltaT = 0. Returns false when
+  // the IMU gave no sample or a non-finite one (the state is then unchanged).
+  bool updateImuVariables();
+
+  // Advances every estimate by the latest sample, using only the tracker's own fields.
+  void updateOrientation();
+
+  // Resets every orientation estimate to zero / the identity; the calibration is kept.
+  void resetOrientation();
+
+  // Makes the next sample start a new time base (deltaT = 0), e.g. after a pause in sampling.
+  void resetTime() { haveTimeImu = false; }
+
+  void setAlpha(Scalar alphaImuFilter) { alpha = alphaImuFilter; }
+  Scalar getAlpha() const { return alpha; }
+
+  const Scalar* getGyr() const { return gyr; }  // deg/s, bias removed
+  const Scalar* getAcc() const { return acc; }  // m/s²
+  const Scalar* getGyrBias() const { return gyrBias; }
+  const Scalar* getGyrVariance() const { return gyrVariance; }
+  const Scalar* getAccBias() const { return accBias; }
+  const Scalar* getAccVariance() const { return accVariance; }
+  Scalar getDeltaT() const { return deltaT; }                      // s
+  uint32_t getPreviousTimeImu() const { return previousTimeImu; }  // µs, time of the latest sample
+  Scalar getFlatlandRollGyr() const { return flatlandRollGyr; }    // degrees
+  Scalar getFlatlandRollAcc() const { return flatlandRollAcc; }
+  Scalar getFlatlandRollComp() const { return flatlandRollComp; }
+  const Quaternion& getQuaternionGyr() const { return quaternionGyr; }
+  const Scalar* getEulerAcc() const { return eulerAcc; }  // pitch, yaw, roll in degrees (yaw always 0)
+  const Quaternion& getQuaternionComp() const { return quaternionComp; }
+
+ private:
+  ImuSource& imu;
+  Clock& clock;
+
+  Scalar gyr[3] = {0.0f, 0.0f, 0.0f};
+  Scalar acc[3] = {0.0f, 0.0f, 0.0f};
+  Scalar gyrBias[3] = {0.0f, 0.0f, 0.0f};
+  Scalar gyrVariance[3] = {0.0f, 0.0f, 0.0f};
+  Scalar accBias[3] = {0.0f, 0.0f, 0.0f};
+  Scalar accVariance[3] = {0.0f, 0.0f, 0.0f};
+
+  Scalar deltaT = 0.0f;
+  uint32_t previousTimeImu = 0;
+  bool haveTimeImu = false;
+
+  Scalar alpha;
+
+  Scalar flatlandRollGyr = 0.0f;
+  Scalar flatlandRollAcc = 0.0f;
+  Scalar flatlandRollComp = 0.0f;
+  Quaternion quaternionGyr;
+  Scalar eulerAcc[3] = {0.0f, 0.0f, 0.0f};
+  Quaternion quaternionComp;
+};
+
+#endif

@@ -1,0 +1,37 @@
+// An IMU the sketch can start, watch and restart: the MPU-9250 driver (Mpu9250Device) or any
+// always-ready ImuSource such as the simulated IMU (ImuSourceDevice).
+#ifndef VRDUINO_IMU_DEVICE_H
+#define VRDUINO_IMU_DEVICE_H
+
+#include "VrduinoImuSource.h"
+
+class ImuDevice : public ImuSource {
+ public:
+  // Starts (or restarts) the IMU. True when it is ready to deliver samples. May take a while
+  // (the MPU-9250 needs about 110 ms) but never hangs.
+  virtual bool begin() = 0;
+
+  // True when the IMU stopped working (missing, silent, frozen) and begin() must be called again.
+  virtual bool failed() const = 0;
+
+  // One sentence for people about the latest failure, without "# ERROR: " or a newline.
+  virtual const char* errorText() const = 0;
+
+ protected:
+  ~ImuDevice() = default;
+};
+
+// Any ImuSource as an ImuDevice that is always ready (the simulated IMU, test fakes).
+class ImuSourceDevice : public ImuDevice {
+ public:
+  explicit ImuSourceDevice(ImuSource& source) : source_(source) {}
+  bool begin() override { return true; }
+  bool failed() const override { return false; }
+  const char* errorText() const override { return "IMU gives no samples"; }
+  bool read(ImuSample& s) override { return source_.read(s); }
+
+ private:
+  ImuSource& source_;
+};
+
+#endif
