@@ -41,3 +41,22 @@ export function angleBetween(a, b) {
   const d = Math.abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]);
   return 2 * Math.acos(Math.min(1, d));
 }
+
+/**
+ * Heading of the unit quaternion q in radians: the angle about the world vertical (+y) of the
+ * direction the rotated −z axis points (the view direction), as in a yaw-pitch-roll (Y-X-Z)
+ * decomposition. Looking straight up or down, where that direction has no horizontal part, the
+ * rotated +y axis (the top of the head) gives the heading instead.
+ */
+export function headingRad(q) {
+  const [w, x, y, z] = q;
+  // −(third column of R(q)): the view direction; its horizontal part (sx, sz) = −(fx, fz).
+  const sx = 2 * (x * z + w * y);
+  const sz = 1 - 2 * (x * x + y * y);
+  if (Math.hypot(sx, sz) > 1e-6) return Math.atan2(sx, sz);
+  // Second column of R(q): the head's up axis, pointing forward when looking down, back when up.
+  const ux = 2 * (x * y - w * z);
+  const uz = 2 * (y * z + w * x);
+  const lookingDown = 2 * (y * z - w * x) > 0; // view direction fy = −(third column)_y < 0
+  return lookingDown ? Math.atan2(-ux, -uz) : Math.atan2(ux, uz);
+}

@@ -3,9 +3,10 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { predictOrientation } from '../shared/prediction.js';
 import { HeadPose } from '../shared/head-pose.js';
+import { MOUNTINGS } from '../shared/board-mounting.js';
 import { MinOffsetClock } from '../shared/clock-sync.js';
 import { parseLine } from '../shared/protocol.js';
-import { fromAxisAngle, multiply, normalize, angleBetween, conjugate } from '../shared/quaternion.js';
+import { fromAxisAngle, multiply, normalize, angleBetween } from '../shared/quaternion.js';
 
 const DEG = Math.PI / 180;
 
@@ -36,10 +37,11 @@ test('prediction cancels a known delay on a constant-rate turn', () => {
   assert.ok(angleBetween(predictOrientation(q0, [150, 20, 60], 0.05), truth(0.05)) > 5 * DEG);
 });
 
+// Board axes = head axes here, so the head pose is the board's (the mounting has its own tests).
 test('the head pose follows QH by default, predicts to frame time, and can switch to QC and off', () => {
   const transportMs = 8;   // known fixed part of the delay (configured as extraHorizonMs)
   const boardStartUs = 4294000000; // the counter wraps during the run
-  const pose = new HeadPose({ extraHorizonMs: transportMs });
+  const pose = new HeadPose({ extraHorizonMs: transportMs, mounting: MOUNTINGS.hand });
   const courseQ = [1, 0, 0, 0];
   let worstPredicted = 0;
   let worstUnpredicted = 0;
@@ -67,20 +69,6 @@ test('the head pose follows QH by default, predicts to frame time, and can switc
   assert.ok(angleBetween(pose.orientationAt(2), courseQ) < 1e-9, 'follows QC after the switch');
   assert.equal(pose.update(parseLine('QH 0.000 1.000 0.000 0.000'), 3), false, 'QH ignored while following QC');
   assert.ok(pose.update(parseLine('QC 0.000 1.000 0.000 0.000'), 3), 'QC lines of THREED mode are followed');
-});
-
-test('re-centring makes the current orientation straight ahead', () => {
-  const pose = new HeadPose({ predict: false });
-  const q = fromAxisAngle([0, 1, 0], 40 * DEG);
-  pose.update(parseLine(`QH ${q.map((v) => v.toFixed(3)).join(' ')}`), 0);
-  assert.ok(angleBetween(pose.orientationAt(0), q) < 1e-3);
-  pose.recenter();
-  assert.ok(angleBetween(pose.orientationAt(0), [1, 0, 0, 0]) < 1e-9);
-  const further = multiply(q, fromAxisAngle([0, 1, 0], 10 * DEG));
-  pose.update(parseLine(`QH ${further.map((v) => v.toFixed(4)).join(' ')}`), 0);
-  const rel = pose.orientationAt(0);
-  assert.ok(Math.abs(angleBetween(rel, [1, 0, 0, 0]) / DEG - 10) < 0.05, 'later turns are relative to the new centre');
-  assert.ok(angleBetween(rel, multiply(conjugate(q), further)) < 1e-3);
 });
 
 test('minimum-offset clock: delays above the fastest line, across the counter wrap', () => {

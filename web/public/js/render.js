@@ -1,13 +1,19 @@
 // Render page: the stereo teapot scene seen from the tracked head. The view matrices come from
-// the streamed quaternion (QH, the recommended tracker, by default; QC on request), predicted to
-// the frame time from the HEAD line's angular rate, and — with the head-and-neck model — rotate
-// the eyes about a neck pivot. Plain side-by-side stereo or lens pre-distortion per eye.
+// whatever quaternion the board streams (shared/head-pose.js): HEAD lines → the chosen filter (QH,
+// the recommended tracker, by default; QC on s), predicted to the frame time from the line's angular
+// rate; QH/QC lines of THREED or QC mode → that line, without prediction. The board's orientation is
+// turned into the head's by the board mounting (shared/board-mounting.js; default the course's front
+// mount). With the head-and-neck model the eyes rotate about a neck pivot. Plain side-by-side stereo
+// or lens pre-distortion per eye. The page asks for HEAD lines only while the board shows its
+// start-up mode (shared/head-mode-request.js); it never switches a mode someone chose.
 //
-// Keys: r re-centre · h neck model · l lens distortion · [ ] K1 −/+ · ; ' K2 −/+ · s source QH/QC ·
-//       p prediction · - = extra prediction horizon −/+ 5 ms · f freeze the view · u hide the toolbar
-// URL:  ?source=QC ?predict=0 ?horizon=MS (extra, added to the sample's age) ?neck=1 ?lens=1
-//       ?k1=K ?k2=K ?mode=none (do not ask the board for HEAD lines) ?ui=0 ?probe=N (benchmark)
-//       ?aa=0 (no antialiasing) ?preserve=1 (keep the drawing buffer, for pixel checks)
+// Keys: r re-centre the heading · h neck model · l lens distortion · [ ] K1 −/+ · ; ' K2 −/+ ·
+//       s source QH/QC · p prediction · - = extra prediction horizon −/+ 5 ms · f freeze the view ·
+//       u hide the toolbar · 0-7 stream mode of the board (7 HEAD, 5 QC)
+// URL:  ?mount=front|hand (board on the HMD's front facing forward, the default; or board axes =
+//       head axes) ?source=QC ?predict=0 ?horizon=MS (extra, added to the sample's age) ?neck=1
+//       ?lens=1 ?k1=K ?k2=K ?mode=none (never send a mode) ?mode=N (send mode N on connect)
+//       ?ui=0 ?probe=N (benchmark) ?aa=0 (no antialiasing) ?preserve=1 (keep the drawing buffer)
 
 import { BridgeConnection } from './connection.js';
 import { createTeapotScene, VIEWER_POSITION_MM } from './teapot-scene.js';
@@ -17,7 +23,9 @@ import {
   computeViewTransformFromQuaternion, computeViewTransformFromQuaternionWithHeadNeckModel,
   computeEyeFrustum, perspectiveFromFrustum, eyeOffset, eyePositionFromView,
 } from '/shared/view-transform.js';
-import { HeadPose } from '/shared/head-pose.js';
+import { HeadPose, withoutHeading } from '/shared/head-pose.js';
+import { HeadModeRequest } from '/shared/head-mode-request.js';
+import { DEFAULT_MOUNTING, mountingByName, mountingNames } from '/shared/board-mounting.js';
 
 const params = new URLSearchParams(location.search);
 const number = (name, fallback) => {
@@ -32,7 +40,12 @@ const settings = {
   k2: number('k2', P.distortionK2),
   frozen: false, // hold the current view (inspect it, take a screenshot) while the board moves on
 };
+const mountName = params.get('mount');
+const mounting = mountName === null ? DEFAULT_MOUNTING : mountingByName(mountName) ?? DEFAULT_MOUNTING;
+const mountError = mountName !== null && !mountingByName(mountName)
+  ? `unknown ?mount=${mountName} (use ${mountingNames().join(', ')}); using ${DEFAULT_MOUNTING.name}` : null;
 const pose = new HeadPose({
+  mounting,
   source: params.get('source') === 'QC' ? 'QC' : 'QH',
   predict: params.get('predict') !== '0',
   extraHorizonMs: number('horizon', 0),
@@ -45,12 +58,19 @@ const stereo = new StereoView(document.getElementById('stage'), P, {
 });
 const projections = { left: perspectiveFromFrustum(computeEyeFrustum('left', P)), right: perspectiveFromFrustum(computeEyeFrustum('right', P)) };
 
+// ?mode=N is the user's choice, sent on connect; without it the page asks for HEAD only while the
+// board shows its start-up mode; ?mode=none never sends a mode.
+const modeParam = params.get('mode');
+const explicitMode = modeParam !== null && /^[0-7]$/.test(modeParam) ? modeParam : null;
+const modeRequest = new HeadModeRequest({ enabled: modeParam === null });
+const modeError = modeParam !== null && modeParam !== 'none' && explicitMode === null
+  ? `unknown ?mode=${modeParam} (use 0-7 or none); no mode sent` : null;
 const connection = new BridgeConnection({
   onOpen: () => {
-    const wanted = params.get('mode') ?? '7';
-    if (wanted !== 'none') connection.send(wanted);
+    if (explicitMode !== null) connection.send(explicitMode);
   },
   onLine: (line, arrivalMs) => {
+    modeRequest.observe(line);
     if (pose.update(line, arrivalMs)) {
       state.lastLine = line.line;
       state.samples += 1;
@@ -60,7 +80,7 @@ const connection = new BridgeConnection({
 
 // State for the HUD and for the end-to-end test / benchmark.
 const state = {
-  settings, pose, connection, lastLine: null, samples: 0, frames: 0,
+  settings, pose, connection, mounting, modeRequest, lastLine: null, samples: 0, frames: 0,
   views: { left: null, right: null }, eyes: { left: null, right: null }, orientation: null,
   appliedAgeMs: [], // per frame: age of the shown sample (frame time − sample time), with ?probe
 };
@@ -69,7 +89,8 @@ window.vrduinoRender = state;
 const actions = {
   recenter: () => {
     pose.recenter();
-    if (settings.frozen) state.orientation = [1, 0, 0, 0]; // a frozen view shows the new centre
+    // A frozen view shows the new centre: its own heading removed.
+    if (settings.frozen && state.orientation) state.orientation = withoutHeading(state.orientation);
   },
   neck: () => { settings.neck = !settings.neck; },
   lens: () => { settings.lens = !settings.lens; },
@@ -83,6 +104,7 @@ const keys = {
   '-': () => { pose.extraHorizonMs = Math.max(0, pose.extraHorizonMs - 5); },
   '=': () => { pose.extraHorizonMs = Math.min(pose.maxHorizonMs, pose.extraHorizonMs + 5); },
   f: () => { settings.frozen = !settings.frozen; },
+  ...Object.fromEntries(['0', '1', '2', '3', '4', '5', '6', '7'].map((m) => [m, () => connection.send(m)])),
   u: () => document.getElementById('toolbar').classList.toggle('hidden'),
 };
 function round2(v) { return Math.round(v * 100) / 100; }
@@ -94,6 +116,11 @@ window.addEventListener('keydown', (e) => {
 for (const id of Object.keys(actions)) document.getElementById(id).addEventListener('click', actions[id]);
 for (const b of document.querySelectorAll('button[data-cmd]')) b.addEventListener('click', () => connection.send(b.dataset.cmd));
 if (params.get('ui') === '0') document.getElementById('toolbar').classList.add('hidden');
+
+setInterval(() => {
+  const command = modeRequest.poll(performance.now(), connection.open && connection.board === 'connected');
+  if (command !== null) connection.send(command);
+}, 100);
 
 function resize() { stereo.setSize(window.innerWidth, window.innerHeight); }
 window.addEventListener('resize', resize);
@@ -130,10 +157,14 @@ function frame() {
   document.getElementById('predict').classList.toggle('on', pose.predict);
   document.getElementById('source').textContent = `source: ${pose.source} (s)`;
   const horizon = pose.horizonS(now) * 1000;
-  hud.textContent = `${settings.frozen ? 'FROZEN (f) · ' : ''}following ${pose.source}${pose.sample ? '' : ' (no data yet)'} · neck model ${settings.neck ? 'on' : 'off'}`
-    + ` · ${settings.lens ? `lens distortion K1 ${settings.k1.toFixed(2)} K2 ${settings.k2.toFixed(2)}` : 'plain stereo'}\n`
-    + `prediction ${pose.predict ? `on, ${horizon.toFixed(1)} ms (+${pose.extraHorizonMs} ms extra)` : 'off'}`
-    + (pose.sample && !pose.sample.rate ? ' — needs HEAD lines (mode 7)' : '')
-    + ` · ${connection.rate} lines/s`;
+  const hint = modeRequest.hint(now);
+  hud.textContent = `${settings.frozen ? 'FROZEN (f) · ' : ''}${pose.describe()}`
+    + (pose.predicting() ? ` ${horizon.toFixed(1)} ms (+${pose.extraHorizonMs} ms extra)` : '')
+    + ` · ${connection.rate} lines/s\n`
+    + `mount: ${mounting.description}${mountName === null ? ' (?mount=hand for board axes = head axes)' : ''}\n`
+    + `neck model ${settings.neck ? 'on' : 'off'}`
+    + ` · ${settings.lens ? `lens distortion K1 ${settings.k1.toFixed(2)} K2 ${settings.k2.toFixed(2)}` : 'plain stereo'}`
+    + ' · r re-centres the heading'
+    + (hint ? `\n${hint}` : '') + [mountError, modeError].filter(Boolean).map((e) => `\n${e}`).join('');
 }
 frame();

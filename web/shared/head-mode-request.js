@@ -1,0 +1,79 @@
+// When the render page may ask the board for HEAD lines (mode 7, the recommended way to drive it)
+// without overriding a mode the user chose. The rule (web/README.md, "Render page"):
+//
+//   The page sends `7` once, and only when the board has been connected for `waitMs` while the page
+//   watched and in that time showed no sign of a chosen mode: no line carrying an orientation
+//   (HEAD, QH, QC), no data line of another mode than INFO (the sketch's start-up mode), and no mode
+//   acknowledgement (`# mode N NAME`, printed when someone switches modes).
+//
+// So a board left in its start-up mode gets HEAD; a board streaming QC (the handout's `5`), THREED,
+// FLAT, ... is left alone and the HUD tells the user which key gives HEAD. When the board disconnects
+// (a replugged board restarts in its start-up mode) the evidence is gathered afresh.
+// Pure logic: fed with parsed protocol lines and local times in ms.
+
+import { modeOfKind, STREAM_MODES } from './protocol.js';
+
+export const HEAD_MODE_COMMAND = '7';
+const ORIENTATION_KINDS = new Set(['HEAD', 'QH', 'QC']);
+const START_UP_MODE = 0; // vrduino/vrduino.ino: streamMode = INFO
+
+export class HeadModeRequest {
+  /** @param waitMs  how long the board must show its start-up mode before the page asks for HEAD */
+  constructor({ waitMs = 2000, enabled = true } = {}) {
+    this.waitMs = waitMs;
+    this.enabled = enabled;
+    this.requests = 0;            // how many times the page asked (at most once per board connection)
+    this.reset();
+  }
+
+  /** Forgets what was seen (the board disconnected). */
+  reset() {
+    this.connectedSinceMs = null;
+    this.requested = false;
+    this.orientationSeen = false;
+    this.chosenMode = null;       // mode acknowledged or streamed (other than the start-up mode)
+  }
+
+  /** Feeds every parsed line, messages included. */
+  observe(parsed) {
+    if (!parsed) return;
+    if (parsed.kind === 'MESSAGE') {
+      if (parsed.mode) this.chosenMode = parsed.mode.number;
+      return;
+    }
+    if (ORIENTATION_KINDS.has(parsed.kind)) {
+      this.orientationSeen = true;
+      return;
+    }
+    const mode = modeOfKind(parsed.kind);
+    if (mode !== null && mode !== START_UP_MODE) this.chosenMode = mode;
+  }
+
+  /** The command byte to send now (HEAD_MODE_COMMAND) or null; call it regularly. */
+  poll(nowMs, boardConnected) {
+    if (!boardConnected) {
+      if (this.connectedSinceMs !== null) this.reset();
+      return null;
+    }
+    if (this.connectedSinceMs === null) this.connectedSinceMs = nowMs;
+    if (!this.enabled || this.requested || this.orientationSeen || this.chosenMode !== null) return null;
+    if (nowMs - this.connectedSinceMs < this.waitMs) return null;
+    this.requested = true;
+    this.requests += 1;
+    return HEAD_MODE_COMMAND;
+  }
+
+  /** A line for the HUD about the stream mode, or '' when an orientation arrives. */
+  hint(nowMs) {
+    if (this.orientationSeen) return '';
+    if (this.chosenMode !== null && this.chosenMode !== 7) {
+      return `the board streams mode ${this.chosenMode} ${STREAM_MODES[this.chosenMode] ?? '?'}, which has no orientation:`
+        + ' press 7 for HEAD (recommended) or 5 for QC — the page does not switch a mode you chose';
+    }
+    if (this.requested) return 'asked the board for HEAD lines (7): it was in its start-up mode';
+    if (!this.enabled) return 'no orientation yet; ?mode=none: the page sends no mode (press 7 for HEAD)';
+    if (this.connectedSinceMs === null) return 'waiting for the board';
+    const leftS = Math.max(0, (this.waitMs - (nowMs - this.connectedSinceMs)) / 1000);
+    return `no orientation yet: asking for HEAD (7) in ${leftS.toFixed(1)} s unless a mode is chosen`;
+  }
+}
