@@ -2,15 +2,18 @@
 // VRduino bridge: serial port (a Teensy, a given device, or the virtual board) ↔ WebSocket, and the
 // pages over HTTP on the same port. See `node web/server.js --help` and web/README.md.
 
+import './lib/dependency-check.js'; // first: without `npm install`, says what to run and exits
 import { parseOptions, UsageError, USAGE } from './lib/options.js';
-import { SerialLink } from './lib/serial-link.js';
-import { WsHub } from './lib/ws-hub.js';
 import { createStaticServer } from './lib/static-server.js';
 import { Recorder } from './lib/recorder.js';
 import { SimLauncher } from './lib/sim-launcher.js';
 import { attachTerminal } from './lib/terminal.js';
 import { Bridge } from './lib/bridge.js';
 import { findTeensy } from './lib/port-finder.js';
+
+// These use npm packages, so they are loaded after the dependency check.
+const { SerialLink } = await import('./lib/serial-link.js');
+const { WsHub } = await import('./lib/ws-hub.js');
 
 const log = (text) => { if (process.stderr.writable) process.stderr.write(`bridge: ${text}\n`); };
 // A closed terminal or pipe (e.g. `| head`) must not take the bridge down: stop writing to it.
