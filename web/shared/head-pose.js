@@ -53,11 +53,11 @@ export class HeadPose {
     if (!parsed) return false;
     if (parsed.kind === 'HEAD') {
       const v = parsed.values;
-      const q = this.source === 'QC' ? v.slice(5, 9) : v.slice(1, 5);
       this.lastSeenMs.QH = arrivalMs;
       this.lastSeenMs.QC = arrivalMs;
       this.lastDelayMs = this.clock.observe(v[0], arrivalMs);
-      this.sample = { q: normalize(q), rate: v.slice(9, 12), boardUs: v[0], arrivalMs, line: 'HEAD', filter: this.source };
+      this.sample = { q: null, rate: v.slice(9, 12), boardUs: v[0], arrivalMs, line: 'HEAD', filter: null, values: v };
+      this.pickFromHead();
       return true;
     }
     if (FILTERS.includes(parsed.kind)) {
@@ -70,10 +70,18 @@ export class HeadPose {
     return false;
   }
 
+  /** The chosen filter's quaternion of the latest HEAD line (which carries both). */
+  pickFromHead() {
+    const s = this.sample;
+    s.q = normalize(this.source === 'QC' ? s.values.slice(5, 9) : s.values.slice(1, 5));
+    s.filter = this.source;
+  }
+
+  /** Chooses the filter to follow; a HEAD sample switches at once, QH/QC lines with the next line. */
   setSource(source) {
     if (!FILTERS.includes(source)) throw new Error(`source must be QH or QC, not ${source}`);
     this.source = source;
-    this.sample = null;
+    if (this.sample && this.sample.line === 'HEAD') this.pickFromHead();
   }
 
   /** Head orientation of the latest sample (mounted, not re-centred, not predicted). */

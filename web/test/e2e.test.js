@@ -14,7 +14,7 @@ import { FakeBoard } from './helpers/fake-board.js';
 import { startServer } from './helpers/server-process.js';
 import { launchBrowser } from './helpers/browser.js';
 import { connectClient } from './helpers/ws-client.js';
-import { angleBetween, multiply, normalize } from '../shared/quaternion.js';
+import { angleBetween, multiply, normalize, headingRad } from '../shared/quaternion.js';
 
 const REPO = fileURLToPath(new URL('../../', import.meta.url));
 // Screenshots go to build/screenshots (not tracked); the README's are refreshed with
@@ -136,8 +136,10 @@ test('visualizer: twins follow the streamed quaternions, buttons change the mode
 
 test('render page: view follows the board (QH by default, QC on s), h moves the eyes, lens mode, screenshots', async () => {
   const page = await browser.newPage();
+  // The visualizer left the board in THREED, a mode the page does not override; ?mode=7 is the
+  // user asking for HEAD (test/e2e-render-mount.test.js checks the page's own rule).
   const headAck = tap.next((m) => m === '# mode 7 HEAD', 20000, 'the page asked for HEAD lines');
-  await page.goto(`${server.base}/render.html?preserve=1`);
+  await page.goto(`${server.base}/render.html?preserve=1&mode=7`);
   await headAck;
   await until(page, () => window.vrduinoRender?.samples > 20 && window.vrduinoRender.frames > 3, null, 'HEAD lines applied');
 
@@ -153,7 +155,8 @@ test('render page: view follows the board (QH by default, QC on s), h moves the 
   }, first, 'the view turned with the board', 30000);
   assert.ok(turned > 3);
 
-  // Without prediction the view shows exactly the last line's QH, then after 's' its QC.
+  // Without prediction the view shows exactly the last line's QH, then after 's' its QC, as the
+  // head of the course's front mount: Ry(180°) ⊗ q ⊗ Ry(180°)⁻¹.
   await page.keyboard.press('p');
   for (const [source, slice] of [['QH', [2, 6]], ['QC', [6, 10]]]) { // after 'HEAD' and t
     if (source === 'QC') await page.keyboard.press('s');
@@ -164,7 +167,8 @@ test('render page: view follows the board (QH by default, QC on s), h moves the 
     });
     assert.equal(s.source, source);
     const v = s.line.split(' ').map(Number);
-    assert.ok(angleBetween(s.q, normalize(v.slice(...slice))) < 1e-6, `${source} followed: ${s.q} vs ${s.line}: ${angleBetween(s.q, normalize(v.slice(...slice)))} ${JSON.stringify(s)}`);
+    const head = multiply(multiply([0, 0, 1, 0], normalize(v.slice(...slice))), [0, 0, -1, 0]);
+    assert.ok(angleBetween(s.q, head) < 1e-6, `${source} followed: ${s.q} vs ${s.line}: ${angleBetween(s.q, head)} ${JSON.stringify(s)}`);
   }
   await page.keyboard.press('s');
   await page.keyboard.press('p');
@@ -190,21 +194,23 @@ test('render page: view follows the board (QH by default, QC on s), h moves the 
   // Bounded by the neck model's reach: |eye − viewer| ≤ 2·|(0, neck, −head)|.
   assert.ok(dist(neck.centre) < 2 * Math.hypot(200, 200) + 1e-6);
 
-  // Re-centre (prediction off, so the shown orientation is the last sample's): the teapots are then
-  // straight ahead; the board keeps moving, by at most its turn rate times the time since the key.
-  // Then freeze the view (f) so the pixel checks and the screenshot see the re-centred view.
+  // Re-centre (prediction off, so the shown orientation is the last sample's): the heading is then
+  // straight ahead (pitch and roll stay); the board keeps moving, by at most its turn rate times the
+  // time since the key. Then freeze the view (f) so the pixel checks and the screenshot see the
+  // re-centred view.
   await page.keyboard.press('p');
   const pressedAt = Date.now();
   await page.keyboard.press('r');
   await nextFrames(page);
   const centred = await page.evaluate(() => window.vrduinoRender.orientation);
   const bound = 3 + 200 * (Date.now() - pressedAt) / 1000;
-  const offCentre = angleBetween(centred, [1, 0, 0, 0]) / DEG;
-  assert.ok(offCentre < bound, `re-centred (${offCentre}° < ${bound}°)`);
+  const offCentre = Math.abs(headingRad(centred)) / DEG;
+  assert.ok(offCentre < bound, `re-centred (heading ${offCentre}° < ${bound}°)`);
   await page.keyboard.press('f');
-  await page.keyboard.press('r'); // while frozen: the view is exactly straight ahead
+  await page.keyboard.press('r'); // while frozen: the view's heading is exactly straight ahead
   await nextFrames(page);
   const frozen = await page.evaluate(() => window.vrduinoRender.orientation);
+  assert.ok(Math.abs(headingRad(frozen)) < 1e-9, `frozen and re-centred: heading ${headingRad(frozen) / DEG}°`);
   await page.waitForTimeout(300);
   assert.deepEqual(await page.evaluate(() => window.vrduinoRender.orientation), frozen, 'f holds the view');
   const bg = [0x15, 0x19, 0x1e];
