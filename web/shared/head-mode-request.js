@@ -15,6 +15,7 @@ import { modeOfKind, STREAM_MODES } from './protocol.js';
 
 export const HEAD_MODE_COMMAND = '7';
 const ORIENTATION_KINDS = new Set(['HEAD', 'QH', 'QC']);
+const ORIENTATION_MODES = new Set([2, 5, 7]); // THREED, QC, HEAD
 const START_UP_MODE = 0; // vrduino/vrduino.ino: streamMode = INFO
 
 export class HeadModeRequest {
@@ -31,6 +32,7 @@ export class HeadModeRequest {
     this.connectedSinceMs = null;
     this.requested = false;
     this.orientationSeen = false;
+    this.streamingOrientation = false; // the latest data line carries an orientation
     this.chosenMode = null;       // mode acknowledged or streamed (other than the start-up mode)
   }
 
@@ -41,11 +43,14 @@ export class HeadModeRequest {
       if (parsed.mode) this.chosenMode = parsed.mode.number;
       return;
     }
+    const mode = modeOfKind(parsed.kind);
     if (ORIENTATION_KINDS.has(parsed.kind)) {
       this.orientationSeen = true;
+      this.streamingOrientation = true;
       return;
     }
-    const mode = modeOfKind(parsed.kind);
+    if (ORIENTATION_MODES.has(mode)) return; // QG, EA: THREED lines, its QC and QH follow
+    this.streamingOrientation = false;
     if (mode !== null && mode !== START_UP_MODE) this.chosenMode = mode;
   }
 
@@ -63,10 +68,11 @@ export class HeadModeRequest {
     return HEAD_MODE_COMMAND;
   }
 
-  /** A line for the HUD about the stream mode, or '' when an orientation arrives. */
+  /** A line for the HUD about the stream mode, or '' while an orientation arrives. */
   hint(nowMs) {
-    if (this.orientationSeen) return '';
-    if (this.chosenMode !== null && this.chosenMode !== 7) {
+    if (this.streamingOrientation) return '';
+    if (this.chosenMode !== null && ORIENTATION_MODES.has(this.chosenMode)) return '';
+    if (this.chosenMode !== null) {
       return `the board streams mode ${this.chosenMode} ${STREAM_MODES[this.chosenMode] ?? '?'}, which has no orientation:`
         + ' press 7 for HEAD (recommended) or 5 for QC — the page does not switch a mode you chose';
     }

@@ -18,6 +18,7 @@ import { DEFAULT_MOUNTING, headFromBoard } from './board-mounting.js';
 
 const FILTERS = ['QH', 'QC'];
 const WORLD_UP = [0, 1, 0];
+const HOLD_NOTICE_MS = 1000; // the HUD says the view is held when no line came for this long
 
 /** q turned about the world vertical so that its heading is 0 (pitch and roll unchanged). */
 export function withoutHeading(q) {
@@ -118,12 +119,16 @@ export class HeadPose {
     return normalize(multiply(recentre, headFromBoard(qBoard, this.mounting)));
   }
 
-  /** What is followed and whether it is predicted, for the HUD. */
-  describe() {
+  /** What is followed and whether it is predicted, for the HUD (nowMs: to tell a stale sample). */
+  describe(nowMs = Infinity) {
     const s = this.sample;
     if (!s) return `following ${this.source} (no orientation received yet)`;
     const what = s.line === 'HEAD' ? `${s.filter} of HEAD lines` : `${s.line} lines`;
     const instead = s.filter !== this.source ? ` (${this.source} chosen but not streamed)` : '';
+    const ageS = (nowMs - s.arrivalMs) / 1000;
+    if (Number.isFinite(ageS) && ageS * 1000 > HOLD_NOTICE_MS) {
+      return `holding the last of the ${what}${instead}: none for ${ageS.toFixed(1)} s`;
+    }
     let prediction;
     if (!s.rate) prediction = `prediction off: ${s.line} lines carry no time or rate (HEAD lines, mode 7, do)`;
     else if (!this.predict) prediction = 'prediction off (p)';

@@ -93,7 +93,9 @@ function assertViews(views, expected, what) {
 }
 
 const views = (page) => page.evaluate(() => ({ ...window.vrduinoRender.views }));
-const hud = (page) => page.evaluate(() => document.getElementById('hud').textContent);
+// Waits until the HUD matches (a single read could fall in a scheduling stall of a busy machine).
+const hudMatches = (page, re) => until(page, ([src, flags]) => new RegExp(src, flags).test(document.getElementById('hud').textContent),
+  [re.source, re.flags], `HUD matches ${re}`);
 const modeAcks = () => tap.messages.filter((m) => /^# mode \d/.test(m));
 
 test('render page, default URL: HEAD asked for in the start-up mode, QC followed when chosen, course mounting', { skip }, async () => {
@@ -102,8 +104,8 @@ test('render page, default URL: HEAD asked for in the start-up mode, QC followed
   // The virtual board starts in INFO (its start-up mode): the page asks for HEAD, once.
   await tap.next((m) => m === '# mode 7 HEAD', 20000, 'the page asked for HEAD lines');
   await until(page, () => window.vrduinoRender.pose.sample?.line === 'HEAD' && window.vrduinoRender.samples > 50, null, 'HEAD lines followed');
-  assert.match(await hud(page), /following QH of HEAD lines · prediction on/);
-  assert.match(await hud(page), /mount: front of the HMD, facing forward \(the course\)/);
+  await hudMatches(page, /following QH of HEAD lines · prediction on/);
+  await hudMatches(page, /mount: front of the HMD, facing forward \(the course\)/);
   await page.waitForTimeout(300);
   assertViews(await views(page), LOOKING_DOWN, 'HEAD, front mount');
 
@@ -116,7 +118,7 @@ test('render page, default URL: HEAD asked for in the start-up mode, QC followed
   const startSamples = await page.evaluate(() => window.vrduinoRender.samples);
   await page.waitForTimeout(3000); // longer than the page's 2 s wait before it would ask for HEAD
   assert.ok(await page.evaluate((n) => window.vrduinoRender.samples > n + 50, startSamples), 'the view keeps following QC lines');
-  assert.match(await hud(page), /following QC lines \(QH chosen but not streamed\) · prediction off: QC lines carry no time or rate/);
+  await hudMatches(page, /following QC lines \(QH chosen but not streamed\) · prediction off: QC lines carry no time or rate/);
   assertViews(await views(page), LOOKING_DOWN, 'QC, front mount');
   assert.deepEqual(modeAcks().slice(acksBefore), ['# mode 5 QC'], 'the page did not switch the mode back');
 
@@ -142,13 +144,13 @@ test('render page, default URL: HEAD asked for in the start-up mode, QC followed
   await hand.goto(`${server.base}/render.html?mount=hand`);
   await until(hand, () => window.vrduinoRender.pose.sample?.line === 'QC' && window.vrduinoRender.samples > 20, null, 'QC followed, hand mount');
   await hand.waitForTimeout(300);
-  assert.match(await hud(hand), /mount: board axes = head axes/);
+  await hudMatches(hand, /mount: board axes = head axes/);
   assertViews(await views(hand), LOOKING_UP, 'QC, hand mount');
   // An unknown mounting is reported and the default used.
   await hand.goto(`${server.base}/render.html?mount=sideways`);
   await until(hand, () => window.vrduinoRender.pose.sample?.line === 'QC' && window.vrduinoRender.samples > 20, null, 'QC followed, bad mount');
   await hand.waitForTimeout(300);
-  assert.match(await hud(hand), /unknown \?mount=sideways \(use front, hand, identity, course\); using front/);
+  await hudMatches(hand, /unknown \?mount=sideways \(use front, hand, identity, course\); using front/);
   assertViews(await views(hand), LOOKING_DOWN, 'unknown mount → front');
   assert.deepEqual(hand.errors, []);
   await hand.close();

@@ -60,3 +60,14 @@ test('a mode chosen during the wait wins; disabled (?mode=none) never asks', () 
   assert.deepEqual(run(off, ['nReads/sec: 1000'], 0, 10000), []);
   assert.match(off.hint(10000), /\?mode=none/);
 });
+
+test('the HUD hint follows the stream: none while an orientation streams, a key hint after a switch to FLAT', () => {
+  const r = new HeadModeRequest();
+  run(r, ['QG 1 0 0 0', 'EA 0 0 0', 'QC 1 0 0 0', 'QH 1 0 0 0'], 0, 3000);
+  r.observe(parseLine('QG 1 0 0 0')); // a batch of lines may end in the middle of a THREED sample
+  assert.equal(r.hint(3000), '');
+  r.observe(parseLine('# mode 1 FLAT'));
+  r.observe(parseLine('FLAT gyr:1.000 acc:2.000 comp:1.500'));
+  assert.match(r.hint(3100), /the board streams mode 1 FLAT, which has no orientation/);
+  assert.equal(r.poll(9000, true), null, 'still not switched');
+});

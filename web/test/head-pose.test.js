@@ -33,7 +33,9 @@ test('HEAD lines: the chosen filter, predicted; QC lines: followed without predi
   assert.match(pose.describe(), /following QC lines \(QH chosen but not streamed\) · prediction off: QC lines carry no time or rate \(HEAD lines, mode 7, do\)/);
   pose.predict = false;
   pose.update(line('HEAD 2000 0.7071 0.0000 0.7071 0.0000 1.0000 0.0000 0.0000 0.0000 0.00 10.00 0.00'), 1600);
-  assert.match(pose.describe(), /following QH of HEAD lines · prediction off \(p\)/);
+  assert.match(pose.describe(1600), /following QH of HEAD lines · prediction off \(p\)/);
+  // The board switched to a mode without orientation: the view holds the last sample and says so.
+  assert.match(pose.describe(4100), /holding the last of the QH of HEAD lines: none for 2\.5 s/);
 });
 
 test('THREED lines: the chosen filter\'s line is followed, the other one ignored', () => {

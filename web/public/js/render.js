@@ -158,7 +158,7 @@ function frame() {
   document.getElementById('source').textContent = `source: ${pose.source} (s)`;
   const horizon = pose.horizonS(now) * 1000;
   const hint = modeRequest.hint(now);
-  hud.textContent = `${settings.frozen ? 'FROZEN (f) · ' : ''}${pose.describe()}`
+  hud.textContent = `${settings.frozen ? 'FROZEN (f) · ' : ''}${pose.describe(now)}`
     + (pose.predicting() ? ` ${horizon.toFixed(1)} ms (+${pose.extraHorizonMs} ms extra)` : '')
     + ` · ${connection.rate} lines/s\n`
     + `mount: ${mounting.description}${mountName === null ? ' (?mount=hand for board axes = head axes)' : ''}\n`
