@@ -13,6 +13,7 @@
 
 import { multiply, normalize, fromAxisAngle, headingRad, IDENTITY } from './quaternion.js';
 import { predictOrientation } from './prediction.js';
+import { allFinite } from './protocol.js';
 import { MinOffsetClock } from './clock-sync.js';
 import { DEFAULT_MOUNTING, headFromBoard } from './board-mounting.js';
 
@@ -52,6 +53,8 @@ export class HeadPose {
   /** Feeds one parsed line; returns true when it changed the followed orientation. */
   update(parsed, arrivalMs) {
     if (!parsed) return false;
+    // The firmware prints nan/inf for a broken value (docs/protocol.md): keep the last good sample.
+    if (parsed.values && !allFinite(parsed.values)) return false;
     if (parsed.kind === 'HEAD') {
       const v = parsed.values;
       this.lastSeenMs.QH = arrivalMs;

@@ -51,6 +51,8 @@ test('THREED lines: the chosen filter\'s line is followed, the other one ignored
   assert.equal(qh.update(line(threed[2]), 40), false, 'QC ignored while QH streams');
   assert.equal(qc.update(line(threed[3]), 40), false, 'QH ignored while QC streams');
   assert.equal(qh.update(line(threed[0]), 40), false, 'QG is not followed');
+  assert.equal(qh.update(line('QH nan 0.0000 0.0000 0.0000'), 40), false, 'a non-finite line is not followed');
+  near(qh.orientationAt(40), [0.9396926, 0, 0.3420201, 0], 1e-4, 'the last good QH stays');
   assert.match(qh.describe(), /following QH lines · prediction off: QH lines carry no time or rate/);
 });
 
