@@ -142,8 +142,7 @@ for board in $boards; do
     grep -E "^($sketch|$repo|$sketchbook/libraries/[A-Za-z]+/)[^:]*:[0-9]+:[0-9]+: warning" "$log" | head -20 >&2
     status=1
   fi
-  libs="$(grep -E '^Using library' "$log" | sed 's/ in folder.*//' | tr '\n' ';')"
   size="$(arm-none-eabi-size "$out/vrduino.ino.elf" | awk 'NR==2 { printf "flash %d B (text+data), RAM %d B (data+bss)", $1 + $2, $2 + $3 }')"
-  echo "ide-build: $board: built, $size; ${libs:-no libraries reported}"
+  echo "ide-build: $board: built with arduino-builder, $size"
 done
 exit "$status"
