@@ -14,6 +14,7 @@
 #include "SimulatedImu.h"
 #include "VrduinoApp.h"
 #include "app_fakes.h"
+#include "support/SerialPlotterRule.h"
 
 using protocol::StreamMode;
 
@@ -85,9 +86,9 @@ TEST(App, PowerUpWithBlankEepromCalibratesAndStores) {
   rig.start();
   std::vector<std::string> lines = rig.serial.takeLines();
   EXPECT_TRUE(containsLine(lines, "send ? for"));
-  EXPECT_TRUE(containsLine(lines, "# no stored calibration (EEPROM blank)"));
+  EXPECT_TRUE(containsLine(lines, "# no stored calibration: EEPROM blank"));
   EXPECT_TRUE(containsLine(lines, "# calibrating: hold the board still (1000 samples)"));
-  EXPECT_TRUE(containsLine(lines, "# IMU ready"));
+  EXPECT_TRUE(containsLine(lines, "# IMU: ready"));
   EXPECT_TRUE(rig.app->calibrating());
   lines = rig.runMs(1100);
   EXPECT_FALSE(rig.app->calibrating());
@@ -135,10 +136,10 @@ TEST(App, CorruptedEepromRecordsAreNotUsed) {
     const char* message;
   };
   const std::vector<Case> cases = {
-      {"bad checksum", [](RamEeprom& e) { e.bytes[20] ^= 0x10; }, "(checksum mismatch)"},
-      {"wrong version", [](RamEeprom& e) { e.bytes[2] = 7; }, "(record of another format version)"},
-      {"blank", [](RamEeprom& e) { std::fill(e.bytes.begin(), e.bytes.end(), 0xFF); }, "(EEPROM blank)"},
-      {"zeros", [](RamEeprom& e) { std::fill(e.bytes.begin(), e.bytes.end(), 0x00); }, "(no calibration record)"},
+      {"bad checksum", [](RamEeprom& e) { e.bytes[20] ^= 0x10; }, "checksum mismatch"},
+      {"wrong version", [](RamEeprom& e) { e.bytes[2] = 7; }, "record of another format version"},
+      {"blank", [](RamEeprom& e) { std::fill(e.bytes.begin(), e.bytes.end(), 0xFF); }, "EEPROM blank"},
+      {"zeros", [](RamEeprom& e) { std::fill(e.bytes.begin(), e.bytes.end(), 0x00); }, "no calibration record"},
   };
   for (const Case& c : cases) {
     Rig rig;
@@ -147,7 +148,7 @@ TEST(App, CorruptedEepromRecordsAreNotUsed) {
     rig.imu.motion = shake;  // and the start-up calibration fails, so nothing replaces the record
     rig.start();
     std::vector<std::string> lines = rig.serial.takeLines();
-    EXPECT_TRUE(containsLine(lines, std::string("# no stored calibration ") + c.message)) << c.name;
+    EXPECT_TRUE(containsLine(lines, std::string("# no stored calibration: ") + c.message)) << c.name;
     for (int i = 0; i < 3; ++i) EXPECT_EQ(rig.app->tracker().getGyrBias()[i], 0.0f) << c.name;
     rig.runMs(1100);
     for (int i = 0; i < 3; ++i) EXPECT_EQ(rig.app->tracker().getGyrBias()[i], 0.0f) << c.name;
@@ -183,12 +184,12 @@ TEST(App, EveryCommandByte) {
     const std::vector<std::string> lines = rig.command(std::string(1, static_cast<char>(byte)));
     if (byte >= '0' && byte <= '7') {
       ASSERT_EQ(lines.size(), 1u);
-      EXPECT_EQ(lines[0], std::string("# mode ") + static_cast<char>(byte) + " " +
+      EXPECT_EQ(lines[0], std::string("# mode: ") + static_cast<char>(byte) + " " +
                               protocol::streamModeName(static_cast<StreamMode>(byte - '0')));
       EXPECT_EQ(static_cast<int>(rig.app->streamMode()), byte - '0');
       rig.command("0");
     } else if (byte == 'r') {
-      EXPECT_EQ(lines, std::vector<std::string>{"# orientation reset"});
+      EXPECT_EQ(lines, std::vector<std::string>{"# orientation: reset"});
     } else if (byte == 'b') {
       EXPECT_EQ(lines, std::vector<std::string>{"# calibrating: hold the board still (1000 samples)"});
       EXPECT_TRUE(rig.app->calibrating());
@@ -235,13 +236,13 @@ TEST(App, CommandsDuringCalibration) {
   ASSERT_TRUE(rig.app->calibrating());
   // A mode change applies at once, while the calibration keeps running.
   std::vector<std::string> lines = rig.command("3");
-  EXPECT_EQ(lines, std::vector<std::string>{"# mode 3 GYR"});
+  EXPECT_EQ(lines, std::vector<std::string>{"# mode: 3 GYR"});
   lines = rig.runMs(100);
   EXPECT_GE(countPrefix(lines, "GYR: "), 9);
   EXPECT_TRUE(rig.app->calibrating());
   // 'r' works during a calibration.
   EXPECT_LT(rig.app->tracker().getQuaternionGyr().q[0], 0.9999f);
-  EXPECT_EQ(rig.command("r"), std::vector<std::string>{"# orientation reset"});
+  EXPECT_EQ(rig.command("r"), std::vector<std::string>{"# orientation: reset"});
   EXPECT_EQ(rig.app->tracker().getQuaternionGyr().q[0], 1.0f);
   EXPECT_TRUE(rig.app->calibrating());
   // 'b' restarts it: the result comes 1000 samples after the second 'b', not the first.
@@ -393,7 +394,7 @@ TEST(App, MissingImuGivesErrorsOncePerSecondAndNoData) {
   // The IMU appears: it is found on the next retry and everything starts.
   rig.imu.present = true;
   lines = rig.runMs(1000);
-  EXPECT_TRUE(containsLine(lines, "# IMU ready"));
+  EXPECT_TRUE(containsLine(lines, "# IMU: ready"));
   lines = rig.runMs(1500);
   EXPECT_TRUE(containsLine(lines, "# calibration done"));
   EXPECT_GE(countPrefix(lines, "QC "), 140);
@@ -413,7 +414,7 @@ TEST(App, ImuGoingSilentMidRunIsReportedAndRecovers) {
   EXPECT_GE(countPrefix(lines, "# ERROR: IMU silent"), 2);
   rig.imu.silent = false;
   lines = rig.runMs(1300);
-  EXPECT_TRUE(containsLine(lines, "# IMU ready"));
+  EXPECT_TRUE(containsLine(lines, "# IMU: ready"));
   EXPECT_GE(countPrefix(lines, "QC "), 20);
   EXPECT_LE(rig.app->tracker().getDeltaT(), 0.0011f);
 }
@@ -478,7 +479,7 @@ TEST(App, SelfTestsPrintTotalPasses) {
   EXPECT_GE(total, 10u);
   EXPECT_EQ(builtin.app->selfTestPasses(), total) << "an on-board self-test fails on the host";
   EXPECT_TRUE(containsLine(lines, "total passes: " + std::to_string(total) + "/" + std::to_string(total)));
-  EXPECT_EQ(countPrefix(lines, "# PASS ") + countPrefix(lines, "# FAIL "), static_cast<int>(total));
+  EXPECT_EQ(countPrefix(lines, "# self-test: PASS ") + countPrefix(lines, "# self-test: FAIL "), static_cast<int>(total));
   // Without test = true nothing runs.
   Rig off;
   off.start(&runner);
@@ -526,4 +527,90 @@ TEST(App, SimulatedImuReplaysTheBuiltInRecordingAtFullRate) {
   EXPECT_EQ(app.readsPerSecond(), 1000u);
   // The recording moves: the estimates are not stuck at the identity.
   EXPECT_LT(std::fabs(app.headOrientation().q[0]), 0.9999f);
+}
+
+// Every line the sketch prints while in FLAT mode, whatever happens (start-up with and without a
+// stored calibration, self-tests, every command, garbage, rejected and unstorable calibrations, a
+// missing and a silent IMU), leaves the Arduino IDE 2 Serial Plotter with exactly the series gyr,
+// acc, comp: "#" lines add none. (The real plotter parser is run in web/test/serialplotter-legend.test.js.)
+TEST(App, FlatModeLinesGiveTheSerialPlotterThreeSeries) {
+  std::vector<std::string> all;
+  auto keep = [&all](const std::vector<std::string>& lines) { all.insert(all.end(), lines.begin(), lines.end()); };
+  auto session = [&](Rig& rig, SelfTestRunner* runner) {
+    rig.start(runner);
+    keep(rig.serial.takeLines());
+    keep(rig.runMs(1300));
+    for (const char* c : {"1", "r", "b", "?", "\r\nxyz\x01\xff 9:9 q:1\n"}) {
+      keep(rig.command(c));
+      keep(rig.runMs(50));
+    }
+    keep(rig.runMs(1200));
+  };
+  VrduinoSettings flat = withMode(StreamMode::Flat);
+  flat.test = true;
+  {
+    Rig rig(flat);  // blank EEPROM, built-in self-tests; a calibration under motion (rejected)
+    rig.imu.motion = [](double t, ImuSample& s) {
+      if (t > 1.5) shake(t, s);
+    };
+    session(rig, nullptr);
+  }
+  {
+    Rig rig(flat);  // a stored calibration; the accelerometer dead (gravity rejected)
+    ASSERT_TRUE(saveCalibration(rig.eeprom, storedValues()));
+    rig.imu.motion = [](double, ImuSample& s) { s.acc[1] = 0.0f; };
+    session(rig, nullptr);
+  }
+  {
+    Rig rig(flat);  // an EEPROM too small to store the calibration, and a corrupted one
+    rig.eeprom = RamEeprom(16);
+    session(rig, nullptr);
+    Rig damaged(flat);
+    ASSERT_TRUE(saveCalibration(damaged.eeprom, storedValues()));
+    damaged.eeprom.bytes[20] ^= 0x10;
+    session(damaged, nullptr);
+  }
+  {
+    VrduinoSettings manual = flat;
+    manual.measureImuBias = false;
+    Rig rig(manual);
+    session(rig, nullptr);
+  }
+  {
+    Rig rig(flat);  // missing, then found; then silent, then back
+    rig.imu.present = false;
+    session(rig, nullptr);
+    rig.imu.present = true;
+    keep(rig.runMs(2500));
+    rig.imu.silent = true;
+    keep(rig.runMs(2500));
+    rig.imu.silent = false;
+    keep(rig.runMs(1500));
+  }
+  int messages = 0, data = 0;
+  for (const std::string& line : all) {
+    const std::vector<std::string> series = serialPlotterSeries(line);
+    if (startsWith(line, "#") || startsWith(line, "total passes")) {
+      ++messages;
+      EXPECT_TRUE(series.empty()) << "'" << line << "' adds the series '" << series[0] << "'";
+    } else {
+      ++data;
+      EXPECT_EQ(series, (std::vector<std::string>{"gyr", "acc", "comp"})) << line;
+    }
+  }
+  // Every kind of message was seen (so the check above covered them).
+  for (const char* m : {"# VRduino toolkit", "# settings: stream mode 1 FLAT", "# self-test: PASS ", "# mode: 1 FLAT",
+                        "# orientation: reset", "# commands: ", "#   r: ", "# calibrating: ", "# calibration done: ",
+                        "# calibration loaded from EEPROM: ", "# no stored calibration: EEPROM blank",
+                        "# no stored calibration: checksum mismatch", "# no stored calibration: storage too small",
+                        "# WARNING: board moved during calibration", "# WARNING: accelerometer reads ",
+                        "could not be stored in EEPROM", "# measureImuBias = false: ", "# ERROR: fake IMU not found",
+                        "# ERROR: IMU silent", "# IMU: ready", "total passes: "})
+    EXPECT_TRUE(containsLine(all, m)) << m;
+  EXPECT_GT(messages, 50);
+  EXPECT_GT(data, 500);
+  // The rule itself: the old message forms did add series.
+  EXPECT_EQ(serialPlotterSeries("# mode 1 FLAT"), (std::vector<std::string>{"value 1", "value 2", "value 3", "value 4"}));
+  EXPECT_EQ(serialPlotterSeries("#   r reset").size(), 3u);
+  EXPECT_EQ(serialPlotterSeries("# t: 12:30"), std::vector<std::string>{"12"});
 }

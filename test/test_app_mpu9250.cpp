@@ -79,7 +79,7 @@ TEST(AppMpu9250, WrongWhoAmIIsReportedAndRetriedUntilTheRightChipAnswers) {
   for (const auto& l : lines) EXPECT_TRUE(startsWith(l, "#")) << "data from a missing IMU: " << l;
   rig.chip.setWhoAmI(0x73);  // an MPU-9255 is accepted too
   lines = rig.runMs(1000);
-  EXPECT_TRUE(containsLine(lines, "# IMU ready"));
+  EXPECT_TRUE(containsLine(lines, "# IMU: ready"));
   lines = rig.runMs(2500);
   EXPECT_TRUE(containsLine(lines, "# calibration done: gyro bias "));
   EXPECT_NEAR(rig.app->calibration().gyrBias[0], 0.8f, 0.07f);  // within one LSB (0.061 deg/s)
@@ -113,7 +113,7 @@ TEST(AppMpu9250, ChipGoingSilentMidRunIsReportedAndRecovered) {
   EXPECT_EQ(countPrefix(lines, "QC "), 0);
   rig.chip.setFault(SimulatedMpu9250::Fault::kNone);
   lines = rig.runMs(1500);
-  EXPECT_TRUE(containsLine(lines, "# IMU ready"));
+  EXPECT_TRUE(containsLine(lines, "# IMU: ready"));
   EXPECT_GE(countPrefix(lines, "QC "), 50);
 }
 

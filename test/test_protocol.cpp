@@ -138,7 +138,7 @@ TEST(ProtocolCommands, ModeNamesAndAcknowledgement) {
     EXPECT_STREQ(protocol::streamModeName(mode), names[m]);
     char buf[64];
     ASSERT_GT(protocol::formatModeAck(buf, sizeof buf, mode), 0u);
-    EXPECT_EQ(std::string(buf), "# mode " + std::to_string(m) + " " + names[m] + "\n");
+    EXPECT_EQ(std::string(buf), "# mode: " + std::to_string(m) + " " + names[m] + "\n");
   }
 }
 
@@ -149,7 +149,7 @@ TEST(ProtocolCommands, HelpIsCommentLinesNamingEveryCommand) {
   std::istringstream in(help);
   std::string line;
   while (std::getline(in, line)) EXPECT_EQ(line.rfind("# ", 0), 0u) << line;
-  for (const char* word : {"0 INFO", "1 FLAT", "2 THREED", "3 GYR", "4 ACC", "5 QC", "6 RAW", "7 HEAD", "r ", "b ", "? "})
+  for (const char* word : {"0 INFO", "1 FLAT", "2 THREED", "3 GYR", "4 ACC", "5 QC", "6 RAW", "7 HEAD", "r: ", "b: ", "?: "})
     EXPECT_NE(help.find(word), std::string::npos) << word;
 }
 

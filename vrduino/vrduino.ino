@@ -37,7 +37,7 @@ const bool measureImuBias = true;
 const float gyrBiasSet[3] = {0.0f, 0.0f, 0.0f};
 
 // true: run the quaternion and math self-tests at start-up (the cases of lib/OrientationSelfTest,
-// which the host suite runs too), one "# PASS name" / "# FAIL name: ..." line each, then
+// which the host suite runs too), one "# self-test: PASS name" / "# self-test: FAIL name: ..." line each, then
 // "total passes: N/M"; the sketch then carries on as usual.
 const bool test = false;
 

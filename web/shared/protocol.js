@@ -3,7 +3,7 @@
 // board prints. Plain ES module without dependencies, so Node (bridge, tests) and the
 // browser (pages) import the same file.
 
-/** Stream modes by number, as acknowledged by the board with `# mode N NAME`. */
+/** Stream modes by number, as acknowledged by the board with `# mode: N NAME`. */
 export const STREAM_MODES = Object.freeze({
   0: 'INFO', 1: 'FLAT', 2: 'THREED', 3: 'GYR', 4: 'ACC', 5: 'QC', 6: 'RAW', 7: 'HEAD',
 });
@@ -89,7 +89,8 @@ export function parseLine(rawLine) {
     if (!/^#( [\x20-\x7e]*)?$/.test(line)) return null;
     const text = line.slice(2);
     const message = { kind: 'MESSAGE', text, line };
-    const ack = /^mode (\d+) ([A-Z]+)$/.exec(text);
+    // `mode: N NAME` (firmware before the Serial Plotter-neutral messages: `mode N NAME`).
+    const ack = /^mode:? (\d+) ([A-Z]+)$/.exec(text);
     if (ack) message.mode = { number: Number(ack[1]), name: ack[2] };
     return message;
   }

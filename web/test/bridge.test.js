@@ -101,7 +101,7 @@ test('a page byte that is not a protocol command is refused; a command byte reac
       await c.next((m) => /^# bridge: refused=\d+/.test(m), 2000, `refusal of ${JSON.stringify(bad)}`);
     }
     c.send('7');
-    await c.next((m) => m === '# mode 7 HEAD', 2000, 'the board acknowledges mode 7');
+    await c.next((m) => m === '# mode: 7 HEAD', 2000, 'the board acknowledges mode 7');
     c.send('r');
     await new Promise((r) => setTimeout(r, 200));
     assert.deepEqual(board.received, ['7', 'r'], 'only the command bytes reached the board');

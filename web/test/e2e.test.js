@@ -110,14 +110,14 @@ test('visualizer: twins follow the streamed quaternions, buttons change the mode
   }, null, 'a sample rate in the status');
   assert.ok(rates[0] > 20 && rates[1] >= 3 * rates[0], `samples/s ${rates[0]}, lines/s ${rates[1]} (4 lines a sample)`);
 
-  const flatAck = tap.next((m) => m === '# mode 1 FLAT', 20000, 'FLAT acknowledged');
+  const flatAck = tap.next((m) => m === '# mode: 1 FLAT', 20000, 'FLAT acknowledged');
   await page.click('button[data-cmd="1"]');
   await flatAck.catch((e) => {
     throw new Error(`${e.message}; messages: ${tap.messages.filter((m) => m.startsWith('#') && !m.startsWith('# bridge')).join(' | ')}`);
   });
   await until(page, () => window.vrduinoVisualizer.connection.mode === 1 && window.vrduinoVisualizer.flatSamples() > 20,
     null, 'FLAT lines plotted');
-  const threedAck = tap.next((m) => m === '# mode 2 THREED', 20000, 'THREED acknowledged');
+  const threedAck = tap.next((m) => m === '# mode: 2 THREED', 20000, 'THREED acknowledged');
   await page.click('button[data-cmd="2"]');
   await threedAck;
   await until(page, () => window.vrduinoVisualizer.connection.mode === 2, null, 'back in THREED');
@@ -136,7 +136,7 @@ test('visualizer: twins follow the streamed quaternions, buttons change the mode
 
 test('render page: view follows the board (QH by default, QC on s), h moves the eyes, lens mode, screenshots', async () => {
   const page = await browser.newPage();
-  const headAck = tap.next((m) => m === '# mode 7 HEAD', 20000, 'the page asked for HEAD lines');
+  const headAck = tap.next((m) => m === '# mode: 7 HEAD', 20000, 'the page asked for HEAD lines');
   await page.goto(`${server.base}/render.html?preserve=1`);
   await headAck;
   await until(page, () => window.vrduinoRender?.samples > 20 && window.vrduinoRender.frames > 3, null, 'HEAD lines applied');

@@ -80,7 +80,9 @@ test('nan and inf fields are protocol but flagged as not finite', () => {
 });
 
 test('messages are recognised, mode acknowledgements decoded', () => {
-  assert.deepEqual(parseLine('# mode 7 HEAD').mode, { number: 7, name: 'HEAD' });
+  assert.deepEqual(parseLine('# mode: 7 HEAD').mode, { number: 7, name: 'HEAD' });
+  assert.deepEqual(parseLine('# mode 1 FLAT').mode, { number: 1, name: 'FLAT' }, 'older firmware');
+  assert.equal(parseLine('# mode: 7 HEAD plus').mode, undefined);
   assert.equal(parseLine('# ERROR: IMU not found').kind, 'MESSAGE');
   assert.equal(parseLine('#').kind, 'MESSAGE');
 });

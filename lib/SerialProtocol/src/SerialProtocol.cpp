@@ -106,15 +106,15 @@ size_t formatHead(char* buf, size_t cap, uint32_t timeUs, const Quaternion& head
 
 size_t formatModeAck(char* buf, size_t cap, StreamMode mode) {
   LineWriter w(buf, cap);
-  w.text("# mode ").unsignedInt(static_cast<uint32_t>(mode)).space().text(streamModeName(mode));
+  w.text("# mode: ").unsignedInt(static_cast<uint32_t>(mode)).space().text(streamModeName(mode));
   return w.finishLine();
 }
 
 const char kHelpText[] =
-    "# commands (single bytes; anything else is ignored):\n"
-    "#   0 INFO  1 FLAT  2 THREED  3 GYR  4 ACC  5 QC  6 RAW  7 HEAD  (stream mode)\n"
-    "#   r reset every orientation estimate\n"
-    "#   b measure bias and variance again (hold the board still for 1 s)\n"
-    "#   ? this list\n";
+    "# commands: single bytes, anything else is ignored\n"
+    "#   0-7: stream mode 0 INFO, 1 FLAT, 2 THREED, 3 GYR, 4 ACC, 5 QC, 6 RAW, 7 HEAD\n"
+    "#   r: reset every orientation estimate\n"
+    "#   b: measure bias and variance again (hold the board still for 1 s)\n"
+    "#   ?: this list\n";
 
 }  // namespace protocol

@@ -71,7 +71,7 @@ size_t formatRaw(char* buf, size_t cap, uint32_t timeUs, const Scalar gyrDps[3],
 size_t formatHead(char* buf, size_t cap, uint32_t timeUs, const Quaternion& head, const Quaternion& comp,
                   const Scalar rateDps[3]);
 
-// "# mode N NAME", the acknowledgement of a mode change.
+// "# mode: N NAME", the acknowledgement of a mode change.
 size_t formatModeAck(char* buf, size_t cap, StreamMode mode);
 
 // The command list printed for '?': several complete "# " lines, each ending in '\n'.

@@ -3,14 +3,15 @@
 #include "OrientationSelfTest.h"
 
 namespace {
-// Each self-test line as a "# " message line, so stream parsers skip it.
+// Each self-test line as a "# self-test: " message line, so stream parsers skip it and the Serial
+// Plotter adds no series for it (docs/protocol.md, "Messages").
 class StreamPrinter : public SelfTestPrinter {
  public:
   explicit StreamPrinter(ByteStream& out) : out_(out) {}
   void line(const char* text) override {
     size_t n = 0;
     while (text[n] != '\0') ++n;
-    out_.write("# ", 2);
+    out_.write("# self-test: ", 13);
     out_.write(text, n);
     out_.write("\n", 1);
   }

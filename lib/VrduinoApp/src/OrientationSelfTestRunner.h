@@ -1,5 +1,5 @@
 // The sketch's test mode: the quaternion and math self-tests of lib/OrientationSelfTest (the same
-// cases the host suite runs), printing one "# PASS name" / "# FAIL name: ..." line per case.
+// cases the host suite runs), printing one "# self-test: PASS name" / "# self-test: FAIL name: ..." line per case.
 #ifndef VRDUINO_ORIENTATION_SELF_TEST_RUNNER_H
 #define VRDUINO_ORIENTATION_SELF_TEST_RUNNER_H
 

@@ -45,10 +45,10 @@ void VrduinoApp::sendText(const char* text) {
 // setup()
 
 void VrduinoApp::setup() {
-  sendText("# VRduino toolkit; send ? for the list of commands\n");
+  sendText("# VRduino toolkit: send ? for the list of commands\n");
   {
     LineWriter w(line_, sizeof line_);
-    w.text("# stream mode ").unsignedInt(static_cast<uint32_t>(mode_)).space().text(protocol::streamModeName(mode_));
+    w.text("# settings: stream mode ").unsignedInt(static_cast<uint32_t>(mode_)).space().text(protocol::streamModeName(mode_));
     w.text(", ").unsignedInt(settings_.streamRateHz).text(" lines/s, alphaImuFilter ").fixed(settings_.alphaImuFilter, 3);
     if (settings_.simulateImu) w.text(", simulated IMU (built-in recording)");
     send(w.finishLine());
@@ -72,7 +72,7 @@ void VrduinoApp::setup() {
       for (int i = 0; i < 3; ++i) w.space().fixed(stored.gyrBias[i], 3);
       w.text(" deg/s");
     } else {
-      w.text("# no stored calibration (").text(calibrationLoadText(result)).text(")");
+      w.text("# no stored calibration: ").text(calibrationLoadText(result));
     }
     send(w.finishLine());
     calibration_.start();
@@ -134,7 +134,7 @@ void VrduinoApp::handleByte(int byte) {
       break;
     case protocol::Command::Reset:
       resetEstimates();
-      sendText("# orientation reset\n");
+      sendText("# orientation: reset\n");
       break;
     case protocol::Command::Bias:
       calibration_.start();
@@ -163,7 +163,7 @@ void VrduinoApp::startImu() {
   haveOutputTime_ = false;
   haveRateWindow_ = false;
   if (calibration_.running()) calibration_.start();  // samples from before the gap do not count
-  sendText("# IMU ready\n");
+  sendText("# IMU: ready\n");
 }
 
 void VrduinoApp::imuFailed(const char* what) {

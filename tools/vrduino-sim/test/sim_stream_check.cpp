@@ -167,9 +167,9 @@ bool numbersAfter(const std::string& line, const std::string& tag, size_t n, std
   return true;
 }
 
-// Reads until the acknowledgement "# mode N NAME"; the lines before it are from the old mode.
+// Reads until the acknowledgement "# mode: N NAME"; the lines before it are from the old mode.
 bool awaitAck(SimProcess& sim, int mode, const std::string& name) {
-  const std::string ack = "# mode " + std::to_string(mode) + " " + name;
+  const std::string ack = "# mode: " + std::to_string(mode) + " " + name;
   std::string line;
   for (int i = 0; i < 20000; ++i) {
     if (!sim.readLine(line)) break;
@@ -418,7 +418,7 @@ void checkPty(const std::string& exe, const std::string& dir) {
     }
     std::string buffer;
     const char* cmd = round == 0 ? "5" : "3";
-    const char* ack = round == 0 ? "# mode 5 QC" : "# mode 3 GYR";
+    const char* ack = round == 0 ? "# mode: 5 QC" : "# mode: 3 GYR";
     const char* tag = round == 0 ? "QC " : "GYR: ";
     if (write(fd, cmd, 1) != 1) fail("cannot write to the pty");
     if (!ptyAwait(fd, ack, false, 30, buffer)) fail(std::string("no '") + ack + "' over the pty (round " + std::to_string(round + 1) + ")");

@@ -1,5 +1,5 @@
 // A stand-in for the VRduino on the board end of a pty: answers the mode commands like the sketch
-// (acknowledging `# mode N NAME`) and streams protocol lines of a head swinging left and right
+// (acknowledging `# mode: N NAME`) and streams protocol lines of a head swinging left and right
 // with a small nod. Its sample time `t` is the wall clock (µs mod 2³²) at which the sample was due,
 // so a page can measure the absolute delay. Used by the bridge tests, the e2e test until the virtual board is built, and the
 // benchmark (`--fake`).
@@ -37,7 +37,7 @@ export class FakeBoard {
     this.received.push(ch);
     if (/^[0-7]$/.test(ch)) {
       this.mode = Number(ch);
-      this.writeRaw(`# mode ${ch} ${STREAM_MODES[ch]}\n`);
+      this.writeRaw(`# mode: ${ch} ${STREAM_MODES[ch]}\n`);
     } else if (ch === 'r') {
       this.startMs = performance.now();
     }
