@@ -26,6 +26,38 @@ add_executable(vrduino-sim main.cpp Options.cpp StdioPort.cpp PtyPort.cpp $<TARG
 target_link_libraries(vrduino-sim PRIVATE vr_host_arduino vr_sim vr_recording ${VRDUINO_LIBRARIES})
 vrduino_warnings(vrduino-sim)
 
+# build/vrduino-sim-flat: the same virtual board with the sketch as a user sets it up for the
+# handout's Serial Plotter check: streamMode FLAT at start-up and the on-board self-tests on (the
+# two settings edited in a copy of vrduino.ino; everything else is the real sketch). Used by
+# web/test/serialplotter-legend.test.js to feed the real plotter parser a whole FLAT session.
+file(READ ${sim_sketch_ino_path} sim_flat_ino)
+function(sim_flat_edit from to)
+  string(FIND "${sim_flat_ino}" "${from}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "vrduino-sim-flat: '${from}' is not in ${sim_sketch_ino_path}; update tools/vrduino-sim/CMakeLists.txt")
+  endif()
+  string(REPLACE "${from}" "${to}" edited "${sim_flat_ino}")
+  set(sim_flat_ino "${edited}" PARENT_SCOPE)
+endfunction()
+sim_flat_edit("streamMode = protocol::StreamMode::Info" "streamMode = protocol::StreamMode::Flat")
+sim_flat_edit("const bool test = false" "const bool test = true")
+set(sim_flat_ino_path ${CMAKE_CURRENT_BINARY_DIR}/flat/${sim_sketch_name}.ino)
+file(WRITE ${sim_flat_ino_path}.in "${sim_flat_ino}")
+configure_file(${sim_flat_ino_path}.in ${sim_flat_ino_path} COPYONLY)
+set(sim_flat_wrapper ${CMAKE_CURRENT_BINARY_DIR}/flat/${sim_sketch_name}.ino.cpp)
+file(WRITE ${sim_flat_wrapper}.in "// Generated: the FLAT-start copy of the sketch compiled as C++.\n#include <Arduino.h>\n#line 1 \"${sim_flat_ino_path}\"\n#include \"${sim_flat_ino_path}\"\n")
+configure_file(${sim_flat_wrapper}.in ${sim_flat_wrapper} COPYONLY)
+set_source_files_properties(${sim_flat_wrapper} PROPERTIES OBJECT_DEPENDS ${sim_flat_ino_path})
+add_library(vrduino_sketch_host_flat OBJECT ${sim_flat_wrapper} ${sim_sketch_sources})
+target_include_directories(vrduino_sketch_host_flat PRIVATE ${sim_sketch_dir})
+target_compile_definitions(vrduino_sketch_host_flat PRIVATE ARDUINO=10819 TEENSYDUINO=158 ARDUINO_TEENSY32
+                           F_CPU=72000000 VRDUINO_VIRTUAL_BOARD=1)
+target_link_libraries(vrduino_sketch_host_flat PRIVATE vr_host_arduino ${VRDUINO_LIBRARIES})
+vrduino_warnings(vrduino_sketch_host_flat)
+add_executable(vrduino-sim-flat main.cpp Options.cpp StdioPort.cpp PtyPort.cpp $<TARGET_OBJECTS:vrduino_sketch_host_flat>)
+target_link_libraries(vrduino-sim-flat PRIVATE vr_host_arduino vr_sim vr_recording ${VRDUINO_LIBRARIES})
+vrduino_warnings(vrduino-sim-flat)
+
 # ctest vrduino_sim_stream: the simulator end to end over stdio (--fast) and a pty; see the file.
 add_executable(sim_stream_check test/sim_stream_check.cpp)
 vrduino_warnings(sim_stream_check)
