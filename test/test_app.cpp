@@ -86,6 +86,7 @@ TEST(App, PowerUpWithBlankEepromCalibratesAndStores) {
   rig.start();
   std::vector<std::string> lines = rig.serial.takeLines();
   EXPECT_TRUE(containsLine(lines, "send ? for"));
+  EXPECT_TRUE(containsLine(lines, "alphaImuFilter 0.900 per 10 ms"));
   EXPECT_TRUE(containsLine(lines, "# no stored calibration: EEPROM blank"));
   EXPECT_TRUE(containsLine(lines, "# calibrating: hold the board still (1000 samples)"));
   EXPECT_TRUE(containsLine(lines, "# IMU: ready"));
@@ -613,4 +614,15 @@ TEST(App, FlatModeLinesGiveTheSerialPlotterThreeSeries) {
   EXPECT_EQ(serialPlotterSeries("# mode 1 FLAT"), (std::vector<std::string>{"value 1", "value 2", "value 3", "value 4"}));
   EXPECT_EQ(serialPlotterSeries("#   r reset").size(), 3u);
   EXPECT_EQ(serialPlotterSeries("# t: 12:30"), std::vector<std::string>{"12"});
+}
+
+// The sketch's alphaImuFilter is per 10 ms (the course's loop): at the board's 1 kHz each sample is
+// filtered with 0.9^0.1. (The time constants themselves: TrackerAlpha.* in test_orientation_tracker.cpp.)
+TEST(App, AlphaImuFilterIsPer10Ms) {
+  Rig rig;
+  rig.start();
+  rig.runMs(1500);
+  EXPECT_EQ(rig.app->tracker().getAlpha(), 0.9f);
+  EXPECT_EQ(rig.app->tracker().getAlphaIntervalUs(), 10000u);
+  EXPECT_NEAR(rig.app->tracker().getAlphaPerSample(), std::pow(0.9f, 0.1f), 1e-6f);
 }

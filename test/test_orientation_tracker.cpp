@@ -526,3 +526,88 @@ TEST(ImuStatisticsTest, RefusesNonFiniteSamples) {
   EXPECT_EQ(m[0], 2.0f);
   EXPECT_EQ(v[2], 2.0f);
 }
+
+// ---- alpha per time interval (the sketch's alphaImuFilter, per 10 ms as in the course) ------------
+
+namespace {
+// The board turned to a roll of 30° at rest (gyro 0, gravity 30° off y about z); every estimate
+// starts at 0. Runs `seconds` of samples at rateHz and returns the flatland complementary roll and
+// the course quaternion filter's angle (degrees).
+struct StepResponse {
+  float flat;
+  float quat;
+};
+StepResponse stepResponse(uint32_t rateHz, uint32_t alphaIntervalUs, double seconds) {
+  const uint32_t dtUs = 1000000u / rateHz;
+  const float roll = 30.0f * vrmath::kRadPerDeg;
+  ScriptedImu imu;
+  SettableClock clock(0, dtUs);
+  OrientationTracker tracker(imu, clock, 0.9f);
+  tracker.setAlphaIntervalUs(alphaIntervalUs);
+  const uint32_t samples = static_cast<uint32_t>(seconds * rateHz + 0.5) + 1;  // the first has deltaT 0
+  imu.addRepeated(makeImuSample(0, 0, 0, 9.81f * std::sin(roll), 9.81f * std::cos(roll), 0), samples);
+  while (tracker.updateImuVariables()) tracker.updateOrientation();
+  const Quaternion& q = tracker.getQuaternionComp();
+  const float v = std::sqrt(q.q[1] * q.q[1] + q.q[2] * q.q[2] + q.q[3] * q.q[3]);
+  return {std::fabs(tracker.getFlatlandRollComp()), 2.0f * std::atan2(v, std::fabs(q.q[0])) * vrmath::kDegPerRad};
+}
+}  // namespace
+
+// alphaImuFilter 0.9 per 10 ms: after 0.1 s a step has been followed by 1 − 0.9^10 of the way
+// (30° · 0.6513 = 19.54°), whether the board samples at the course's 100 Hz or at 1 kHz; the course's
+// per-sample alpha (no interval) at 1 kHz would have been there after 0.01 s (30° · (1 − 0.9^100)).
+TEST(TrackerAlpha, SameTimeConstantAt100HzAnd1kHz) {
+  const float expected = 30.0f * (1.0f - std::pow(0.9f, 10.0f));
+  const StepResponse at100 = stepResponse(100, 10000, 0.1);
+  const StepResponse at1k = stepResponse(1000, 10000, 0.1);
+  EXPECT_NEAR(at100.flat, expected, 0.01f);
+  EXPECT_NEAR(at1k.flat, expected, 0.01f);
+  EXPECT_NEAR(at100.quat, at1k.quat, 0.3f) << "course quaternion filter, 100 Hz vs 1 kHz";
+  EXPECT_NEAR(at1k.quat, expected, 1.0f);
+  // And at 0.3 s (1 − 0.9^30 = 95.8 %).
+  EXPECT_NEAR(stepResponse(100, 10000, 0.3).flat, stepResponse(1000, 10000, 0.3).flat, 0.01f);
+  // Without an interval alpha is per sample, as the course's functions define it: 10 times faster at 1 kHz.
+  const StepResponse perSample = stepResponse(1000, 0, 0.1);
+  EXPECT_NEAR(perSample.flat, 30.0f * (1.0f - std::pow(0.9f, 100.0f)), 0.01f);
+  // At 100 Hz the two agree but for the first sample (deltaT 0), which the per-sample definition
+  // weights too: 1 − 0.9^11.
+  EXPECT_NEAR(stepResponse(100, 0, 0.1).flat, 30.0f * (1.0f - std::pow(0.9f, 11.0f)), 0.01f);
+}
+
+// The per-sample weight alpha^(dt / interval), recomputed only when the interval moves by more than
+// 1/64; a jitter of a few µs keeps the weight computed for the first interval.
+TEST(TrackerAlpha, WeightPerSampleFollowsTheSampleInterval) {
+  ScriptedImu imu;
+  imu.setRepeatLast(true);
+  imu.add(makeImuSample(0, 0, 0, 0, 9.81f, 0));
+  SettableClock clock(0);
+  OrientationTracker tracker(imu, clock, 0.9f);
+  EXPECT_EQ(tracker.getAlphaPerSample(), 0.9f) << "no interval: alpha itself";
+  tracker.setAlphaIntervalUs(10000);
+  EXPECT_EQ(tracker.getAlphaIntervalUs(), 10000u);
+  auto sampleAfter = [&](uint32_t us) {
+    clock.advance(us);
+    EXPECT_TRUE(tracker.updateImuVariables());
+    return tracker.getAlphaPerSample();
+  };
+  EXPECT_EQ(sampleAfter(0), 1.0f) << "the first sample (deltaT 0) is not corrected";
+  const float at1ms = std::pow(0.9f, 0.1f);
+  EXPECT_NEAR(at1ms, 0.98952f, 1e-5f);
+  EXPECT_EQ(sampleAfter(1000), at1ms);
+  for (uint32_t dt : {1003u, 997u, 1015u, 985u}) EXPECT_EQ(sampleAfter(dt), at1ms) << dt;  // within 1000/64
+  EXPECT_EQ(sampleAfter(1016), std::pow(0.9f, 0.1016f)) << "more than 1/64 away: recomputed";
+  EXPECT_EQ(sampleAfter(5000), std::pow(0.9f, 0.5f)) << "200 Hz";
+  EXPECT_EQ(sampleAfter(10000), 0.9f) << "100 Hz: the setting itself";
+  EXPECT_EQ(sampleAfter(500000), std::pow(0.9f, 10.0f)) << "a gap: capped at kMaxDeltaT like deltaT";
+  // Alpha outside [0, 1] is clamped before the conversion; NaN stays NaN (gyro only, as before).
+  tracker.setAlpha(1.5f);
+  EXPECT_EQ(sampleAfter(1000), 1.0f);
+  tracker.setAlpha(-1.0f);
+  EXPECT_EQ(sampleAfter(1000), 0.0f);
+  tracker.setAlpha(kNaN);
+  EXPECT_TRUE(std::isnan(sampleAfter(1000)));
+  // Back to per sample.
+  tracker.setAlpha(0.9f);
+  tracker.setAlphaIntervalUs(0);
+  EXPECT_EQ(sampleAfter(1000), 0.9f);
+}

@@ -22,9 +22,13 @@
 // ------------------------------------------------------------------------------------------------
 // Settings
 
-// Complementary filter weight of the gyro per sample (0..1), for FLAT comp and QC: 0.9 as in the
-// course; 0 follows the accelerometer only, 1 the gyro only. (The recommended tracker, QH/HEAD, is
-// tuned by time constants instead and does not use it.)
+// Complementary filter weight of the gyro (0..1), for FLAT comp and QC: 0.9 as in the course; 0
+// follows the accelerometer only, 1 the gyro only. It is the weight per 10 ms, as in the course,
+// whose loop ran at about 100 Hz (delay(10)): the sketch samples at 1 kHz and filters each sample
+// with alpha_sample = alphaImuFilter^(dt / 0.01 s) (0.9 -> 0.98952 per 1 ms sample), so the filters
+// have the course's time constant, about 0.095 s for 0.9 (-0.01 s / ln(alpha)), at any rate.
+// computeFlatlandRollComp/updateQuaternionComp stay per sample, as the course defines them.
+// (The recommended tracker, QH/HEAD, is tuned by time constants instead and does not use it.)
 const float alphaImuFilter = 0.9f;
 
 // true: replay the built-in recording of synthetic head motion instead of reading the IMU.

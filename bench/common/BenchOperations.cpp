@@ -195,6 +195,7 @@ OrientationTracker gTracker(gImu, gClock, 0.9f);
 void resetTracker() {
   gImu.index = 0;
   gImu.timeUs = 4000000000u;  // the µs counter wraps during the run
+  gTracker.setAlphaIntervalUs(10000);  // alpha per 10 ms, as the sketch sets it (VrduinoSettings)
   gTracker.resetOrientation();
   gTracker.resetTime();
   const Scalar bias[3] = {0.35f, -0.21f, 0.12f};

@@ -1,5 +1,7 @@
 #include "OrientationTracker.h"
 
+#include <math.h>
+
 #include "OrientationMath.h"
 
 namespace {
@@ -20,7 +22,7 @@ constexpr Scalar OrientationTracker::kMaxDeltaT;
 #endif
 
 OrientationTracker::OrientationTracker(ImuSource& imuSource, Clock& clk, Scalar alphaImuFilter)
-    : imu(imuSource), clock(clk), alpha(alphaImuFilter) {}
+    : imu(imuSource), clock(clk), alpha(alphaImuFilter), alphaSample(alphaImuFilter) {}
 
 bool OrientationTracker::measureImuBiasVariance() {
   ImuStatistics stats;
@@ -69,23 +71,47 @@ bool OrientationTracker::updateImuVariables() {
     const uint32_t elapsedUs = now - previousTimeImu;  // wrap-safe in uint32_t
     deltaT = static_cast<Scalar>(elapsedUs) * 1e-6f;
     if (deltaT > kMaxDeltaT) deltaT = kMaxDeltaT;
+    updateAlphaPerSample(elapsedUs);
   } else {
     deltaT = 0.0f;
     haveTimeImu = true;
+    updateAlphaPerSample(0);
   }
   previousTimeImu = now;
   return true;
 }
 
+void OrientationTracker::updateAlphaPerSample(uint32_t elapsedUs) {
+  if (alphaIntervalUs == 0) {
+    alphaSample = alpha;
+    return;
+  }
+  const uint32_t maxUs = static_cast<uint32_t>(kMaxDeltaT * 1e6f);
+  if (elapsedUs > maxUs) elapsedUs = maxUs;  // as deltaT
+  if (elapsedUs == 0) {
+    alphaSample = 1.0f;  // no time passed: nothing to correct (alpha^0)
+    return;
+  }
+  // Keep the weight while the interval stays within 1/64 of the one it was computed for
+  // (integer compare only: no float operation per sample at a steady rate).
+  const uint32_t tolerance = alphaCacheUs / 64u;
+  if (alphaCacheUs != 0 && elapsedUs - alphaCacheUs + tolerance <= 2u * tolerance) return;
+  alphaCacheUs = elapsedUs;
+  Scalar a = alpha;  // clamped to [0, 1] as the course's filters do; NaN stays NaN (gyro only)
+  if (a > 1.0f) a = 1.0f;
+  if (a < 0.0f) a = 0.0f;
+  alphaSample = powf(a, static_cast<Scalar>(elapsedUs) / static_cast<Scalar>(alphaIntervalUs));
+}
+
 void OrientationTracker::updateOrientation() {
   flatlandRollGyr = computeFlatlandRollGyr(flatlandRollGyr, gyr, deltaT);
   flatlandRollAcc = computeFlatlandRollAcc(acc);
-  flatlandRollComp = computeFlatlandRollComp(flatlandRollComp, gyr, flatlandRollAcc, deltaT, alpha);
+  flatlandRollComp = computeFlatlandRollComp(flatlandRollComp, gyr, flatlandRollAcc, deltaT, alphaSample);
   updateQuaternionGyr(quaternionGyr, gyr, deltaT);
   eulerAcc[0] = computeAccPitch(acc);
   eulerAcc[1] = 0.0f;
   eulerAcc[2] = flatlandRollAcc;  // computeAccRoll(acc) is computeFlatlandRollAcc(acc): one atan2f, not two
-  updateQuaternionComp(quaternionComp, gyr, acc, deltaT, alpha);
+  updateQuaternionComp(quaternionComp, gyr, acc, deltaT, alphaSample);
 }
 
 void OrientationTracker::resetOrientation() {

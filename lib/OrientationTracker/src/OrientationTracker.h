@@ -25,7 +25,8 @@ class OrientationTracker {
   // latest rate says little about the gap, and a huge step would throw the estimate away.
   static constexpr Scalar kMaxDeltaT = 0.1f;
 
-  // alphaImuFilter: the gyro's weight per sample in the complementary filters (0..1).
+  // alphaImuFilter: the gyro's weight in the complementary filters (0..1), per sample as in the
+  // course, or per setAlphaIntervalUs() if one is set.
   OrientationTracker(ImuSource& imu, Clock& clock, Scalar alphaImuFilter);
 
   // Reads kCalibrationSamples consecutive samples (the board must be at rest) and stores the mean
@@ -57,8 +58,27 @@ class OrientationTracker {
   // Makes the next sample start a new time base (deltaT = 0), e.g. after a pause in sampling.
   void resetTime() { haveTimeImu = false; }
 
-  void setAlpha(Scalar alphaImuFilter) { alpha = alphaImuFilter; }
+  void setAlpha(Scalar alphaImuFilter) {
+    alpha = alphaImuFilter;
+    alphaCacheUs = 0;
+    alphaSample = alphaIntervalUs == 0 ? alpha : 1.0f;
+  }
   Scalar getAlpha() const { return alpha; }
+
+  // Makes alpha the gyro weight per intervalUs of time instead of per sample (0: per sample, the
+  // default). Each sample then gets the weight alpha^(deltaT / interval), so the complementary
+  // filters have the same time constant at any sample rate: alpha 0.9 per 10 000 µs (the course's
+  // 100 Hz loop) is 0.9^0.1 = 0.98952 per sample at 1 kHz, a time constant of about 0.095 s. The
+  // weight is recomputed (one powf) only when the sample interval moves by more than 1/64 from the
+  // one it was computed for; a jitter of a few µs keeps it, at an error of at most 1.6 % in that
+  // sample's time constant.
+  void setAlphaIntervalUs(uint32_t intervalUs) {
+    alphaIntervalUs = intervalUs;
+    setAlpha(alpha);
+  }
+  uint32_t getAlphaIntervalUs() const { return alphaIntervalUs; }
+  // The weight the latest sample was filtered with (alpha itself when no interval is set).
+  Scalar getAlphaPerSample() const { return alphaSample; }
 
   const Scalar* getGyr() const { return gyr; }  // deg/s, bias removed
   const Scalar* getAcc() const { return acc; }  // m/s²
@@ -91,6 +111,11 @@ class OrientationTracker {
   bool haveTimeImu = false;
 
   Scalar alpha;
+  uint32_t alphaIntervalUs = 0;  // 0: alpha is per sample
+  Scalar alphaSample;            // the weight passed to the course's per-sample filters
+  uint32_t alphaCacheUs = 0;     // the sample interval alphaSample was computed for (0: none)
+
+  void updateAlphaPerSample(uint32_t elapsedUs);
 
   Scalar flatlandRollGyr = 0.0f;
   Scalar flatlandRollAcc = 0.0f;

@@ -22,6 +22,7 @@ VrduinoApp::VrduinoApp(ImuDevice& imu, Clock& clock, ByteStream& serial, ByteSto
       mode_(settings.streamMode),
       outputPeriodUs_(settings.streamRateHz == 0 ? 0u : kUsPerSecond / settings.streamRateHz) {
   line_[0] = '\0';
+  tracker_.setAlphaIntervalUs(settings.alphaImuFilterIntervalUs);
 }
 
 const Quaternion& VrduinoApp::headOrientation() const {
@@ -50,6 +51,8 @@ void VrduinoApp::setup() {
     LineWriter w(line_, sizeof line_);
     w.text("# settings: stream mode ").unsignedInt(static_cast<uint32_t>(mode_)).space().text(protocol::streamModeName(mode_));
     w.text(", ").unsignedInt(settings_.streamRateHz).text(" lines/s, alphaImuFilter ").fixed(settings_.alphaImuFilter, 3);
+    if (settings_.alphaImuFilterIntervalUs != 0)
+      w.text(" per ").unsignedInt(settings_.alphaImuFilterIntervalUs / 1000u).text(" ms");
     if (settings_.simulateImu) w.text(", simulated IMU (built-in recording)");
     send(w.finishLine());
   }

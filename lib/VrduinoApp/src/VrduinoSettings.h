@@ -8,8 +8,13 @@
 #include "SerialProtocol.h"
 
 struct VrduinoSettings {
-  // Gyro weight per sample of the course's complementary filters (FLAT comp and QC), 0..1.
+  // Gyro weight of the course's complementary filters (FLAT comp and QC), 0..1, per
+  // alphaImuFilterIntervalUs of time: each sample is filtered with alpha^(deltaT / interval), so
+  // the filters behave as in the course at any sample rate (OrientationTracker::setAlphaIntervalUs).
   Scalar alphaImuFilter = 0.9f;
+  // The time alphaImuFilter is defined for, µs: 10 000 = the course's loop (delay(10), ~100 Hz),
+  // where alpha was the weight per sample. 0: alpha per sample, whatever the sample rate.
+  uint32_t alphaImuFilterIntervalUs = 10000;
   // True: replay the built-in recording instead of the real IMU (the sketch picks the source).
   bool simulateImu = false;
   // True: measure gyro/accelerometer bias and variance at start-up (1000 samples at rest), after
