@@ -109,3 +109,50 @@ TEST(GyroIntegrationTheory, IntegratingTheAnglesSeparatelyDoesNot) {
   EXPECT_GT(angle, 90.0);
   EXPECT_GE(maxAbsDiff(naive, Eigen::Matrix3d::Identity()), 0.9);
 }
+
+// The worked numbers of docs/theory.md, step by step: (i) the rotation of each step (axis and
+// angle), (ii) the true orientation after each step, (iii) the integrated angle vectors θ(t) and
+// the course's matrices R(t) = Rz(−θz)·Rx(−θx)·Ry(−θy) built from them, entry by entry. Every
+// number is a multiple of 90°, so the matrices hold only 0 and ±1.
+TEST(GyroIntegrationTheory, WorkedNumbersOfDocsTheory) {
+  // (i) axis (unit, sensor frame) and angle per step, degrees.
+  const double axis[4][3] = {{1, 0, 0}, {0, 0, -1}, {0, -1, 0}, {0, 0, 1}};
+  // (iii) θ(t) = θ(t−1) + Δt·ω(t), degrees (θx pitch, θy yaw, θz roll).
+  const double theta[4][3] = {{90, 0, 0}, {90, 0, -90}, {90, -90, -90}, {90, -90, 0}};
+  // (iii) R(t) from θ(t), row-major.
+  const double naive[4][9] = {{1, 0, 0, 0, 0, 1, 0, -1, 0},
+                              {0, 0, -1, 1, 0, 0, 0, -1, 0},
+                              {1, 0, 0, 0, 0, 1, 0, -1, 0},
+                              {0, 0, 1, -1, 0, 0, 0, -1, 0}};
+  // (ii) the true orientation after each step, sensor → world, R1·…·Rt (its transpose is what
+  // the course's world → sensor R(t) should have been).
+  const double truth[4][9] = {{1, 0, 0, 0, 0, -1, 0, 1, 0},
+                              {0, 1, 0, 0, 0, -1, -1, 0, 0},
+                              {0, 1, 0, -1, 0, 0, 0, 0, 1},
+                              {1, 0, 0, 0, 1, 0, 0, 0, 1}};
+  double th[3] = {0, 0, 0};
+  Eigen::Matrix3d composed = Eigen::Matrix3d::Identity();
+  for (int t = 0; t < 4; ++t) {
+    const Eigen::Vector3d omega(kOmega[t][0], kOmega[t][1], kOmega[t][2]);
+    EXPECT_NEAR(omega.norm() * kDt / kDeg, 90.0, 1e-12) << "step " << t + 1;
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(omega.normalized()[i], axis[t][i], 1e-15) << "step " << t + 1;
+    composed = composed * rot(omega.norm() * kDt, omega.normalized());
+    for (int i = 0; i < 3; ++i) {
+      th[i] += kDt * kOmega[t][i] / kDeg;
+      EXPECT_NEAR(th[i], theta[t][i], 1e-12) << "θ(" << t + 1 << ")[" << i << "]";
+    }
+    const Eigen::Matrix3d r = rot(-th[2] * kDeg, Eigen::Vector3d::UnitZ()) * rot(-th[0] * kDeg, Eigen::Vector3d::UnitX()) *
+                              rot(-th[1] * kDeg, Eigen::Vector3d::UnitY());
+    for (int k = 0; k < 9; ++k) {
+      EXPECT_NEAR(r(k / 3, k % 3), naive[t][k], 1e-12) << "R(" << t + 1 << ") entry " << k;
+      EXPECT_NEAR(composed(k / 3, k % 3), truth[t][k], 1e-12) << "truth " << t + 1 << " entry " << k;
+    }
+  }
+  // R(4) is a turn of 120° about (−1, 1, −1)/√3, not the identity of (ii).
+  const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> m4 = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(naive[3]);
+  const Eigen::AngleAxisd r4{Eigen::Matrix3d(m4)};
+  EXPECT_NEAR(r4.angle() / kDeg, 120.0, 1e-9);
+  EXPECT_NEAR(r4.axis().x(), -1.0 / std::sqrt(3.0), 1e-9);
+  EXPECT_NEAR(r4.axis().y(), 1.0 / std::sqrt(3.0), 1e-9);
+  EXPECT_NEAR(r4.axis().z(), -1.0 / std::sqrt(3.0), 1e-9);
+}

@@ -395,3 +395,21 @@ TEST(QuaternionTheory, ProductRotatesByTheRightFactorFirst) {
     ASSERT_LE(maxDiff(once, twice.q[0], twice.q[1], twice.q[2], twice.q[3]), 64.0 * kEps) << "case " << i;
   }
 }
+
+// clone() (the course's API): an equal, independent copy, so a changing operation on the clone
+// leaves the original alone — q.clone().inverse() is q⁻¹ while q stays q.
+TEST(QuaternionApi, CloneIsAnIndependentCopy) {
+  const Quaternion q = Quaternion().setFromAngleAxis(90.0f, 0.0f, 1.0f, 0.0f);
+  Quaternion c = q.clone();
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(c.q[k], q.q[k]) << k;
+  c.inverse();
+  EXPECT_NEAR(c.q[0], q.q[0], 1e-7f);
+  EXPECT_NEAR(c.q[2], -q.q[2], 1e-7f);
+  EXPECT_NEAR(q.q[2], std::sqrt(0.5f), 1e-7f) << "the original is unchanged";
+  const Quaternion big(2.0f, 0.0f, 0.0f, 0.0f);
+  EXPECT_EQ(big.clone().normalize().q[0], 1.0f);
+  EXPECT_EQ(big.q[0], 2.0f);
+  // Copies NaN components as they are (no normalisation or checks).
+  const Quaternion bad(std::numeric_limits<float>::quiet_NaN(), 1.0f, 0.0f, 0.0f);
+  EXPECT_TRUE(std::isnan(bad.clone().q[0]));
+}

@@ -68,6 +68,8 @@ Scalar Quaternion::length() const {
   return scale * sqrtf(p.dot(p));
 }
 
+Quaternion Quaternion::clone() const { return Quaternion(q[0], q[1], q[2], q[3]); }
+
 Quaternion& Quaternion::normalize() {
   Scalar n2 = dot(*this);
   if (!squaredNormUsable(n2)) {

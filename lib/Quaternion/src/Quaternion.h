@@ -30,6 +30,10 @@ class Quaternion {
   // squares would overflow or underflow a float; inf or NaN when a component is.
   Scalar length() const;
 
+  // A copy of *this (the course's API), so that a changing operation can be applied to the copy:
+  // q.clone().inverse() is q⁻¹ and leaves q as it is.
+  Quaternion clone() const;
+
   // Scales *this to unit length (any finite, non-zero quaternion, however large or small).
   // A zero quaternion, or one with a non-finite component, becomes the identity.
   Quaternion& normalize();
