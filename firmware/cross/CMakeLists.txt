@@ -92,3 +92,13 @@ add_board(teensy32 "Teensy 3.2 (${SKETCH_NAME})" 262144 65536 teensy32.ld 1
 add_board(teensy40 "Teensy 4.0 (${SKETCH_NAME})" 2031616 1048576 teensy40.ld 0
   CPU -mcpu=cortex-m7 -mthumb -mfpu=fpv5-d16 -mfloat-abi=hard
   DEFINES __IMXRT1062__ ARDUINO_TEENSY40 F_CPU=600000000)
+set_property(TARGET teensy40.elf APPEND PROPERTY LINK_DEPENDS ${FIRMWARE_DIR}/ld/teensy40.ld)
+
+# The Teensy 4 copies plain const data to RAM (teensy40.ld, as Teensyduino): the 30 KB built-in
+# recording must be PROGMEM, in flash only, or it takes 30 KB of RAM even with simulateImu = false.
+add_custom_target(teensy40-recording-in-flash ALL
+  COMMAND ${BASH} ${FIRMWARE_DIR}/check-flash-only.sh --elf $<TARGET_FILE:teensy40.elf>
+          --nm ${ARM_NONE_EABI_BIN}/arm-none-eabi-nm --symbol kSamples
+          --flash-start 0x60000000 --flash-end 0x601F0000
+  DEPENDS teensy40.elf
+  VERBATIM)

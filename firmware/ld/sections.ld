@@ -1,4 +1,5 @@
-/* Sections shared by the Teensy 3.2 and 4.0 link stand-in scripts. MEMORY defines FLASH and RAM. */
+/* Sections of the Teensy 3.2 link stand-in script (teensy40.ld has its own: the Teensy 4 copies
+   const data to RAM). MEMORY defines FLASH and RAM. */
 ENTRY(Reset_Handler)
 
 SECTIONS
@@ -8,6 +9,7 @@ SECTIONS
     KEEP(*(.vectors))
     *(.text .text.*)
     *(.rodata .rodata.*)
+    *(.progmem .progmem.*)
     . = ALIGN(4);
     __preinit_array_start = .;
     KEEP(*(.preinit_array))

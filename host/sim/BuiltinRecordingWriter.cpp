@@ -73,7 +73,17 @@ bool writeBuiltinRecordingHeader(std::ostream& out, const SyntheticMotionSetting
                 motion.periodS());
   out << line;
   out << "#ifndef VRDUINO_BUILTIN_RECORDING_H\n#define VRDUINO_BUILTIN_RECORDING_H\n\n";
-  out << "#include <stdint.h>\n\nnamespace builtin_recording {\n\n";
+  out << "#include <stdint.h>\n\n";
+  out << "// Flash only on the Teensy 4: Teensyduino copies every plain const array to RAM there as well\n"
+         "// (30 KB of RAM1 even with simulateImu = false); PROGMEM keeps it in flash, read in place. The\n"
+         "// Teensy 3.2 reads const data from flash anyway, and the host has no PROGMEM.\n"
+         "#if defined(__IMXRT1062__)\n"
+         "#include <avr/pgmspace.h>\n"
+         "#define VRDUINO_BUILTIN_RECORDING_STORAGE PROGMEM\n"
+         "#else\n"
+         "#define VRDUINO_BUILTIN_RECORDING_STORAGE\n"
+         "#endif\n\n";
+  out << "namespace builtin_recording {\n\n";
   std::snprintf(line, sizeof line,
                 "const uint16_t kRateHz = %ld;\nconst uint16_t kCount = %ld;\n"
                 "const float kGyrLsbPerDps = %.1ff;\nconst float kAccLsbPerG = %.1ff;\n"
@@ -81,7 +91,7 @@ bool writeBuiltinRecordingHeader(std::ostream& out, const SyntheticMotionSetting
                 rate, n, gyrLsbPerDps, accLsbPerG, gyrNoiseLsb, accNoiseLsb);
   out << line;
   out << "// gyro x y z, accelerometer x y z (raw words, sensor axes)\n";
-  out << "const int16_t kSamples[kCount][6] = {\n";
+  out << "const int16_t kSamples[kCount][6] VRDUINO_BUILTIN_RECORDING_STORAGE = {\n";
   for (long i = 0; i < n; ++i) {
     const double t = static_cast<double>(i) / rateHz;
     const PhysicalSample m = model.measure(motion.at(t));

@@ -15,6 +15,16 @@
 
 #include <stdint.h>
 
+// Flash only on the Teensy 4: Teensyduino copies every plain const array to RAM there as well
+// (30 KB of RAM1 even with simulateImu = false); PROGMEM keeps it in flash, read in place. The
+// Teensy 3.2 reads const data from flash anyway, and the host has no PROGMEM.
+#if defined(__IMXRT1062__)
+#include <avr/pgmspace.h>
+#define VRDUINO_BUILTIN_RECORDING_STORAGE PROGMEM
+#else
+#define VRDUINO_BUILTIN_RECORDING_STORAGE
+#endif
+
 namespace builtin_recording {
 
 const uint16_t kRateHz = 100;
@@ -25,7 +35,7 @@ const float kGyrNoiseLsb = 2.2246f;
 const float kAccNoiseLsb = 12.2264f;
 
 // gyro x y z, accelerometer x y z (raw words, sensor axes)
-const int16_t kSamples[kCount][6] = {
+const int16_t kSamples[kCount][6] VRDUINO_BUILTIN_RECORDING_STORAGE = {
 {15,-26,7,-163,4005,-324},
 {15,-26,7,-163,4005,-324},
 {15,-26,7,-163,4005,-324},
