@@ -4,7 +4,7 @@
 //   The page sends `7` once, and only when the board has been connected for `waitMs` while the page
 //   watched and in that time showed no sign of a chosen mode: no line carrying an orientation
 //   (HEAD, QH, QC), no data line of another mode than INFO (the sketch's start-up mode), and no mode
-//   acknowledgement (`# mode N NAME`, printed when someone switches modes).
+//   acknowledgement (`# mode: N NAME`, printed when someone switches modes).
 //
 // So a board left in its start-up mode gets HEAD; a board streaming QC (the handout's `5`), THREED,
 // FLAT, ... is left alone and the HUD tells the user which key gives HEAD. When the board disconnects
