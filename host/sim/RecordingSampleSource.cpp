@@ -26,3 +26,19 @@ PhysicalSample RecordingSampleSource::sampleAt(double t_s) {
   }
   return p;
 }
+
+double longestUnchangedRunS(const std::vector<RecordedSample>& samples) {
+  if (samples.empty()) return 0.0;
+  const double step = samples.size() >= 2 && samples[1].t_s > samples[0].t_s ? samples[1].t_s - samples[0].t_s : 0.001;
+  std::size_t longest = 1, run = 1;
+  for (std::size_t i = 1; i < samples.size(); ++i) {
+    bool same = true;
+    for (int k = 0; k < 3; ++k) {
+      same = same && samples[i].gyr_dps[k] == samples[i - 1].gyr_dps[k] &&
+             samples[i].acc_mps2[k] == samples[i - 1].acc_mps2[k];
+    }
+    run = same ? run + 1 : 1;
+    if (run > longest) longest = run;
+  }
+  return static_cast<double>(longest) * step;
+}

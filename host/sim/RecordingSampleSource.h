@@ -29,4 +29,10 @@ class RecordingSampleSource : public SampleSource {
   std::size_t lastIndex_ = 0;
 };
 
+// The longest time the recorded gyro and accelerometer values stay bit-identical: the number of
+// equal consecutive samples times the sample step (the first two samples' spacing), s. A real
+// MPU-9250's noise (gyro ≈ 0.14 °/s rms, more than its 0.061 °/s LSB at ±2000 °/s) changes every
+// frame; a long run means a recording without noise (made by a program) or a very slow rate.
+double longestUnchangedRunS(const std::vector<RecordedSample>& samples);
+
 #endif

@@ -15,8 +15,8 @@ bool isReadOnly(uint8_t reg) {
   return (reg >= kIntStatus && reg <= 0x60) || reg == kWhoAmI;
 }
 
-int16_t toWord(double value) {
-  const double w = std::nearbyint(value);
+int16_t toWord(double value, int offsetLsb = 0) {
+  const double w = std::nearbyint(value) + offsetLsb;
   if (!(w == w)) return 0;  // NaN
   return static_cast<int16_t>(std::min(32767.0, std::max(-32768.0, w)));
 }
@@ -81,6 +81,14 @@ void SimulatedMpu9250::update() {
   latchSample(sampleUs * 1e-6);
 }
 
+int SimulatedMpu9250::ditherLsb() {
+  // xorshift32: tiny and reproducible; the top bits are well mixed.
+  ditherState_ ^= ditherState_ << 13;
+  ditherState_ ^= ditherState_ >> 17;
+  ditherState_ ^= ditherState_ << 5;
+  return static_cast<int>((static_cast<uint64_t>(ditherState_) * 3u) >> 32) - 1;  // -1, 0 or +1
+}
+
 void SimulatedMpu9250::latchSample(double t_s) {
   PhysicalSample p;
   if (source_) p = source_->sampleAt(t_s);
@@ -88,8 +96,8 @@ void SimulatedMpu9250::latchSample(double t_s) {
   const double accLsb = accelLsbPerG(static_cast<AccelRange>((regs_[kAccelConfig] >> 3) & 0x03));
   int16_t words[7];
   for (int i = 0; i < 3; ++i) {
-    words[i] = toWord(p.acc_mps2[i] / kGravity * accLsb);
-    words[4 + i] = toWord(p.gyr_dps[i] * gyrLsb);
+    words[i] = toWord(p.acc_mps2[i] / kGravity * accLsb, dither_ ? ditherLsb() : 0);
+    words[4 + i] = toWord(p.gyr_dps[i] * gyrLsb, dither_ ? ditherLsb() : 0);
   }
   words[3] = toWord((p.temperature_c - static_cast<double>(kTempOffsetDegC)) *
                     static_cast<double>(kTempLsbPerDegC));

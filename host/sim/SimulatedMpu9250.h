@@ -11,6 +11,10 @@
 //   (GYRO_CONFIG / ACCEL_CONFIG bits 4:3; rounded, saturated to int16) into the big-endian words
 //   at 0x3B..0x48 and, if INT_ENABLE bit 0 is set, sets INT_STATUS bit 0. Reading INT_STATUS clears it.
 //   A reader slower than the output rate just sees the latest sample (the missed ones are counted).
+// - Dither (off by default): each gyro and accelerometer word gets −1, 0 or +1 LSB added at random
+//   (seeded, reproducible), the least a real chip's noise always adds. For sources without noise
+//   (a noiseless recording): otherwise the chip would give bit-identical frames, which the driver
+//   rightly reports as a frozen IMU.
 // - Faults to test the driver: absent (nothing acknowledges), silent (answers but takes no
 //   samples), stuck bus (every transaction fails until recover()), the next N transactions fail.
 // - Every write is logged (address, register, value, time) to check the init sequence.
@@ -58,6 +62,12 @@ class SimulatedMpu9250 : public I2cBus {
   Fault fault() const { return fault_; }
   void failNextTransactions(uint32_t n) { failNext_ = n; }
   void setResetBusyUs(uint32_t us) { resetBusyUs_ = us; }
+  // Turns the ±1 LSB dither on or off (see above); seed makes the sequence reproducible.
+  void setDither(bool on, uint32_t seed = 1) {
+    dither_ = on;
+    ditherState_ = seed == 0 ? 1u : seed;
+  }
+  bool dither() const { return dither_; }
   // Simulates a power cycle: the register file back to its reset values (no busy time).
   void powerOnReset();
 
@@ -81,6 +91,7 @@ class SimulatedMpu9250 : public I2cBus {
   void latchSample(double t_s);
   void resetRegisters();
   void restartSampling();
+  int ditherLsb();
 
   Clock& clock_;
   SampleSource* source_;
@@ -103,6 +114,8 @@ class SimulatedMpu9250 : public I2cBus {
   uint32_t failedTransactions_ = 0;
   uint64_t samplesTaken_ = 0;
   uint64_t samplesMissed_ = 0;
+  bool dither_ = false;
+  uint32_t ditherState_ = 1;
 };
 
 #endif

@@ -31,7 +31,8 @@ add_executable(sim_stream_check test/sim_stream_check.cpp)
 vrduino_warnings(sim_stream_check)
 set_target_properties(sim_stream_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 add_test(NAME vrduino_sim_stream
-         COMMAND sim_stream_check $<TARGET_FILE:vrduino-sim> ${CMAKE_CURRENT_BINARY_DIR})
+         COMMAND sim_stream_check $<TARGET_FILE:vrduino-sim> ${CMAKE_CURRENT_BINARY_DIR}
+                 ${CMAKE_SOURCE_DIR}/test/data/recordings/turn_tilted.csv)
 set_tests_properties(vrduino_sim_stream PROPERTIES TIMEOUT 240)
 
 # The command line: --help documents every option; bad input gives a message and status 2.

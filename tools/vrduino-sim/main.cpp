@@ -28,6 +28,11 @@ namespace {
 const uint32_t kLoopCostUs = 5;
 // A pump (serial I/O, pacing, stop checks) every this many simulated µs.
 const uint32_t kPumpPeriodUs = 1000;
+// A replayed recording whose values stay bit-identical this long has no sensor noise: the simulated
+// chip then adds ±1 LSB dither, as a real chip's noise would. The sketch's driver reports a frozen
+// IMU after 200 identical frames (0.2 s at 1 kHz); a recording with noise at 20 Hz or faster never
+// comes near this threshold, so its values reach the board unchanged.
+const double kNoiselessRunS = 0.05;
 // Real-time mode gives up catching up when it falls further behind than this (slow machine).
 const double kMaxLagS = 0.25;
 
@@ -144,6 +149,7 @@ int main(int argc, char** argv) {
 
   // The IMU's input.
   std::unique_ptr<SampleSource> source;
+  bool dither = false;
   if (!options.replayPath.empty()) {
     std::vector<RecordedSample> samples;
     if (!loadReplay(options.replayPath, samples, error)) {
@@ -151,6 +157,16 @@ int main(int argc, char** argv) {
       return 2;
     }
     status("replaying " + options.replayPath + " (" + std::to_string(samples.size()) + " samples, looped)");
+    const double unchangedS = longestUnchangedRunS(samples);
+    if (unchangedS >= kNoiselessRunS) {
+      dither = true;
+      char text[200];
+      std::snprintf(text, sizeof text,
+                    "the recording has no sensor noise (values unchanged for %.3f s); the simulated IMU adds "
+                    "+-1 LSB dither, as a real chip's noise would, so the board does not report it as frozen",
+                    unchangedS);
+      status(text);
+    }
     source.reset(new RecordingSampleSource(std::move(samples), true));
   } else {
     SyntheticMotionSettings motion;
@@ -194,6 +210,7 @@ int main(int argc, char** argv) {
   hostarduino::setMicrosCallCostUs(1);
   SimulatedMpu9250 mpu(hostarduino::boardClock(), source.get());
   setupImuState(mpu, options.imu);
+  mpu.setDither(dither, options.seed);
   hostarduino::attachI2cDevice(0x68, &mpu, [&mpu]() { return mpu.fault() == SimulatedMpu9250::Fault::kStuckBus; });
 
   Simulation sim(options, *port);

@@ -5,7 +5,8 @@
 // resetting the estimates. Then SIGTERM must end it cleanly (exit status 0). Also --pty (open, close,
 // reopen) and --eeprom (a calibration stored by one run is found by the next).
 //
-// Usage: sim_stream_check PATH/TO/vrduino-sim WORK_DIR
+// Usage: sim_stream_check PATH/TO/vrduino-sim WORK_DIR NOISELESS_RECORDING.csv
+// The last is test/data/recordings/turn_tilted.csv: its replay must stream without frozen-IMU errors.
 // The reset check replays a recording it writes into WORK_DIR: 3 s at rest, then a steady turn about
 // the up axis at 30 °/s, so the gyro-only estimate QG moves away from the identity at a known rate
 // and only a reset brings it back.
@@ -381,6 +382,34 @@ void checkReset(const std::string& exe, const std::string& dir) {
   sim.stop();
 }
 
+// A recording without sensor noise (the repository's turn_tilted.csv: 1 s at rest, then a steady
+// 30 °/s turn, bit-identical values for seconds) must stream what it replays: no '# ERROR' (frozen
+// IMU) lines, GYR lines at the stream rate, and the turn's rate in them.
+void checkNoiselessReplay(const std::string& exe, const std::string& recording) {
+  std::fprintf(stderr, "-- --replay of a recording without noise (%s): streams, no frozen-IMU errors\n", recording.c_str());
+  SimProcess sim(exe, {"--stdio", "--fast", "--quiet", "--duration", "10", "--replay", recording});
+  sim.send("3");
+  std::string line;
+  std::vector<double> v;
+  int errors = 0, gyrLines = 0;
+  double largest = 0;
+  while (sim.readLine(line)) {
+    if (line.rfind("# ERROR", 0) == 0) {
+      if (errors == 0) note("first error: " + line);
+      ++errors;
+    } else if (numbersAfter(line, "GYR:", 3, v)) {
+      ++gyrLines;
+      largest = std::fmax(largest, std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
+    }
+  }
+  note("noiseless replay: " + std::to_string(gyrLines) + " GYR lines in 10 simulated s, " + std::to_string(errors) +
+       " error lines, largest rate " + std::to_string(largest) + " deg/s");
+  if (errors != 0) fail("the replay of a noiseless recording gave '# ERROR' lines");
+  if (gyrLines < 900) fail("the replay of a noiseless recording streamed " + std::to_string(gyrLines) + " GYR lines, expected about 1000");
+  if (!(largest > 29.0 && largest < 31.0)) fail("the replayed 30 deg/s turn shows as " + std::to_string(largest) + " deg/s");
+  if (sim.stop() != 0) fail("vrduino-sim --replay did not end cleanly");
+}
+
 // Reads from an open pty until a line equal to want (or one starting with want when prefix).
 bool ptyAwait(int fd, const std::string& want, bool prefix, double timeoutS, std::string& buffer) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeoutS);
@@ -504,13 +533,14 @@ void checkImuFaults(const std::string& exe) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: sim_stream_check PATH/TO/vrduino-sim WORK_DIR\n");
+  if (argc != 4) {
+    std::fprintf(stderr, "usage: sim_stream_check PATH/TO/vrduino-sim WORK_DIR NOISELESS_RECORDING.csv\n");
     return 2;
   }
   signal(SIGPIPE, SIG_IGN);
   checkModes(argv[1]);
   checkReset(argv[1], argv[2]);
+  checkNoiselessReplay(argv[1], argv[3]);
   checkPty(argv[1], argv[2]);
   checkEeprom(argv[1], argv[2]);
   checkImuFaults(argv[1]);
