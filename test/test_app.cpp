@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <memory>
 #include <regex>
@@ -126,6 +127,66 @@ TEST(App, StoredCalibrationIsUsedAndKeptWhenTheStartUpCalibrationSeesMotion) {
   lines = rig.runMs(1000);
   EXPECT_TRUE(containsLine(lines, "GYR_BIAS: 1.250 -2.500 0.500"));
   EXPECT_TRUE(containsLine(lines, "GYR_VAR: 0.01000 0.01000 0.01000"));
+}
+
+// issue 10: a record with a valid checksum but a gyro bias of 1e30 deg/s was trusted, and when the
+// start-up calibration was then rejected (the board moved) it stayed: GYR printed 31..39-digit
+// values and QG/QC never left the identity (the trackers refuse such rates). Now it is refused
+// with a message naming the value, the board keeps zero bias, and the lines stay sane.
+TEST(App, StoredCalibrationWithAbsurdBiasIsRefusedEvenWhenTheStartUpCalibrationFails) {
+  for (const float absurd : {1.0e30f, 3.0e38f, -400.0f}) {
+    Rig rig(withMode(StreamMode::Gyr));
+    CalibrationValues bad = storedValues();
+    bad.gyrBias[0] = absurd;
+    ASSERT_TRUE(saveCalibration(rig.eeprom, bad));  // written with a valid checksum
+    rig.imu.motion = shake;
+    rig.start();
+    std::vector<std::string> lines = rig.serial.takeLines();
+    EXPECT_TRUE(containsLine(lines, "# WARNING: stored calibration refused: gyro bias beyond the MPU-9250's "
+                                    "zero-rate offset range (x "))
+        << absurd;
+    EXPECT_TRUE(containsLine(lines, "deg/s, limit +-50)"));
+    EXPECT_FALSE(containsLine(lines, "calibration loaded from EEPROM"));
+    EXPECT_EQ(rig.app->tracker().getGyrBias()[0], 0.0f);
+    lines = rig.runMs(1100);
+    ASSERT_TRUE(containsLine(lines, "# WARNING: board moved during calibration"));
+    EXPECT_EQ(rig.app->calibration().gyrBias[0], 0.0f);
+    // GYR lines: raw rate minus zero bias, a few deg/s (shake of 20 deg/s plus the device bias).
+    int gyr = 0;
+    for (const std::string& l : lines) {
+      float x, y, z;
+      if (std::sscanf(l.c_str(), "GYR: %f %f %f", &x, &y, &z) == 3) {
+        ++gyr;
+        EXPECT_LT(std::fabs(x), 30.0f) << l;
+        EXPECT_LE(l.size(), 40u) << l;
+      }
+    }
+    EXPECT_GE(gyr, 100);
+    // The gyro estimate follows the shake instead of sitting at the identity.
+    float smallestW = 1.0f;
+    for (int i = 0; i < 100; ++i) {
+      rig.runMs(10);
+      smallestW = std::fmin(smallestW, rig.app->tracker().getQuaternionGyr().q[0]);
+    }
+    EXPECT_LT(smallestW, 0.9999f);
+  }
+}
+
+// A rest calibration that reads a steady 300 deg/s (a stuck axis or a turntable) is not a bias.
+TEST(App, CalibrationOfAStuckGyroAxisIsRejectedWithAMessage) {
+  Rig rig;
+  rig.imu.bias[2] = 300.0f;
+  rig.start();
+  rig.serial.takeLines();
+  const std::vector<std::string> lines = rig.runMs(1100);
+  float reads = 0.0f;
+  for (const std::string& l : lines) std::sscanf(l.c_str(), "# WARNING: gyro z reads %f", &reads);
+  EXPECT_NEAR(reads, 300.0f, 0.05f);
+  EXPECT_TRUE(containsLine(lines, "deg/s at rest, beyond the MPU-9250's offset range (limit +-50): a stuck axis or a "
+                                  "steady turn; keeping the previous calibration; send b to try again"));
+  EXPECT_EQ(rig.app->calibration().gyrBias[2], 0.0f);
+  CalibrationValues stored;
+  EXPECT_EQ(loadCalibration(rig.eeprom, stored), CalibrationLoad::Blank) << "a rejected calibration must not be stored";
 }
 
 TEST(App, CorruptedEepromRecordsAreNotUsed) {

@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "CalibrationCheck.h"
 #include "CalibrationStore.h"
 #include "Crc16.h"
 #include "RestCalibration.h"
@@ -193,6 +194,47 @@ TEST(CalibrationStore, WrongVersionLengthMagicOrValuesAreNotUsed) {
     EXPECT_GT(std::strlen(calibrationLoadText(r)), 4u);
 }
 
+// A valid checksum proves the bytes, not the values: implausible ones are refused and say why.
+// Limits from the MPU-9250 datasheet: gyro zero-rate offset up to ±30 °/s over temperature.
+TEST(CalibrationStore, ValidChecksumOverImplausibleValuesIsRefused) {
+  RamStorage eeprom(2048);
+  struct Case {
+    const char* name;
+    void (*change)(CalibrationValues&);
+    CalibrationCheck::Fault fault;
+  } cases[] = {
+      {"bias 1e30", [](CalibrationValues& v) { v.gyrBias[1] = 1.0e30f; }, CalibrationCheck::GyrBias},
+      {"bias -51", [](CalibrationValues& v) { v.gyrBias[2] = -51.0f; }, CalibrationCheck::GyrBias},
+      {"bias max float", [](CalibrationValues& v) { v.gyrBias[0] = 3.4e38f; }, CalibrationCheck::GyrBias},
+      {"gyro variance 1e30", [](CalibrationValues& v) { v.gyrVariance[0] = 1.0e30f; }, CalibrationCheck::GyrVariance},
+      {"acc variance 1", [](CalibrationValues& v) { v.accVariance[1] = 1.0f; }, CalibrationCheck::AccVariance},
+      {"no gravity", [](CalibrationValues& v) { v.accBias[0] = v.accBias[1] = v.accBias[2] = 0.0f; }, CalibrationCheck::Gravity},
+      {"acc 1e30", [](CalibrationValues& v) { v.accBias[2] = 1.0e30f; }, CalibrationCheck::Gravity},
+      {"nan", [](CalibrationValues& v) { v.accBias[2] = NAN; }, CalibrationCheck::NonFinite},
+      {"negative variance", [](CalibrationValues& v) { v.gyrVariance[2] = -0.5f; }, CalibrationCheck::NegativeVariance},
+  };
+  for (const Case& c : cases) {
+    CalibrationValues bad = sampleValues();
+    c.change(bad);
+    ASSERT_TRUE(saveCalibration(eeprom, bad)) << c.name;
+    CalibrationValues out;
+    CalibrationCheck why;
+    EXPECT_EQ(loadCalibration(eeprom, out, 0, &why), CalibrationLoad::BadValues) << c.name;
+    EXPECT_EQ(why.fault, c.fault) << c.name;
+    EXPECT_GT(std::strlen(calibrationFaultText(why.fault)), 8u);
+    EXPECT_TRUE(sameBits(out, CalibrationValues())) << c.name << ": out must be unchanged";
+  }
+  // Within the datasheet range (30 °/s over temperature) and at the margin: used.
+  for (const float bias : {30.0f, -30.0f, 49.9f}) {
+    CalibrationValues ok = sampleValues();
+    ok.gyrBias[0] = bias;
+    ASSERT_TRUE(saveCalibration(eeprom, ok));
+    CalibrationValues out;
+    EXPECT_EQ(loadCalibration(eeprom, out), CalibrationLoad::Loaded) << bias;
+    EXPECT_EQ(out.gyrBias[0], bias);
+  }
+}
+
 TEST(CalibrationStore, BaseAddressAndTooSmallStorage) {
   RamStorage eeprom(100);
   const CalibrationValues v = sampleValues();
@@ -325,4 +367,36 @@ TEST(RestCalibration, LimitsAreSettings) {
   loose.maxGyrStdDps = 0.5f;
   RestCalibration cal2(loose);
   EXPECT_EQ(runCalibration(cal2, samples), RestCalibration::Accepted);
+}
+
+// A still board whose gyro reads a steady value beyond the offset range (stuck axis, turntable):
+// zero variance, but not a bias. The measured values are kept for the message.
+TEST(RestCalibration, GyroMeanBeyondTheOffsetRangeIsRejected) {
+  NoisyImu imu(7);
+  imu.gyrBias[1] = 120.0f;
+  std::vector<ImuSample> samples;
+  for (int i = 0; i < 1000; ++i) samples.push_back(imu.still());
+  RestCalibration cal;
+  EXPECT_EQ(runCalibration(cal, samples), RestCalibration::RejectedGyrBias);
+  EXPECT_FALSE(cal.accepted());
+  EXPECT_EQ(cal.gyrBiasAxis(), 1);
+  EXPECT_NEAR(cal.values().gyrBias[1], 120.0f, 0.1f);
+  // The over-temperature offset of the datasheet (30 °/s) is still a bias.
+  imu.gyrBias[1] = -30.0f;
+  samples.clear();
+  for (int i = 0; i < 1000; ++i) samples.push_back(imu.still());
+  EXPECT_EQ(runCalibration(cal, samples), RestCalibration::Accepted);
+}
+
+// Samples so large (finite, 3e38) that their sums overflow: rejected, never accepted as inf/nan.
+TEST(RestCalibration, OverflowingSamplesAreRejected) {
+  RestCalibration cal;
+  cal.start();
+  ImuSample s{};
+  for (int i = 0; i < 3; ++i) s.gyr[i] = 3.0e38f;
+  s.acc[1] = 9.8f;
+  bool done = false;
+  for (int i = 0; i < 1000 && !done; ++i) done = cal.add(s);
+  ASSERT_TRUE(done);
+  EXPECT_FALSE(cal.accepted());
 }

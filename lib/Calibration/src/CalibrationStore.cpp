@@ -9,8 +9,6 @@ namespace {
 const uint8_t kMagic0 = 'V';
 const uint8_t kMagic1 = 'C';
 
-bool isFinite(Scalar v) { return v - v == 0.0f; }
-
 void encode(const CalibrationValues& v, uint8_t record[kCalibrationRecordBytes]) {
   record[0] = kMagic0;
   record[1] = kMagic1;
@@ -56,13 +54,14 @@ const char* calibrationLoadText(CalibrationLoad result) {
     case CalibrationLoad::WrongVersion: return "record of another format version";
     case CalibrationLoad::WrongLength: return "record of the wrong length";
     case CalibrationLoad::BadChecksum: return "checksum mismatch";
-    case CalibrationLoad::BadValues: return "non-finite or negative values";
+    case CalibrationLoad::BadValues: return "implausible values";
     case CalibrationLoad::TooSmall: return "storage too small";
   }
   return "?";
 }
 
-CalibrationLoad loadCalibration(const ByteStorage& storage, CalibrationValues& out, size_t base) {
+CalibrationLoad loadCalibration(const ByteStorage& storage, CalibrationValues& out, size_t base,
+                                CalibrationCheck* why, const RestCalibrationSettings& limits) {
   if (!fits(storage, base)) return CalibrationLoad::TooSmall;
   uint8_t record[kCalibrationRecordBytes];
   bool blank = true;
@@ -79,11 +78,9 @@ CalibrationLoad loadCalibration(const ByteStorage& storage, CalibrationValues& o
   if (crc16(record, crcAt) != stored) return CalibrationLoad::BadChecksum;
   CalibrationValues v;
   decode(record, v);
-  for (int i = 0; i < 3; ++i) {
-    if (!isFinite(v.gyrBias[i]) || !isFinite(v.accBias[i]) || !isFinite(v.gyrVariance[i]) ||
-        !isFinite(v.accVariance[i]) || v.gyrVariance[i] < 0.0f || v.accVariance[i] < 0.0f)
-      return CalibrationLoad::BadValues;
-  }
+  const CalibrationCheck check = checkCalibration(v, limits);
+  if (why != nullptr) *why = check;
+  if (!check.plausible()) return CalibrationLoad::BadValues;
   out = v;
   return CalibrationLoad::Loaded;
 }

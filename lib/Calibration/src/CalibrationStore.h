@@ -6,7 +6,9 @@
 //   3     payload length in bytes (48)
 //   4..51 gyrBias[3], gyrVariance[3], accBias[3], accVariance[3]
 //   52..53 CRC-16/CCITT-FALSE of bytes 0..51, high byte first
-// A record is used only when all of it checks out; otherwise loading says why and changes nothing.
+// A record is used only when all of it checks out, its values included (CalibrationCheck.h: a
+// valid checksum with a gyro bias of 1e30 °/s is refused); otherwise loading says why and changes
+// nothing.
 #ifndef VRDUINO_CALIBRATION_STORE_H
 #define VRDUINO_CALIBRATION_STORE_H
 
@@ -14,6 +16,7 @@
 #include <stdint.h>
 
 #include "ByteStorage.h"
+#include "CalibrationCheck.h"
 #include "CalibrationValues.h"
 
 const uint8_t kCalibrationRecordVersion = 1;
@@ -27,15 +30,18 @@ enum class CalibrationLoad : uint8_t {
   WrongVersion,  // written by another format version
   WrongLength,
   BadChecksum,   // damaged record
-  BadValues,     // checksum right but a value is non-finite or a variance negative
+  BadValues,     // checksum right but the values are implausible (checkCalibration)
   TooSmall,      // the storage cannot hold a record at that address
 };
 
 // A short phrase for people, e.g. "checksum mismatch".
 const char* calibrationLoadText(CalibrationLoad result);
 
-// Reads the record at baseAddress into out (unchanged unless Loaded).
-CalibrationLoad loadCalibration(const ByteStorage& storage, CalibrationValues& out, size_t baseAddress = 0);
+// Reads the record at baseAddress into out (unchanged unless Loaded). For BadValues, *why (when
+// given) says which value is implausible; limits are those of an accepted rest calibration.
+CalibrationLoad loadCalibration(const ByteStorage& storage, CalibrationValues& out, size_t baseAddress = 0,
+                                CalibrationCheck* why = nullptr,
+                                const RestCalibrationSettings& limits = RestCalibrationSettings());
 
 // Writes the record at baseAddress, touching only the bytes that change, and reads it back.
 // Returns false when the storage is too small or the read-back does not match.

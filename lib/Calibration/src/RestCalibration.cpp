@@ -2,6 +2,8 @@
 
 #include <math.h>
 
+#include "CalibrationCheck.h"
+
 namespace {
 bool isFinite(Scalar v) { return v - v == 0.0f; }
 Scalar maxOf(const Scalar v[3]) {
@@ -41,7 +43,7 @@ void RestCalibration::finish() {
   stats_.gyrVariance(values_.gyrVariance);
   stats_.accMean(values_.accBias);
   stats_.accVariance(values_.accVariance);
-  // Compare variances with squared limits: no square root needed for the decision.
+  // For the messages; the decision is checkCalibration's.
   const Scalar gyrVarMax = maxOf(values_.gyrVariance);
   const Scalar accVarMax = maxOf(values_.accVariance);
   gyrStdMax_ = sqrtf(gyrVarMax);
@@ -49,14 +51,17 @@ void RestCalibration::finish() {
   const Scalar* a = values_.accBias;
   const Scalar g2 = a[0] * a[0] + a[1] * a[1] + a[2] * a[2];
   gravity_ = sqrtf(g2);
-  if (!(gyrVarMax <= settings_.maxGyrStdDps * settings_.maxGyrStdDps)) {
-    state_ = RejectedGyrMotion;
-  } else if (!(accVarMax <= settings_.maxAccStdMps2 * settings_.maxAccStdMps2)) {
-    state_ = RejectedAccMotion;
-  } else if (!(g2 >= settings_.minGravityMps2 * settings_.minGravityMps2 &&
-               g2 <= settings_.maxGravityMps2 * settings_.maxGravityMps2)) {
-    state_ = RejectedGravity;
-  } else {
-    state_ = Accepted;
+  const CalibrationCheck check = checkCalibration(values_, settings_);
+  switch (check.fault) {
+    case CalibrationCheck::Plausible: state_ = Accepted; break;
+    case CalibrationCheck::GyrVariance: state_ = RejectedGyrMotion; break;
+    case CalibrationCheck::AccVariance: state_ = RejectedAccMotion; break;
+    case CalibrationCheck::Gravity: state_ = RejectedGravity; break;
+    case CalibrationCheck::GyrBias:
+      state_ = RejectedGyrBias;
+      gyrBiasAxis_ = check.axis;
+      break;
+    case CalibrationCheck::NonFinite:
+    case CalibrationCheck::NegativeVariance: state_ = RejectedValues; break;
   }
 }

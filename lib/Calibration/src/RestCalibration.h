@@ -20,7 +20,11 @@
 //   moves across the axes.
 // - magnitude of the mean accelerometer vector outside 8.0 .. 11.6 m/s² (1 g ± 18 %, far beyond the
 //   ±80 mg zero-g offsets): no gravity, i.e. a dead or disconnected accelerometer reading zeros.
-// Non-finite samples are skipped (not counted).
+// - any gyro bias (mean) beyond ±50 °/s: the MPU-9250's zero-rate offset is at most ±30 °/s over
+//   temperature (±5 °/s at 25 °C), so this is a stuck or saturated axis, or a steady turn.
+// - non-finite means or variances (samples so large their sums overflow): not a working sensor.
+// Non-finite samples are skipped (not counted). CalibrationCheck.h applies the same limits to a
+// record read back from EEPROM.
 #ifndef VRDUINO_REST_CALIBRATION_H
 #define VRDUINO_REST_CALIBRATION_H
 
@@ -36,6 +40,7 @@ struct RestCalibrationSettings {
   Scalar maxAccStdMps2 = 0.2f;      // largest accepted accelerometer standard deviation per axis, m/s²
   Scalar minGravityMps2 = 8.0f;     // accepted range of |mean accelerometer|, m/s²
   Scalar maxGravityMps2 = 11.6f;
+  Scalar maxGyrBiasDps = 50.0f;     // largest accepted |gyro bias| per axis, deg/s (datasheet ±30 over temperature)
 };
 
 class RestCalibration {
@@ -47,6 +52,8 @@ class RestCalibration {
     RejectedGyrMotion, // gyro std too high: the board turned
     RejectedAccMotion, // accelerometer std too high: the board was shaken or moved
     RejectedGravity,   // |mean acc| not about 1 g: accelerometer not working
+    RejectedGyrBias,   // |gyro mean| beyond maxGyrBiasDps: stuck axis or a steady turn
+    RejectedValues,    // a mean or variance is not finite: the sensor gives absurd values
   };
 
   explicit RestCalibration(const RestCalibrationSettings& settings = RestCalibrationSettings());
@@ -73,6 +80,8 @@ class RestCalibration {
   Scalar gyrStdMax() const { return gyrStdMax_; }
   Scalar accStdMax() const { return accStdMax_; }
   Scalar gravity() const { return gravity_; }
+  // After RejectedGyrBias: the axis (0..2) and its mean, deg/s.
+  uint8_t gyrBiasAxis() const { return gyrBiasAxis_; }
 
  private:
   void finish();
@@ -84,6 +93,7 @@ class RestCalibration {
   Scalar gyrStdMax_ = 0.0f;
   Scalar accStdMax_ = 0.0f;
   Scalar gravity_ = 0.0f;
+  uint8_t gyrBiasAxis_ = 0;
 };
 
 #endif

@@ -7,6 +7,16 @@ namespace {
 // Command bytes handled per loop() at most, so a flood of input cannot starve the IMU.
 const int kMaxBytesPerLoop = 64;
 const uint32_t kUsPerSecond = 1000000u;
+
+// A value for a message: 3 decimals, or a bound when it is absurdly large (1e30 would print 31 digits).
+void messageValue(LineWriter& w, Scalar v) {
+  const Scalar kShown = 1.0e6f;
+  if (v > kShown) w.text(">1000000");
+  else if (v < -kShown) w.text("<-1000000");
+  else w.fixed(v, 3);
+}
+
+const char kAxisNames[3] = {'x', 'y', 'z'};
 }  // namespace
 
 VrduinoApp::VrduinoApp(ImuDevice& imu, Clock& clock, ByteStream& serial, ByteStorage& storage,
@@ -64,9 +74,18 @@ void VrduinoApp::setup() {
 
   if (settings_.measureImuBias) {
     CalibrationValues stored;
-    const CalibrationLoad result = loadCalibration(storage_, stored, settings_.eepromAddress);
+    CalibrationCheck why;
+    const CalibrationLoad result = loadCalibration(storage_, stored, settings_.eepromAddress, &why);
     LineWriter w(line_, sizeof line_);
-    if (result == CalibrationLoad::Loaded) {
+    if (result == CalibrationLoad::BadValues) {
+      // A valid checksum over values no working IMU gives: say which one, and do not use any.
+      w.text("# WARNING: stored calibration refused: ").text(calibrationFaultText(why.fault));
+      if (why.fault == CalibrationCheck::GyrBias) {
+        w.text(" (").character(kAxisNames[why.axis % 3]).space();
+        messageValue(w, why.value);
+        w.text(" deg/s, limit +-").fixed(why.limit, 0).text(")");
+      }
+    } else if (result == CalibrationLoad::Loaded) {
       applyCalibration(stored);
       w.text("# calibration loaded from EEPROM: gyro bias");
       for (int i = 0; i < 3; ++i) w.space().fixed(stored.gyrBias[i], 3);
@@ -307,6 +326,15 @@ void VrduinoApp::finishCalibration() {
     case RestCalibration::RejectedGravity:
       w.text("# WARNING: accelerometer reads ").fixed(calibration_.gravity(), 3);
       w.text(" m/s^2 at rest, expected about 9.8");
+      break;
+    case RestCalibration::RejectedGyrBias:
+      w.text("# WARNING: gyro ").character(kAxisNames[calibration_.gyrBiasAxis() % 3]).text(" reads ");
+      messageValue(w, calibration_.values().gyrBias[calibration_.gyrBiasAxis() % 3]);
+      w.text(" deg/s at rest, beyond the MPU-9250's offset range (limit +-").fixed(limits.maxGyrBiasDps, 0);
+      w.text("): a stuck axis or a steady turn");
+      break;
+    case RestCalibration::RejectedValues:
+      w.text("# WARNING: calibration gave non-finite values (the IMU reads absurd values)");
       break;
     case RestCalibration::Idle:
     case RestCalibration::Running:
