@@ -174,6 +174,76 @@ TEST(RecordingReaderErrors, ScoredMustBeZeroOrOne) {
   expectError("scored.csv", std::string(kHeader) + ",scored\n0,0,0,0,0,9.81,0,2\n", 2, 18, "scored must be 0 or 1");
 }
 
+// issue 10: files as editors, spreadsheets and accidents make them.
+TEST(RecordingReader, Utf8ByteOrderMarkIsSkipped) {
+  const std::string path =
+      writeFile("bom.csv", std::string("\xEF\xBB\xBF") + kHeader + "\n0,0.5,0,0,0,9.81,0\n0.01,0,0,0,0,9.81,0\n");
+  const vrrec::Recording r = vrrec::readRecording(path);
+  ASSERT_EQ(r.samples.size(), 2u);
+  EXPECT_EQ(r.samples[0].gyr[0], 0.5);
+  std::remove(path.c_str());
+  // Columns count after the mark (it is invisible in an editor); a BOM before a comment line too.
+  expectError("bom_bad.csv", std::string("\xEF\xBB\xBF") + kHeader + "\n0,0,abc,0,0,9.81,0\n", 2, 5, "'abc'");
+  expectError("bom_comment.csv", std::string("\xEF\xBB\xBF# c\n") + kHeader + "\n0,0,0,x,0,9.81,0\n", 3, 7, "'x'");
+}
+
+TEST(RecordingReaderErrors, NulByteIsReportedWhereItIs) {
+  std::string text = std::string(kHeader) + "\n0,0,0,0,0,9.81,0\n0.01,0.2";
+  text += '\0';
+  text += "5,0,0,0,9.81,0\n";
+  expectError("nul.csv", text, 3, 9, "NUL byte");
+  // UTF-16 text: NUL after the first character.
+  std::string utf16 = "\xFF\xFE";
+  for (char c : std::string(kHeader) + "\n") {
+    utf16 += c;
+    utf16 += '\0';
+  }
+  expectError("utf16.csv", utf16, 1, 4, "UTF-16");
+}
+
+TEST(RecordingReaderErrors, OverlongLineIsRefusedWithoutReadingOn) {
+  // One line of 10 MB digits: refused at the limit, in the file reader and the in-memory parser.
+  const std::string text = std::string(kHeader) + "\n" + std::string(10u << 20, '7') + "\n0,0,0,0,0,9.81,0\n";
+  expectError("long.csv", text, 2, vrrec::kMaxRecordingLineChars + 1, "line longer than 65536 characters");
+  // Just at the limit: an ordinary (here non-numeric) field error instead.
+  std::string field(vrrec::kMaxRecordingLineChars - std::string(",0,0,0,0,9.81,0").size(), '1');
+  field[0] = 'x';
+  expectError("limit.csv", std::string(kHeader) + "\n" + field + ",0,0,0,0,9.81,0\n", 2, 1, "non-numeric");
+  try {
+    vrrec::parseRecording(text, "mem.csv");
+    FAIL();
+  } catch (const vrrec::RecordingError& e) {
+    EXPECT_NE(e.message().find("line longer"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RecordingReaderErrors, ValuesBeyondFloatRange) {
+  expectError("1e39.csv", std::string(kHeader) + "\n0,0,1e39,0,0,9.81,0\n", 2, 5,
+              "value '1e39' in column gyr_y_dps is beyond the float range");
+  expectError("m1e39.csv", std::string(kHeader) + "\n0,0,0,0,0,9.81,-3.5e38\n", 2, 16, "column acc_z_mps2");
+  expectError("t1e39.csv", std::string(kHeader) + "\n1e39,0,0,0,0,9.81,0\n", 2, 1, "column t_s");
+  // The largest float is still a number.
+  const std::string path = writeFile("3e38.csv", std::string(kHeader) + "\n0,3.4e38,0,0,0,9.81,0\n");
+  EXPECT_EQ(vrrec::readRecording(path).samples[0].gyr[0], 3.4e38);
+  std::remove(path.c_str());
+}
+
+TEST(RecordingReaderErrors, TruthMustBeAUnitQuaternionOrNan) {
+  const std::string h = std::string(kHeader) + ",truth_w,truth_x,truth_y,truth_z\n";
+  expectError("zero_truth.csv", h + "0,0,0,0,0,9.81,0,1,0,0,0\n0.01,0,0,0,0,9.81,0,0,0,0,0\n", 3, 21,
+              "truth quaternion of length 0 ");
+  expectError("tiny_truth.csv", h + "0,0,0,0,0,9.81,0,1e-9,0,0,1e-9\n", 2, 18, "must be a unit quaternion");
+  expectError("long_truth.csv", h + "0,0,0,0,0,9.81,0,2,0,0,0\n", 2, 18, "length 2 ");
+  // nan (a dropout, any component) and slightly unnormalised truth are accepted.
+  const std::string path = writeFile("ok_truth.csv", h + "0,0,0,0,0,9.81,0,nan,nan,nan,nan\n0.01,0,0,0,0,9.81,0,0,0,0,nan\n"
+                                                         "0.02,0,0,0,0,9.81,0,0.70711,0.7071,0,0\n");
+  const vrrec::Recording r = vrrec::readRecording(path);
+  ASSERT_EQ(r.samples.size(), 3u);
+  EXPECT_TRUE(std::isnan(r.samples[0].truth[0]) && std::isnan(r.samples[1].truth[1]));
+  EXPECT_EQ(r.samples[2].truth[0], 0.70711);
+  std::remove(path.c_str());
+}
+
 TEST(RecordingReaderErrors, NoHeaderOrNoSamples) {
   expectError("empty.csv", "", 0, 0, "no header");
   try {
@@ -197,7 +267,7 @@ TEST(RecordingWriter, RoundTripsEveryColumn) {
       s.acc[k] = 9.80665 / (k + 1.7);
       s.mag[k] = 15.8218 * k - i;
     }
-    for (int k = 0; k < 4; ++k) s.truth[k] = i == 2 ? std::nan("") : 0.1 * k + 1e-7 * i;
+    for (int k = 0; k < 4; ++k) s.truth[k] = i == 2 ? std::nan("") : 0.5 + 0.01 * k - 1e-7 * i;  // about unit length
     s.scored = i % 2 == 1;
     r.samples.push_back(s);
   }

@@ -9,7 +9,11 @@
 // Required: t_s, gyr_{x,y,z}_dps, acc_{x,y,z}_mps2. Optional: mag_{x,y,z}_uT (all three or none),
 // truth_{w,x,y,z} (all four or none; unit quaternion sensor → ENU z-up world, `nan` where unknown),
 // scored (0 or 1). `nan` is accepted only in the truth columns; every other value must be finite.
-// Time must not go backwards (equal times are allowed: a zero step).
+// Time must not go backwards (equal times are allowed: a zero step). Every value must fit a float
+// (|v| ≤ 3.4e38: the filters compute in float). A truth quaternion must have length 1 ± 0.1 (a
+// zero one is refused; `nan` marks a dropout). A UTF-8 byte-order mark at the start is skipped
+// (columns count after it); a NUL byte anywhere, or a line longer than kMaxRecordingLineChars, is
+// an error, so reading needs memory for the samples only, whatever the file holds.
 //
 // Host-only (STL, exceptions). Values are kept in double precision; filters convert to Scalar.
 #ifndef VRDUINO_HOST_RECORDING_H
@@ -22,6 +26,9 @@
 #include <vector>
 
 namespace vrrec {
+
+// Longest line accepted, in bytes (a row of every column is under 300).
+const std::size_t kMaxRecordingLineChars = 65536;
 
 struct RecordingSample {
   double t = 0.0;                       // s since the first sample (any origin is accepted)
@@ -69,8 +76,9 @@ class RecordingError : public std::runtime_error {
 
 // Reads and checks a whole recording file. Throws RecordingError on any problem: the file cannot be
 // opened, no header line, a required column missing, a duplicate column, a wrong number of fields,
-// a non-numeric field, a non-finite value outside the truth columns, a scored value other than 0/1,
-// time going backwards.
+// a non-numeric field, a non-finite value outside the truth columns, a value beyond the float range,
+// a truth quaternion that is not of unit length, a scored value other than 0/1, time going
+// backwards, a NUL byte, a line longer than kMaxRecordingLineChars.
 Recording readRecording(const std::string& path);
 
 // The same on text already in memory; fileName is used in messages and stored as path.

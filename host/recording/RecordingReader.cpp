@@ -1,9 +1,10 @@
-// The strict CSV reader of Recording.h: the whole file is read at once and parsed in place.
+// The strict CSV reader of RecordingFile.h: a file is read line by line through a fixed buffer.
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <cerrno>
+#include <cfloat>
 #include <fstream>
 #include <sstream>
 
@@ -126,105 +127,130 @@ bool parseNumber(const Field& f, double& value) {
 
 class Parser {
  public:
-  Parser(const std::string& text, const std::string& fileName) : text_(text), file_(fileName) {}
+  explicit Parser(const std::string& fileName) : file_(fileName) {
+    rec_.path = file_;
+  }
 
-  Recording run() {
-    Recording rec;
-    rec.path = file_;
-    const char* p = text_.data();
-    const char* const end = p + text_.size();
-    std::size_t lineNo = 0;
-    bool haveHeader = false;
-    std::size_t headerLine = 0;
-    bool haveTime = false;
-    double lastT = 0.0;
-    std::vector<Field> fields;
-    while (p < end) {
-      const char* lineEnd = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
-      const char* next = lineEnd ? lineEnd + 1 : end;
-      if (lineEnd == nullptr) lineEnd = end;
-      if (lineEnd > p && lineEnd[-1] == '\r') --lineEnd;
-      ++lineNo;
-      const char* lineBegin = p;
-      p = next;
-      const char* q = lineBegin;
-      while (q < lineEnd && isSpace(*q)) ++q;
-      if (q == lineEnd) continue;  // blank line
-      if (*q == '#') {
-        const char* c = q + 1;
-        if (c < lineEnd && *c == ' ') ++c;
-        rec.comments.emplace_back(c, lineEnd);
-        continue;
-      }
-      splitFields(lineBegin, lineEnd, fields);
-      if (!haveHeader) {
-        readHeader(fields, lineNo, rec);
-        haveHeader = true;
-        headerLine = lineNo;
-        continue;
-      }
-      if (fields.size() != columns_.size()) {
-        const std::size_t col = fields.size() < columns_.size()
-                                    ? static_cast<std::size_t>(lineEnd - lineBegin) + 1
-                                    : fields[columns_.size()].column;
-        fail(lineNo, col,
-             "expected " + std::to_string(columns_.size()) + " fields (as in the header), found " +
-                 std::to_string(fields.size()));
-      }
-      RecordingSample s;
-      bool truthUnknown = false;
-      for (std::size_t i = 0; i < fields.size(); ++i) {
-        const Column& c = columns_[i];
-        if (c.slot == Slot::kIgnored) continue;
-        double v = 0.0;
-        if (!parseNumber(fields[i], v)) {
-          fail(lineNo, fields[i].column, "non-numeric value " + quoted(fields[i]) + " in column " + c.name);
-        }
-        if (!std::isfinite(v)) {
-          if (c.slot == Slot::kTruth && std::isnan(v)) {
-            truthUnknown = true;
-          } else {
-            fail(lineNo, fields[i].column,
-                 "non-finite value " + quoted(fields[i]) + " in column " + c.name +
-                     " (only the truth columns may be nan)");
-          }
-        }
-        switch (c.slot) {
-          case Slot::kTime:
-            s.t = v;
-            if (haveTime && v < lastT) {
-              std::ostringstream m;
-              m.precision(9);
-              m << "time goes backwards in column t_s: " << v << " after " << lastT;
-              fail(lineNo, fields[i].column, m.str());
-            }
-            break;
-          case Slot::kGyr: s.gyr[c.axis] = v; break;
-          case Slot::kAcc: s.acc[c.axis] = v; break;
-          case Slot::kMag: s.mag[c.axis] = v; break;
-          case Slot::kTruth: s.truth[c.axis] = v; break;
-          case Slot::kScored:
-            if (v != 0.0 && v != 1.0) {
-              fail(lineNo, fields[i].column, "column scored must be 0 or 1, found " + quoted(fields[i]));
-            }
-            s.scored = v == 1.0;
-            break;
-          case Slot::kIgnored: break;
-        }
-      }
-      if (!rec.hasTruth || truthUnknown) {
-        for (double& v : s.truth) v = std::nan("");
-      }
-      haveTime = true;
-      lastT = s.t;
-      rec.samples.push_back(s);
+  // One line without its '\n' (a trailing '\r' is dropped here); lineNo counts from 1.
+  void line(const char* lineBegin, const char* lineEnd, std::size_t lineNo) {
+    lastLine_ = lineNo;
+    if (lineNo == 1 && lineEnd - lineBegin >= 3 && std::memcmp(lineBegin, "\xEF\xBB\xBF", 3) == 0) {
+      lineBegin += 3;  // a UTF-8 byte-order mark (spreadsheet exports): not part of the text; columns count after it
     }
-    if (!haveHeader) fail(lineNo, 0, "no header line (the file is empty or has only comments)");
-    if (rec.samples.empty()) fail(headerLine, 1, "no samples after the header line");
-    return rec;
+    const std::size_t length = static_cast<std::size_t>(lineEnd - lineBegin);
+    const std::size_t checked = length < kMaxRecordingLineChars + 1 ? length : kMaxRecordingLineChars + 1;
+    if (const void* nul = std::memchr(lineBegin, '\0', checked)) {
+      fail(lineNo, static_cast<std::size_t>(static_cast<const char*>(nul) - lineBegin) + 1,
+           "NUL byte in the text (a binary or damaged file, or UTF-16 text: save it as UTF-8)");
+    }
+    if (length > kMaxRecordingLineChars) {
+      fail(lineNo, kMaxRecordingLineChars + 1,
+           "line longer than " + std::to_string(kMaxRecordingLineChars) + " characters (not a recording?)");
+    }
+    if (lineEnd > lineBegin && lineEnd[-1] == '\r') --lineEnd;
+    const char* q = lineBegin;
+    while (q < lineEnd && isSpace(*q)) ++q;
+    if (q == lineEnd) return;  // blank line
+    if (*q == '#') {
+      const char* c = q + 1;
+      if (c < lineEnd && *c == ' ') ++c;
+      rec_.comments.emplace_back(c, lineEnd);
+      return;
+    }
+    splitFields(lineBegin, lineEnd, fields_);
+    if (!haveHeader_) {
+      readHeader(fields_, lineNo, rec_);
+      haveHeader_ = true;
+      headerLine_ = lineNo;
+      return;
+    }
+    if (fields_.size() != columns_.size()) {
+      const std::size_t col = fields_.size() < columns_.size() ? static_cast<std::size_t>(lineEnd - lineBegin) + 1
+                                                               : fields_[columns_.size()].column;
+      fail(lineNo, col,
+           "expected " + std::to_string(columns_.size()) + " fields (as in the header), found " +
+               std::to_string(fields_.size()));
+    }
+    RecordingSample s;
+    bool truthUnknown = false;
+    std::size_t truthColumn = 1;
+    for (std::size_t i = 0; i < fields_.size(); ++i) {
+      const Column& c = columns_[i];
+      if (c.slot == Slot::kIgnored) continue;
+      double v = 0.0;
+      if (!parseNumber(fields_[i], v)) {
+        fail(lineNo, fields_[i].column, "non-numeric value " + quoted(fields_[i]) + " in column " + c.name);
+      }
+      if (!std::isfinite(v)) {
+        if (c.slot == Slot::kTruth && std::isnan(v)) {
+          truthUnknown = true;
+        } else {
+          fail(lineNo, fields_[i].column,
+               "non-finite value " + quoted(fields_[i]) + " in column " + c.name +
+                   " (only the truth columns may be nan)");
+        }
+      } else if (std::fabs(v) > static_cast<double>(FLT_MAX)) {
+        // The filters compute in float: this would become infinity there and nan after.
+        fail(lineNo, fields_[i].column,
+             "value " + quoted(fields_[i]) + " in column " + c.name +
+                 " is beyond the float range (+-3.4e38) the filters compute in");
+      }
+      switch (c.slot) {
+        case Slot::kTime:
+          s.t = v;
+          if (haveTime_ && v < lastT_) {
+            std::ostringstream m;
+            m.precision(9);
+            m << "time goes backwards in column t_s: " << v << " after " << lastT_;
+            fail(lineNo, fields_[i].column, m.str());
+          }
+          break;
+        case Slot::kGyr: s.gyr[c.axis] = v; break;
+        case Slot::kAcc: s.acc[c.axis] = v; break;
+        case Slot::kMag: s.mag[c.axis] = v; break;
+        case Slot::kTruth:
+          s.truth[c.axis] = v;
+          if (c.axis == 0) truthColumn = fields_[i].column;
+          break;
+        case Slot::kScored:
+          if (v != 0.0 && v != 1.0) {
+            fail(lineNo, fields_[i].column, "column scored must be 0 or 1, found " + quoted(fields_[i]));
+          }
+          s.scored = v == 1.0;
+          break;
+        case Slot::kIgnored: break;
+      }
+    }
+    if (rec_.hasTruth && !truthUnknown) {
+      // A rotation is a unit quaternion; a zero one would be scored as a 90° error. The tolerance
+      // admits rounded or slightly unnormalised truth (the metric normalises).
+      const double n = std::sqrt(s.truth[0] * s.truth[0] + s.truth[1] * s.truth[1] + s.truth[2] * s.truth[2] +
+                                 s.truth[3] * s.truth[3]);
+      if (!(std::fabs(n - 1.0) <= kTruthLengthTolerance)) {
+        std::ostringstream m;
+        m.precision(6);
+        m << "truth quaternion of length " << n << " in columns truth_w..truth_z (must be a unit quaternion "
+          << "within " << kTruthLengthTolerance << ", or nan where unknown)";
+        fail(lineNo, truthColumn, m.str());
+      }
+    }
+    if (!rec_.hasTruth || truthUnknown) {
+      for (double& v : s.truth) v = std::nan("");
+    }
+    haveTime_ = true;
+    lastT_ = s.t;
+    rec_.samples.push_back(s);
+  }
+
+  Recording finish() {
+    if (!haveHeader_) fail(lastLine_, 0, "no header line (the file is empty or has only comments)");
+    if (rec_.samples.empty()) fail(headerLine_, 1, "no samples after the header line");
+    return std::move(rec_);
   }
 
  private:
+  static constexpr double kTruthLengthTolerance = 0.1;
+
   [[noreturn]] void fail(std::size_t line, std::size_t column, const std::string& message) const {
     throw RecordingError(file_, line, column, message);
   }
@@ -263,28 +289,72 @@ class Parser {
     rec.hasScored = seen[static_cast<int>(Slot::kScored)][0] != 0;
   }
 
-  const std::string& text_;
   std::string file_;
+  Recording rec_;
   std::vector<Column> columns_;
+  std::vector<Field> fields_;
+  bool haveHeader_ = false;
+  std::size_t headerLine_ = 0;
+  std::size_t lastLine_ = 0;
+  bool haveTime_ = false;
+  double lastT_ = 0.0;
 };
 
 }  // namespace
 
 Recording parseRecording(const std::string& text, const std::string& fileName) {
-  return Parser(text, fileName).run();
+  Parser parser(fileName);
+  const char* p = text.data();
+  const char* const end = p + text.size();
+  std::size_t lineNo = 0;
+  while (p < end) {
+    const char* lineEnd = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+    const char* next = lineEnd ? lineEnd + 1 : end;
+    if (lineEnd == nullptr) lineEnd = end;
+    parser.line(p, lineEnd, ++lineNo);
+    p = next;
+  }
+  return parser.finish();
 }
 
 Recording readRecording(const std::string& path) {
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (f == nullptr) throw RecordingError(path, 0, 0, std::string("cannot open the file: ") + std::strerror(errno));
-  std::string text;
-  char buffer[1 << 16];
+  struct Closer {
+    std::FILE* f;
+    ~Closer() { std::fclose(f); }
+  } closer{f};
+  // Line by line through a fixed buffer: memory is the samples plus at most one line of
+  // kMaxRecordingLineChars (a longer one is an error), whatever the file holds.
+  Parser parser(path);
+  std::string pending;  // the start of a line that continues in the next block
+  std::size_t lineNo = 0;
+  std::vector<char> buffer(1 << 16);
   std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) text.append(buffer, n);
-  const bool bad = std::ferror(f) != 0;
-  std::fclose(f);
-  if (bad) throw RecordingError(path, 0, 0, "cannot read the file (is it a folder?)");
-  return parseRecording(text, path);
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), f)) > 0) {
+    const char* p = buffer.data();
+    const char* const end = p + n;
+    while (p < end) {
+      const char* nl = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+      if (nl == nullptr) {
+        pending.append(p, end);
+        // Too long already: the parser reports it (or a NUL before the limit) without reading on.
+        if (pending.size() > kMaxRecordingLineChars) parser.line(pending.data(), pending.data() + pending.size(), lineNo + 1);
+        break;
+      }
+      if (pending.empty()) {
+        parser.line(p, nl, ++lineNo);
+      } else {
+        pending.append(p, nl);
+        parser.line(pending.data(), pending.data() + pending.size(), ++lineNo);
+        pending.clear();
+      }
+      p = nl + 1;
+    }
+  }
+  if (std::ferror(f) != 0) throw RecordingError(path, 0, 0, "cannot read the file (is it a folder?)");
+  if (!pending.empty()) parser.line(pending.data(), pending.data() + pending.size(), ++lineNo);
+  return parser.finish();
 }
 
 }  // namespace vrrec

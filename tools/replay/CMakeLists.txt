@@ -34,3 +34,16 @@ vrduino_tool_test(replay_option_of_other_filter vrduino-replay 2 "-DARGS=--filte
                   "-DSTDERR_REGEX=not a setting of filter gyro")
 vrduino_tool_test(replay_no_input vrduino-replay 2 "-DARGS=--filter|gyro" "-DSTDERR_REGEX=no recording given")
 vrduino_tool_test(replay_missing_value vrduino-replay 2 "-DARGS=${recordings}/turn_tilted.csv|--alpha" "-DSTDERR_REGEX=needs a value")
+
+# Broken recordings (NUL byte, 10 MB line, 2 GB sparse file, 1e39, zero truth; a BOM is read):
+# status 1 with FILE:LINE:COLUMN, within 256 MB of address space (not under the sanitizers,
+# which reserve far more). The script says how long each run took.
+if(VRDUINO_SANITIZE)
+  set(bad_recordings_memory --no-memory-limit)
+else()
+  set(bad_recordings_memory "")
+endif()
+add_test(NAME replay_eval_bad_recordings
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/bad_recordings.sh $<TARGET_FILE:vrduino-replay>
+                 $<TARGET_FILE:vrduino-eval> ${CMAKE_CURRENT_BINARY_DIR} ${bad_recordings_memory})
+set_tests_properties(replay_eval_bad_recordings PROPERTIES TIMEOUT 120)
