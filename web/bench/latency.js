@@ -21,6 +21,7 @@ import { FakeBoard } from '../test/helpers/fake-board.js';
 import { startServer } from '../test/helpers/server-process.js';
 import { launchBrowser } from '../test/helpers/browser.js';
 import { connectClient, parseBridgeStatus } from '../test/helpers/ws-client.js';
+import { cpuByRole, coresUsed } from './process-cpu.js';
 
 const REPO = fileURLToPath(new URL('../../', import.meta.url));
 const USAGE = `Usage: node web/bench/latency.js [options]
@@ -81,19 +82,37 @@ function slope(xs, ys) {
   return sxx > 0 ? sxy / sxx : 0;
 }
 
+function stats(values) {
+  if (values.length === 0) return { median: undefined, p99: undefined, max: undefined };
+  const s = [...values].sort((a, b) => a - b);
+  return { median: median(s), p99: percentile(s, 0.99), max: s.at(-1) };
+}
+
+// The bridge's event-loop figures for the window [fromMs, toMs], from bench/bridge-probe.js lines.
+function bridgeLoopFigures(stderr, fromMs, toMs) {
+  const rows = [...stderr.matchAll(/bridge-probe: at=(\d+) eld_p50=([\d.]+) eld_p99=([\d.]+) eld_max=([\d.]+) elu=([\d.]+)/g)]
+    .map((m) => m.slice(1).map(Number)).filter(([at]) => at > fromMs + 1000 && at <= toMs + 500);
+  if (rows.length === 0) return {};
+  const col = (i) => rows.map((r) => r[i]).sort((a, b) => a - b);
+  return { eldP50: median(col(1)), eldP99: col(2).at(-1), eldMax: col(3).at(-1), elu: col(4).reduce((a, b) => a + b, 0) / rows.length };
+}
+
+const PROBE = fileURLToPath(new URL('./bridge-probe.js', import.meta.url));
+
 async function measure(o, rateHz, browser, dir) {
   let pty = null; let board = null; let server;
   let mode;
+  const nodeArgs = ['--import', PROBE];
   if (o.board === 'fake') {
     pty = await startPtyPair(dir, { boardName: `b${rateHz}`, hostName: `h${rateHz}` });
     board = new FakeBoard({ path: pty.boardPath, rateHz, mode: 7 });
     await board.open();
     board.start();
-    server = await startServer(['--port', pty.hostPath]);
+    server = await startServer(['--port', pty.hostPath], { nodeArgs });
     mode = '7';
   } else {
     if (rateHz !== 100 && rateHz !== 1000) throw new Error('with --board sim the rates are 100 (HEAD) and 1000 (RAW)');
-    server = await startServer(['--sim', '--sim-bin', o.simBin]);
+    server = await startServer(['--sim', '--sim-bin', o.simBin], { nodeArgs });
     mode = rateHz === 100 ? '7' : '6';
   }
   const tap = await connectClient(server.wsUrl);
@@ -107,28 +126,37 @@ async function measure(o, rateHz, browser, dir) {
   // Start of the measured window.
   await page.evaluate(() => {
     const c = (window.vrduinoRender ?? window.vrduinoVisualizer ?? window.vrduinoProbe).connection;
-    c.probe.boardUs.length = 0; c.probe.arrivalMs.length = 0;
+    c.probe.boardUs.length = 0; c.probe.arrivalMs.length = 0; c.probe.handledMs.length = 0;
     if (window.vrduinoRender) { window.vrduinoRender.appliedAgeMs.length = 0; window.vrduinoRender.frames = 0; }
   });
   const sentAtStart = board ? board.sent : 0;
   const tapStart = tap.messages.length;
+  const framesAtStart = tap.frames;
+  const windowStartMs = performance.timeOrigin + performance.now();
+  const cpuStart = cpuByRole(server.child.pid);
+  const loadStart = os.loadavg()[0];
   await new Promise((r) => setTimeout(r, o.duration * 1000));
+  const cpuEnd = cpuByRole(server.child.pid);
+  const windowEndMs = performance.timeOrigin + performance.now();
   const result = await page.evaluate(() => {
     const r = window.vrduinoRender;
     const c = (r ?? window.vrduinoVisualizer ?? window.vrduinoProbe).connection;
     return {
-      boardUs: c.probe.boardUs.slice(), arrivalMs: c.probe.arrivalMs.slice(), total: c.probe.total,
+      boardUs: c.probe.boardUs.slice(), arrivalMs: c.probe.arrivalMs.slice(), handledMs: c.probe.handledMs.slice(), total: c.probe.total,
       applied: r ? r.appliedAgeMs.slice() : [], frames: r ? r.frames : 0,
     };
   });
   const sent = board ? board.sent - sentAtStart : null;
+  const tapFrames = tap.frames - framesAtStart;
   // The same lines as seen by a plain WebSocket client in this process (bridge side of the browser).
   const tapBoardUs = [];
   const tapArrivalMs = [];
+  const tapArrivalByT = new Map();
   for (let i = tapStart; i < tap.messages.length; i++) {
     const m = /^(?:HEAD|RAW) (\d+) /.exec(tap.messages[i]);
-    if (m) { tapBoardUs.push(Number(m[1])); tapArrivalMs.push(tap.arrivals[i]); }
+    if (m) { tapBoardUs.push(Number(m[1])); tapArrivalMs.push(tap.arrivals[i]); tapArrivalByT.set(Number(m[1]), tap.arrivals[i]); }
   }
+  const tapLines = tapBoardUs.length;
   const lastStatus = [...tap.messages].reverse().map(parseBridgeStatus).find((s) => s && 'skipped' in s) ?? {};
   await page.close();
   await tap.close();
@@ -137,6 +165,7 @@ async function measure(o, rateHz, browser, dir) {
   if (pty) await pty.stop();
   const simSummary = /vrduino-sim: (stopped.*)/.exec(server.stderr);
   if (simSummary) process.stderr.write(`  virtual board: ${simSummary[1]}\n`);
+  const lagWarnings = /cannot keep up with real time \((\d+) times/.exec([...server.stderr.matchAll(/cannot keep up with real time \(\d+ times/g)].at(-1)?.[0] ?? '');
 
   const tapDelays = delaysAboveMinimum(tapBoardUs, tapArrivalMs).sort((a, b) => a - b);
   const n = result.boardUs.length;
@@ -153,6 +182,15 @@ async function measure(o, rateHz, browser, dir) {
   const minOffset = offsets.reduce((a, b) => Math.min(a, b), Infinity);
   const delays = offsets.map((x) => x - minOffset);
   const sorted = [...delays].sort((a, b) => a - b);
+  // Per stage: bridge → page = page arrival − arrival of the same line at the bench's client (same
+  // wall clock); page → frame = when the page's main thread took the line − its arrival in the worker.
+  const bridgeToPage = [];
+  const pageToFrame = [];
+  for (let i = 0; i < n; i++) {
+    const tapAt = tapArrivalByT.get(result.boardUs[i]);
+    if (tapAt !== undefined) bridgeToPage.push(result.arrivalMs[i] - tapAt);
+    pageToFrame.push(result.handledMs[i] - result.arrivalMs[i]);
+  }
   // Lines lost: gaps in the board time (nominal step 1/rate).
   const stepUs = 1e6 / rateHz;
   let missing = 0;
@@ -160,6 +198,7 @@ async function measure(o, rateHz, browser, dir) {
     const dt = (result.boardUs[i] - result.boardUs[i - 1] + 2 ** 32) % 2 ** 32;
     if (dt > 1.5 * stepUs) missing += Math.round(dt / stepUs) - 1;
   }
+  const cores = coresUsed(cpuStart, cpuEnd, (windowEndMs - windowStartMs) / 1000);
   const out = {
     rateHz, lines: n, linesPerS: n / o.duration, missing, sent,
     median: median(sorted), p99: percentile(sorted, 0.99), max: sorted.at(-1),
@@ -168,10 +207,14 @@ async function measure(o, rateHz, browser, dir) {
     lastTenth: median(delays.slice(-Math.ceil(n / 10)).sort((a, b) => a - b)),
     skipped: lastStatus.skipped ?? 0,
     fps: result.frames / o.duration,
-    tapMedian: tapDelays.length ? median(tapDelays) : undefined,
-    tapP99: tapDelays.length ? percentile(tapDelays, 0.99) : undefined,
+    tap: stats(tapDelays), bridgeToPage: stats(bridgeToPage), pageToFrame: stats(pageToFrame),
+    linesPerMessage: tapFrames > 0 ? tapLines / tapFrames : undefined,
+    messagesPerS: tapFrames / o.duration,
     boardSecondsPerSecond: n > 1 ? ((result.boardUs.at(-1) - result.boardUs[0] + 2 ** 32) % 2 ** 32) / 1000 / (result.arrivalMs.at(-1) - result.arrivalMs[0]) : 0,
+    cores, loadStart, loadEnd: os.loadavg()[0], lagWarnings: lagWarnings ? Number(lagWarnings[1]) : 0,
+    loop: bridgeLoopFigures(server.stderr, windowStartMs, windowEndMs),
   };
+  out.bridgeCpuPer1000 = cores.bridge !== undefined && out.linesPerS > 0 ? cores.bridge / (out.linesPerS / 1000) : undefined;
   if (result.applied.length > 0) {
     const a = [...result.applied].sort((x, y) => x - y);
     out.appliedMedian = median(a);
@@ -202,13 +245,25 @@ async function main() {
     await browser.close();
     rmSync(dir, { recursive: true, force: true });
   }
-  const f = (x, d = 2) => (x === undefined ? '-' : x.toFixed(d));
+  const f = (x, d = 2) => (x === undefined || x === null ? '-' : x.toFixed(d));
+  const ms3 = (st) => `${f(st.median)} / ${f(st.p99)} / ${f(st.max)}`;
   console.log(`\nboard ${o.board}, page ${o.page}, ${o.duration} s per rate, ${os.cpus().length} CPUs, ${new Date().toISOString()}`);
-  console.log('delay = board sample time → arrival in the page, ms, above the fastest line (minimum-offset clock mapping)');
-  console.log('rate Hz | board s per wall s | lines/s in page | lost | delay median | p99 | max | abs median | abs p99 | drift ms/min | first→last 10% median | skipped | fps | shown-sample age median / p99 | ws client in bench median / p99');
   for (const r of rows) {
-    console.log(`${r.rateHz} | ${f(r.boardSecondsPerSecond, 3)} | ${f(r.linesPerS, 1)} | ${r.missing} | ${f(r.median)} | ${f(r.p99)} | ${f(r.max)} | ${f(r.absMedian)} | ${f(r.absP99)}`
-      + ` | ${f(r.slopeMsPerMin, 3)} | ${f(r.firstTenth)} → ${f(r.lastTenth)} | ${r.skipped} | ${f(r.fps, 1)} | ${f(r.appliedMedian)} / ${f(r.appliedP99)} | ${f(r.tapMedian)} / ${f(r.tapP99)}`);
+    console.log(`\n== ${r.rateHz} Hz (${o.board === 'sim' ? (r.rateHz === 100 ? 'HEAD' : 'RAW') : 'HEAD'}) → ${o.page} page; load average ${f(r.loadStart)} → ${f(r.loadEnd)}`);
+    console.log(`lines/s in page ${f(r.linesPerS, 1)}, lost ${r.missing}, skipped by the bridge ${r.skipped}; board s per wall s ${f(r.boardSecondsPerSecond, 3)}`
+      + (r.lagWarnings ? ` (board fell behind real time ${r.lagWarnings}×)` : ''));
+    console.log(`sample → page (worker arrival), ms above the fastest line: median ${f(r.median)}, p99 ${f(r.p99)}, max ${f(r.max)}`
+      + (r.absMedian !== undefined ? `; absolute median ${f(r.absMedian)}, p99 ${f(r.absP99)}` : ''));
+    console.log(`  stage board → bridge → bench client (above the fastest): median / p99 / max ${ms3(r.tap)}`);
+    console.log(`  stage bridge → page worker (bench client arrival → page arrival):  ${ms3(r.bridgeToPage)}`);
+    console.log(`  stage page worker → main thread (frame):                           ${ms3(r.pageToFrame)}`);
+    if (r.appliedMedian !== undefined) console.log(`  shown sample's age per frame: median ${f(r.appliedMedian)}, p99 ${f(r.appliedP99)} ms; ${f(r.fps, 1)} frames/s`);
+    console.log(`queue: drift ${f(r.slopeMsPerMin, 3)} ms/min, median first → last 10 %: ${f(r.firstTenth)} → ${f(r.lastTenth)}`);
+    console.log(`WebSocket messages/s ${f(r.messagesPerS, 1)} (${f(r.linesPerMessage, 2)} timestamped lines per message)`);
+    const l = r.loop;
+    console.log(`bridge event loop: delay median ${f(l.eldP50)} ms, worst per-second p99 ${f(l.eldP99)} ms, max ${f(l.eldMax)} ms; utilisation ${f(l.elu, 3)}`);
+    console.log(`CPU (cores used): ${Object.entries(r.cores).filter(([, v]) => v > 0.0005).sort((a, b) => b[1] - a[1]).map(([k, v]) => `${k} ${f(v, 3)}`).join(', ')}`);
+    console.log(`bridge CPU per 1,000 lines/s: ${f(r.bridgeCpuPer1000, 3)} cores`);
   }
 }
 

@@ -18,6 +18,19 @@ export function isCommandByte(text) {
   return typeof text === 'string' && text.length === 1 && COMMAND_SET.has(text);
 }
 
+/**
+ * WebSocket messages from the bridge: the protocol lines of one serial read, in order, joined by
+ * '\n' (no line end after the last), so a message of one line is that line as before.
+ */
+export function joinLines(lines) {
+  return lines.join('\n');
+}
+
+/** The lines of one bridge message, in order (see joinLines). */
+export function splitMessage(text) {
+  return typeof text === 'string' ? text.split('\n') : [];
+}
+
 /** Longest line the board prints is a HEAD line (< 120 bytes); anything much longer is noise. */
 export const MAX_LINE_BYTES = 256;
 
@@ -42,6 +55,8 @@ const LAYOUTS = {
     integer: [0],
   },
 };
+
+const NONE = Object.freeze([]);
 
 // FLAT carries labelled values, in this order.
 const FLAT_LABELS = ['gyr:', 'acc:', 'comp:'];
@@ -108,10 +123,10 @@ export function parseLine(rawLine) {
   }
   const layout = LAYOUTS[tokens[0]];
   if (!layout || tokens.length !== 1 + layout.fields.length) return null;
-  const integer = new Set(layout.integer ?? []);
+  const integer = layout.integer ?? NONE;
   const values = [];
   for (let i = 0; i < layout.fields.length; i++) {
-    const v = integer.has(i) ? parseUnsigned(tokens[i + 1]) : parseDecimal(tokens[i + 1]);
+    const v = integer.includes(i) ? parseUnsigned(tokens[i + 1]) : parseDecimal(tokens[i + 1]);
     if (v === null) return null;
     values.push(v);
   }

@@ -1,12 +1,14 @@
 // The pages' link to the bridge: a WebSocket to /ws on the page's own host, held by link-worker.js
 // off the main thread and reconnecting when the bridge restarts. Once per animation frame (and every
-// 50 ms when frames stop) the page takes all lines received since the last time; each is parsed with
-// the shared protocol parser and handed on with its arrival time (stamped in the worker). Keeps what
+// 50 ms when frames stop) the page takes all messages received since the last time; a message holds
+// the lines of one serial read (splitMessage), each is parsed with the shared protocol parser and
+// handed on with its message's arrival time (stamped in the worker). Keeps what
 // the status line shows: connection, board state, sample and line rate, stream mode.
 // With `?probe=N` in the page URL it also keeps the arrival of the last N timestamped lines
-// (HEAD/RAW: board µs, arrival epoch ms) for the latency benchmark.
+// (HEAD/RAW: board µs, arrival epoch ms, epoch ms when this thread handled it) for the latency
+// benchmark.
 
-import { parseLine, modeOfKind, isCommandByte, STREAM_MODES } from '/shared/protocol.js';
+import { parseLine, splitMessage, modeOfKind, isCommandByte, STREAM_MODES } from '/shared/protocol.js';
 
 export class BridgeConnection {
   constructor({ url = defaultUrl(), onLine = () => {}, onOpen = () => {}, retryMs = 1000 } = {}) {
@@ -25,7 +27,7 @@ export class BridgeConnection {
     this.linesAtTick = 0;
     this.workerDropped = 0;      // lines the worker dropped because the page did not ask for them
     const probe = Number(new URLSearchParams(location.search).get('probe') ?? 0);
-    this.probe = probe > 0 ? { capacity: probe, boardUs: [], arrivalMs: [], total: 0 } : null;
+    this.probe = probe > 0 ? { capacity: probe, boardUs: [], arrivalMs: [], handledMs: [], total: 0 } : null;
     setInterval(() => {
       this.rate = this.lines - this.linesAtTick;
       this.linesAtTick = this.lines;
@@ -62,7 +64,11 @@ export class BridgeConnection {
     } else if (m.type === 'lines') {
       this.pulling = false;
       this.workerDropped = m.dropped;
-      for (const [text, arrivalEpochMs] of m.lines) this.receive(text, arrivalEpochMs - performance.timeOrigin);
+      this.handledEpochMs = performance.timeOrigin + performance.now();
+      for (const [text, arrivalEpochMs] of m.lines) {
+        const arrivalMs = arrivalEpochMs - performance.timeOrigin;
+        for (const line of splitMessage(text)) this.receive(line, arrivalMs);
+      }
     }
   }
 
@@ -91,8 +97,9 @@ export class BridgeConnection {
       const p = this.probe;
       p.boardUs.push(parsed.values[0]);
       p.arrivalMs.push(performance.timeOrigin + arrivalMs);
+      p.handledMs.push(this.handledEpochMs ?? performance.timeOrigin + performance.now());
       p.total += 1;
-      if (p.boardUs.length > p.capacity) { p.boardUs.shift(); p.arrivalMs.shift(); }
+      if (p.boardUs.length > p.capacity) { p.boardUs.shift(); p.arrivalMs.shift(); p.handledMs.shift(); }
     }
     this.onLine(parsed, arrivalMs);
   }

@@ -4,8 +4,9 @@ import { fileURLToPath } from 'node:url';
 
 const SERVER = fileURLToPath(new URL('../../server.js', import.meta.url));
 
-export async function startServer(args, { timeoutMs = 10000 } = {}) {
-  const child = spawn(process.execPath, [SERVER, '--http-port', '0', '--quiet', '--poll-ms', '100', ...args],
+// nodeArgs go to node before the script (e.g. ['--import', probe] for the benchmark).
+export async function startServer(args, { timeoutMs = 10000, nodeArgs = [] } = {}) {
+  const child = spawn(process.execPath, [...nodeArgs, SERVER, '--http-port', '0', '--quiet', '--poll-ms', '100', ...args],
     { stdio: ['pipe', 'pipe', 'pipe'] });
   const state = { stdout: '', stderr: '' };
   child.stdout.on('data', (d) => { state.stdout += d; });

@@ -1,22 +1,31 @@
-// A WebSocket client for tests that keeps every message and can wait for one that matches.
+// A WebSocket client for tests that keeps every line it receives and can wait for one that matches.
+// The bridge may send several lines in one message (separated by '\n'); they are kept one by one,
+// each with the arrival time of its message. The client says where it comes from (Origin: the
+// bridge's own page origin), as a page would.
 import WebSocket from 'ws';
+import { splitMessage } from '../../shared/protocol.js';
 
-export async function connectClient(url) {
-  const socket = new WebSocket(url);
-  const messages = [];
-  const arrivals = []; // wall-clock ms of each message
+export async function connectClient(url, { origin = new URL(url).origin.replace(/^ws/, 'http') } = {}) {
+  const socket = new WebSocket(url, { origin });
+  const messages = []; // lines
+  const arrivals = []; // wall-clock ms of each line's message
+  let frames = 0;      // WebSocket messages
   const waiters = new Set();
   socket.on('message', (data) => {
-    const text = data.toString();
-    messages.push(text);
-    arrivals.push(performance.timeOrigin + performance.now());
-    for (const w of waiters) if (w.test(text)) { waiters.delete(w); w.resolve(text); }
+    const at = performance.timeOrigin + performance.now();
+    frames += 1;
+    for (const text of splitMessage(data.toString())) {
+      messages.push(text);
+      arrivals.push(at);
+      for (const w of waiters) if (w.test(text)) { waiters.delete(w); w.resolve(text); }
+    }
   });
   await new Promise((resolve, reject) => { socket.once('open', resolve); socket.once('error', reject); });
   return {
     socket,
     messages,
     arrivals,
+    get frames() { return frames; },
     /** Resolves with the first message (from now on) matching predicate. */
     next(predicate, ms = 5000, what = String(predicate)) {
       return new Promise((resolve, reject) => {
