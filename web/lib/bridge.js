@@ -1,11 +1,12 @@
 // The bridge proper: board lines → (checked against the protocol) → every WebSocket client, and
-// command bytes from pages or the terminal → board. Lines that are not protocol lines (garbage)
+// command bytes from pages or the terminal → board. The protocol lines of one serial read go to the
+// pages as one WebSocket message (joinLines: in order, '\n' between them). Lines that are not protocol lines (garbage)
 // and over-long lines are dropped and counted; page bytes that are not protocol commands are
 // refused and counted. Bridge state goes to the pages as protocol message lines
 // `# bridge: KEY=VALUE ...`, which every parser already skips.
 
 import { EventEmitter } from 'node:events';
-import { parseLine, isCommandByte } from '../shared/protocol.js';
+import { parseLine, joinLines, isCommandByte } from '../shared/protocol.js';
 
 export class Bridge extends EventEmitter {
   /**
@@ -31,7 +32,7 @@ export class Bridge extends EventEmitter {
     this.lastGarbage = null;
     this.garbageReported = 0;
 
-    link.on('line', (line) => this.onBoardLine(line));
+    link.on('lines', (lines) => this.onBoardLines(lines));
     link.on('overlong', () => { this.counts.overlong += 1; });
     link.on('connected', (path) => {
       this.counts.connects += 1;
@@ -55,17 +56,26 @@ export class Bridge extends EventEmitter {
     this.ticker.unref();
   }
 
-  onBoardLine(line) {
-    const parsed = parseLine(line);
-    if (!parsed) {
-      this.counts.garbage += 1;
-      this.lastGarbage = line;
-      return;
+  /** The lines of one serial read: each checked, the protocol lines sent on as one message. */
+  onBoardLines(lines) {
+    const good = [];
+    for (const line of lines) {
+      const parsed = parseLine(line);
+      if (!parsed) {
+        this.counts.garbage += 1;
+        this.lastGarbage = line;
+        continue;
+      }
+      this.counts.lines += 1;
+      good.push(parsed.line);
+      if (this.recorder) this.recorder.write(parsed);
+      if (this.printing) this.print(parsed.line);
     }
-    this.counts.lines += 1;
-    this.hub.broadcast(parsed.line);
-    if (this.recorder) this.recorder.write(parsed);
-    if (this.printing) this.print(parsed.line);
+    if (good.length > 0) this.hub.broadcast(joinLines(good), good.length);
+  }
+
+  onBoardLine(line) {
+    this.onBoardLines([line]);
   }
 
   onPageMessage(text, client) {

@@ -1,56 +1,48 @@
 // Splits the serial byte stream into lines with a bound on the line length: a board that sends
 // noise without line ends (wrong baud rate, a crashed sketch) cannot make the bridge buffer without
 // limit. Bytes are decoded as latin1 (one byte, one character), so non-ASCII noise stays visible to
-// the protocol parser, which refuses it. A trailing CR is removed.
+// the protocol parser, which refuses it. A trailing CR is removed. split() takes one serial read
+// and returns its complete lines at once (the bridge sends them to the pages as one message); an
+// unfinished line waits for the next read.
 
-import { Transform } from 'node:stream';
-
-export class LineSplitter extends Transform {
+export class LineSplitter {
   /** @param maxLineBytes longest line passed on; longer ones are dropped whole and counted */
   constructor({ maxLineBytes = 256 } = {}) {
-    super({ readableObjectMode: true });
     this.maxLineBytes = maxLineBytes;
-    this.parts = [];
-    this.partBytes = 0;
+    this.rest = '';          // the unfinished line so far
     this.discarding = false; // inside an over-long line: drop bytes up to the next '\n'
     this.overlong = 0;
   }
 
-  _transform(chunk, _encoding, done) {
+  /** The complete lines of `chunk` (a latin1 string or a Buffer), in order. */
+  split(chunk) {
+    const text = typeof chunk === 'string' ? chunk : chunk.toString('latin1');
+    const lines = [];
     let start = 0;
     for (;;) {
-      const nl = chunk.indexOf(0x0a, start);
-      const end = nl < 0 ? chunk.length : nl;
-      if (!this.discarding) {
-        const piece = chunk.subarray(start, end);
-        if (this.partBytes + piece.length > this.maxLineBytes + 1) { // +1 allows a CR
-          this.discarding = true;
-          this.parts = [];
-          this.partBytes = 0;
-        } else if (piece.length > 0) {
-          this.parts.push(piece);
-          this.partBytes += piece.length;
+      const nl = text.indexOf('\n', start);
+      if (nl < 0) {
+        if (!this.discarding && start < text.length) {
+          if (this.rest.length + text.length - start > this.maxLineBytes + 1) { // +1 allows a CR
+            this.discarding = true;
+            this.rest = '';
+          } else {
+            this.rest += start === 0 ? text : text.slice(start);
+          }
         }
+        return lines;
       }
-      if (nl < 0) break;
       if (this.discarding) {
         this.discarding = false;
         this.overlong += 1;
-        this.emit('overlong', this.overlong);
       } else {
-        let line = Buffer.concat(this.parts, this.partBytes).toString('latin1');
-        if (line.endsWith('\r')) line = line.slice(0, -1);
-        if (line.length > this.maxLineBytes) {
-          this.overlong += 1;
-          this.emit('overlong', this.overlong);
-        } else {
-          this.push(line);
-        }
+        let line = this.rest.length > 0 ? this.rest + text.slice(start, nl) : text.slice(start, nl);
+        this.rest = '';
+        if (line.length > 0 && line.charCodeAt(line.length - 1) === 0x0d) line = line.slice(0, -1);
+        if (line.length > this.maxLineBytes) this.overlong += 1;
+        else lines.push(line);
       }
-      this.parts = [];
-      this.partBytes = 0;
       start = nl + 1;
     }
-    done();
   }
 }

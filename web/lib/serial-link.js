@@ -2,8 +2,9 @@
 // id), splits its bytes into lines, and when the port goes away (board unplugged, pty closed)
 // polls until it is back and reopens it. A watchdog also checks that the device path still leads
 // to the device that was opened: a closed pty does not always wake a pending read, and a replugged
-// board may come back as a new device under the same name. Emits:
-//   'line' (text)                    every complete line within the length limit
+// board may come back as a new device under the same name. The port is read directly
+// (serial-reader.js): each wake-up's bytes become one batch of lines. Emits:
+//   'lines' (texts)                  the complete lines (within the length limit) of one read, in order
 //   'overlong' (count)               a line longer than the limit was dropped
 //   'connected' (path), 'disconnected' (path, reason)
 //   'waiting' (description)          once per disconnection, while polling for the board
@@ -12,6 +13,7 @@ import { EventEmitter } from 'node:events';
 import { existsSync, realpathSync } from 'node:fs';
 import { SerialPort } from 'serialport';
 import { LineSplitter } from './line-splitter.js';
+import { startReading } from './serial-reader.js';
 import { findTeensy } from './port-finder.js';
 
 const AUTO_TARGET = 'a Teensy (USB 16c0:0483): plug in the VRduino, or run with --sim for the virtual board';
@@ -105,17 +107,26 @@ export class SerialLink extends EventEmitter {
         this.watchdog = setInterval(() => {
           if (this.port === port && realDevice(path) !== this.connectedDevice) this.drop(port, 'device gone');
         }, this.pollMs);
-        const splitter = new LineSplitter({ maxLineBytes: this.maxLineBytes });
-        splitter.on('data', (line) => this.emit('line', line));
-        splitter.on('overlong', (n) => this.emit('overlong', n));
-        port.pipe(splitter);
         let reason = 'closed';
         port.on('error', (e) => { reason = e.message; });
         port.on('close', () => this.onClose(port, reason));
         this.emit('connected', path);
+        const splitter = new LineSplitter({ maxLineBytes: this.maxLineBytes });
+        this.reader = startReading(port, {
+          onChunk: (text) => this.onChunk(splitter, text),
+          onEnd: (why) => { if (this.port === port) this.drop(port, why); },
+        });
         resolve();
       });
     });
+  }
+
+  /** One read: its complete lines as one 'lines' event, and 'overlong' for each line dropped. */
+  onChunk(splitter, text) {
+    const overlongBefore = splitter.overlong;
+    const lines = splitter.split(text);
+    for (let n = overlongBefore + 1; n <= splitter.overlong; n++) this.emit('overlong', n);
+    if (lines.length > 0) this.emit('lines', lines);
   }
 
   /** Forgets a port whose device went away, even if the port itself never reports it. */
@@ -129,6 +140,8 @@ export class SerialLink extends EventEmitter {
   onClose(port, reason) {
     if (this.port !== port) return;
     clearInterval(this.watchdog);
+    if (this.reader) this.reader.stop();
+    this.reader = null;
     const path = this.connectedPath;
     this.port = null;
     this.connectedPath = null;

@@ -1,5 +1,5 @@
-// WebSocket hub: every client gets every line (one text message per line, without '\n'); what a
-// client sends is handed to the owner as a command. A client whose socket cannot keep up (its send
+// WebSocket hub: every client gets every line (a text message holds one or more lines, see
+// joinLines in shared/protocol.js); what a client sends is handed to the owner as a command. A client whose socket cannot keep up (its send
 // buffer above maxBufferedBytes) skips lines instead of letting a queue grow in the bridge; skipped
 // lines are counted.
 
@@ -34,18 +34,18 @@ export class WsHub extends EventEmitter {
     return this.wss.clients.size;
   }
 
-  /** Sends one line to every open client. */
-  broadcast(line) {
-    for (const client of this.wss.clients) this.send(client, line);
+  /** Sends one message (of `lines` lines) to every open client. */
+  broadcast(text, lines = 1) {
+    for (const client of this.wss.clients) this.send(client, text, lines);
   }
 
-  send(client, line) {
+  send(client, text, lines = 1) {
     if (client.readyState !== client.OPEN) return;
     if (client.bufferedAmount > this.maxBufferedBytes) {
-      this.skipped += 1;
+      this.skipped += lines;
       return;
     }
-    client.send(line);
+    client.send(text);
   }
 
   close() {

@@ -14,8 +14,7 @@ import { parseLine } from '../shared/protocol.js';
 function split(chunks, maxLineBytes) {
   const s = new LineSplitter({ maxLineBytes });
   const lines = [];
-  s.on('data', (l) => lines.push(l));
-  for (const c of chunks) s.write(Buffer.from(c, 'latin1'));
+  for (const c of chunks) lines.push(...s.split(Buffer.from(c, 'latin1')));
   return { lines, overlong: s.overlong };
 }
 
