@@ -24,7 +24,15 @@ class FakeSerial : public ByteStream {
     in.pop_front();
     return b;
   }
-  void write(const char* data, size_t n) override { out.append(data, n); }
+  void write(const char* data, size_t n) override {
+    out.append(data, n);
+    written += n;
+  }
+  // Counts flushes and remembers how much had been written at the last one.
+  void flush() override {
+    ++flushes;
+    writtenAtFlush = written;
+  }
   void send(const std::string& s) {
     for (unsigned char c : s) in.push_back(c);
   }
@@ -39,6 +47,9 @@ class FakeSerial : public ByteStream {
   }
   std::deque<int> in;
   std::string out;
+  size_t written = 0;
+  size_t writtenAtFlush = 0;
+  int flushes = 0;
 };
 
 class RamEeprom : public ByteStorage {

@@ -307,6 +307,37 @@ TEST(App, EveryModeLineHasTheDocumentedFormat) {
   }
 }
 
+// The USB serial of the Teensy 3.x holds a partly filled packet up to 5 ms unless flushed: every
+// loop() that writes ends with exactly one flush, after its last byte (so THREED's four lines of a
+// sample go out together, not as four packets, and nothing waits for the flush timer).
+TEST(App, EachLineGroupIsFlushedOnceAtItsEnd) {
+  for (StreamMode mode : {StreamMode::Info, StreamMode::ThreeD, StreamMode::Raw, StreamMode::Head}) {
+    Rig rig(withMode(mode));
+    rig.start();
+    EXPECT_EQ(rig.serial.writtenAtFlush, rig.serial.written) << "setup() output flushed";
+    int loopsWriting = 0;
+    for (int i = 0; i < 2 * 2500; ++i) {
+      const size_t writtenBefore = rig.serial.written;
+      const int flushesBefore = rig.serial.flushes;
+      rig.clock.now += 500;
+      if (i == 1000) rig.serial.send("?");  // a reply to a command is a line group too
+      rig.app->loop();
+      if (rig.serial.written == writtenBefore) {
+        EXPECT_EQ(rig.serial.flushes, flushesBefore) << "no flush without output";
+        continue;
+      }
+      ++loopsWriting;
+      ASSERT_EQ(rig.serial.flushes, flushesBefore + 1) << protocol::streamModeName(mode) << " loop " << i;
+      ASSERT_EQ(rig.serial.writtenAtFlush, rig.serial.written) << "the flush comes after the group's last byte";
+    }
+    const std::vector<std::string> lines = rig.serial.takeLines();
+    EXPECT_GT(loopsWriting, mode == StreamMode::Info ? 2 : 100) << protocol::streamModeName(mode);
+    if (mode == StreamMode::ThreeD) {
+      EXPECT_GE(dataLines(lines).size(), 4u * static_cast<size_t>(loopsWriting - 30)) << "four lines per flush";
+    }
+  }
+}
+
 TEST(App, LinesCarryTheLatestSample) {
   Rig rig(withMode(StreamMode::Raw));
   rig.imu.motion = [](double t, ImuSample& s) { s.gyr[0] = t > 1.2 ? static_cast<float>(10.0 * t) : 0.0f; };

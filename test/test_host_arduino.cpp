@@ -127,6 +127,49 @@ TEST_F(HostArduinoTest, SerialBuffersOutputUntilTaken) {
   EXPECT_EQ(hostarduino::takeSerialOutput(), "");
 }
 
+// The Teensy 3.x USB serial model (scripted clock): a HEAD-sized line of 90 bytes fills one 64-byte
+// packet, which leaves at once; its last 26 bytes wait for the flush timer (5 ms after the last
+// write) unless the sketch flushes.
+TEST_F(HostArduinoTest, PartlyFilledUsbPacketWaitsForTheFlushTimerUnlessFlushed) {
+  const std::string line = std::string(89, 'h') + "\n";
+  Serial.write(reinterpret_cast<const uint8_t*>(line.data()), line.size());
+  EXPECT_EQ(hostarduino::takeSentSerialOutput(), line.substr(0, 64)) << "the full packet leaves at once";
+  hostarduino::advanceUs(4999);
+  EXPECT_EQ(hostarduino::takeSentSerialOutput(), "") << "held 4.999 ms after the write";
+  hostarduino::advanceUs(1);
+  EXPECT_EQ(hostarduino::takeSentSerialOutput(), line.substr(64)) << "the line's last byte leaves after 5 ms";
+
+  // Another write restarts the timer.
+  Serial.print("ab");
+  hostarduino::advanceUs(3000);
+  Serial.print("cd");
+  hostarduino::advanceUs(3000);
+  EXPECT_EQ(hostarduino::takeSentSerialOutput(), "");
+  hostarduino::advanceUs(2000);
+  EXPECT_EQ(hostarduino::takeSentSerialOutput(), "abcd");
+
+  // Flushed: the whole line leaves at once, with no time passing.
+  Serial.write(reinterpret_cast<const uint8_t*>(line.data()), line.size());
+  Serial.send_now();
+  EXPECT_EQ(hostarduino::takeSentSerialOutput(), line);
+  Serial.print("xyz");
+  Serial.flush();
+  EXPECT_EQ(hostarduino::takeSentSerialOutput(), "xyz");
+  EXPECT_EQ(hostarduino::pendingSerialOutput(), 0u);
+}
+
+TEST_F(HostArduinoTest, FlushTimeoutIsSettableTeensy4AndZero) {
+  hostarduino::setSerialFlushTimeoutUs(75);  // Teensy 4
+  Serial.print("QC 1 0 0 0\n");
+  hostarduino::advanceUs(74);
+  EXPECT_EQ(hostarduino::takeSentSerialOutput(), "");
+  hostarduino::advanceUs(1);
+  EXPECT_EQ(hostarduino::takeSentSerialOutput(), "QC 1 0 0 0\n");
+  hostarduino::setSerialFlushTimeoutUs(0);
+  Serial.print("now");
+  EXPECT_EQ(hostarduino::takeSentSerialOutput(), "now");
+}
+
 TEST_F(HostArduinoTest, PrintFormatsNumbersLikeTheArduinoCore) {
   Serial.print(255, HEX);
   Serial.print(' ');

@@ -8,8 +8,10 @@
 //   their argument, each I2C transaction its bus time at the Wire clock, each loop() the loop cost
 //   the simulator charges. A pump hook runs whenever the clock crosses the next pump period, so the
 //   simulator can move serial bytes and keep real time even inside a long setup().
-// - Serial: bytes the sketch writes collect in a transmit buffer; the simulator drains it
-//   (takeSerialOutput) to stdout or a pty. Bytes from the host are fed in (feedSerialInput) and read
+// - Serial: bytes the sketch writes collect in a transmit buffer; the simulator drains what has left
+//   the board (takeSentSerialOutput) to stdout or a pty. Leaving follows the Teensy 3.x USB serial:
+//   every full 64-byte packet at once, a partly filled one on Serial.flush()/send_now() or when no
+//   write came for the flush timeout (5 ms, TRANSMIT_FLUSH_TIMEOUT in teensy3/usb_serial.c). Bytes from the host are fed in (feedSerialInput) and read
 //   by the sketch. `if (Serial)` is true while a program has the port open (setSerialConnected).
 // - Wire: register-level I2C devices (any I2cBus, e.g. SimulatedMpu9250) attached at 7-bit
 //   addresses. A write transaction [reg, data...] becomes writeRegisters(addr, reg, data, n); a
@@ -55,8 +57,15 @@ uint8_t pinModeOf(uint8_t pin);
 uint8_t pinLevel(uint8_t pin);
 
 // ----- Serial -----
-// Bytes the sketch wrote since the last call (the transmit buffer is emptied).
+// Bytes the sketch wrote since the last call, sent or not (the transmit buffer is emptied).
 std::string takeSerialOutput();
+// Bytes that have left the board by now (board clock), removed from the buffer: full USB packets,
+// and a partly filled one after Serial.flush() or once the flush timeout has passed since the last
+// write. The rest stays.
+std::string takeSentSerialOutput();
+// The Teensy 3.x holds a partly filled packet for 5 ms (Teensy 4: 75 µs); 0 sends every write at once.
+const uint32_t kTeensy3FlushTimeoutUs = 5000;
+void setSerialFlushTimeoutUs(uint32_t us);
 // Bytes waiting in the transmit buffer.
 size_t pendingSerialOutput();
 // Bytes from the host program; they wait in a receive buffer of serialRxCapacity bytes (more are
@@ -66,8 +75,8 @@ void feedSerialInput(const std::string& bytes);
 const size_t kSerialRxCapacity = 4096;
 // `if (Serial)` in the sketch (DTR): whether a program has the port open. Default true.
 void setSerialConnected(bool connected);
-// Called by Serial.flush() and whenever 64 bytes (one USB packet) are buffered; the simulator
-// drains the buffer there. Empty = keep buffering until takeSerialOutput().
+// Called by Serial.flush() and whenever a full USB packet (64 bytes) is ready; the simulator drains
+// the buffer there. Empty = keep buffering until takeSerialOutput()/takeSentSerialOutput().
 void setSerialFlushHook(std::function<void()> hook);
 // The baud rate passed to Serial.begin() (0 before).
 long serialBeginBaud();

@@ -62,6 +62,9 @@ Time:
                      wrap after about 5 s, as a Teensy's does after 71.6 min).
 
 Board:
+  --usb-flush-us N   how long the USB serial holds a partly filled 64-byte packet when the sketch
+                     does not flush: 5000 (default, Teensy 3.x TRANSMIT_FLUSH_TIMEOUT), 75 (Teensy 4),
+                     0 (every write leaves at once). Full packets always leave at once.
   --eeprom FILE      keep the board's 2048-byte EEPROM in FILE (created when missing), so a
                      calibration stored by the sketch is there at the next start. Default: in
                      memory, erased at every start.
@@ -127,6 +130,14 @@ bool parseSimOptions(int argc, char** argv, SimOptions& o, std::string& error) {
       }
     } else if (arg == "--fast") {
       o.fast = true;
+    } else if (arg == "--usb-flush-us") {
+      if (!value(v)) return false;
+      double us = 0.0;
+      if (!parseDouble(v, us) || us < 0.0 || us > 1e6 || us != static_cast<double>(static_cast<uint32_t>(us))) {
+        error = "--usb-flush-us needs whole microseconds from 0 to 1000000, not '" + v + "'";
+        return false;
+      }
+      o.usbFlushUs = static_cast<uint32_t>(us);
     } else if (arg == "--duration") {
       if (!value(v)) return false;
       if (!parseDouble(v, o.durationS) || o.durationS < 0.0 || o.durationS > 1e9) {

@@ -17,6 +17,7 @@ struct SimOptions {
   Motion motion = Motion::kFull;
   double speed = 1.0;         // simulated seconds per wall-clock second
   bool fast = false;          // as fast as possible
+  uint32_t usbFlushUs = 5000; // a partly filled USB packet waits this long unless flushed (Teensy 3.x: 5 ms)
   double durationS = 0.0;     // stop after this much simulated time; 0 = run until stopped
   std::string eepromPath;     // empty: EEPROM in memory only
   uint32_t seed = 1;

@@ -73,13 +73,14 @@ class Simulation {
     if (!in.empty()) hostarduino::feedSerialInput(in);
     hostarduino::setSerialConnected(port_.connected());
     if (options_.durationS > 0 && static_cast<double>(elapsedUs) * 1e-6 >= options_.durationS) {
-      drainOutput();
+      drainOutput(true);
       throw StopSimulation{0, "duration reached"};
     }
   }
 
-  void drainOutput() {
-    const std::string out = hostarduino::takeSerialOutput();
+  // What has left the board's USB serial by now (all of it when the run ends).
+  void drainOutput(bool all = false) {
+    const std::string out = all ? hostarduino::takeSerialOutput() : hostarduino::takeSentSerialOutput();
     if (!out.empty() && !port_.send(out)) throw StopSimulation{0, "the reader closed the output"};
   }
 
@@ -192,6 +193,7 @@ int main(int argc, char** argv) {
 
   hostarduino::resetClock(options.startUs);
   hostarduino::setMicrosCallCostUs(1);
+  hostarduino::setSerialFlushTimeoutUs(options.usbFlushUs);
   SimulatedMpu9250 mpu(hostarduino::boardClock(), source.get());
   setupImuState(mpu, options.imu);
   hostarduino::attachI2cDevice(0x68, &mpu, [&mpu]() { return mpu.fault() == SimulatedMpu9250::Fault::kStuckBus; });

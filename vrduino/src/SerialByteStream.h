@@ -13,6 +13,8 @@ class SerialByteStream : public ByteStream {
   void write(const char* data, size_t n) override {
     port_.write(reinterpret_cast<const uint8_t*>(data), n);
   }
+  // Teensyduino's Serial.flush() is Serial.send_now(): the partly filled USB packet goes out now.
+  void flush() override { port_.flush(); }
 
  private:
   Stream& port_;

@@ -41,6 +41,7 @@ int usb_serial_class::available() { return 0; }
 int usb_serial_class::read() { return -1; }
 int usb_serial_class::peek() { return -1; }
 void usb_serial_class::flush() {}
+void usb_serial_class::send_now() { flush(); }
 size_t usb_serial_class::write(uint8_t) { return 1; }
 size_t usb_serial_class::write(const uint8_t*, size_t size) { return size; }
 int usb_serial_class::availableForWrite() { return 64; }

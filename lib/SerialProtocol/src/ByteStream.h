@@ -12,6 +12,10 @@ class ByteStream {
   // Sends n bytes. May block while the link's transmit buffer is full.
   virtual void write(const char* data, size_t n) = 0;
 
+  // Sends what is buffered now, at the end of a group of lines (USB Serial on the Teensy 3.x holds
+  // a partly filled 64-byte packet up to 5 ms otherwise). Streams without such a buffer do nothing.
+  virtual void flush() {}
+
  protected:
   ~ByteStream() = default;
 };

@@ -32,13 +32,24 @@ const Quaternion& VrduinoApp::headOrientation() const {
 // Output helpers
 
 void VrduinoApp::send(size_t n) {
-  if (n > 0) serial_.write(line_, n);
+  if (n > 0) {
+    serial_.write(line_, n);
+    unflushed_ = true;
+  }
 }
 
 void VrduinoApp::sendText(const char* text) {
   size_t n = 0;
   while (text[n] != '\0') ++n;
   serial_.write(text, n);
+  unflushed_ = true;
+}
+
+// The lines of one setup() or loop() pass leave together and at once (see ByteStream::flush).
+void VrduinoApp::flushLineGroup() {
+  if (!unflushed_) return;
+  serial_.flush();
+  unflushed_ = false;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -57,6 +68,7 @@ void VrduinoApp::setup() {
   if (settings_.test) {
     testPassed_ = testTotal_ = 0;
     selfTest_->run(serial_, testPassed_, testTotal_);
+    unflushed_ = true;
     LineWriter w(line_, sizeof line_);
     w.text("total passes: ").unsignedInt(testPassed_).character('/').unsignedInt(testTotal_);
     send(w.finishLine());
@@ -90,12 +102,18 @@ void VrduinoApp::setup() {
   }
 
   startImu();
+  flushLineGroup();
 }
 
 // ---------------------------------------------------------------------------------------------
 // loop()
 
 void VrduinoApp::loop() {
+  loopPass();
+  flushLineGroup();
+}
+
+void VrduinoApp::loopPass() {
   for (int i = 0; i < kMaxBytesPerLoop; ++i) {
     const int byte = serial_.read();
     if (byte < 0) break;

@@ -7,7 +7,9 @@
 // Each loop() handles every waiting command byte, then reads at most one IMU sample; every sample
 // runs every filter (course filters in OrientationTracker, the recommended HeadTracker) and feeds a
 // running calibration. Lines go out as docs/protocol.md says: RAW for every sample, INFO once a
-// second of sample time, the other modes at settings.streamRateHz.
+// second of sample time, the other modes at settings.streamRateHz. What one setup() or loop() wrote
+// (a line group: e.g. THREED's four lines of a sample) is flushed at its end, so it leaves the board
+// at once instead of waiting for the USB serial's flush timer.
 //
 // Start-up: a banner; the self-tests if settings.test; with measureImuBias the last good
 // calibration from EEPROM (if valid), then a fresh rest calibration that replaces it when the board
@@ -91,6 +93,8 @@ class VrduinoApp {
 
   void send(size_t n);  // writes line_[0..n) when n > 0
   void sendText(const char* text);
+  void loopPass();
+  void flushLineGroup();  // serial_.flush() when something was written since the last one
 
   ImuDevice& imu_;
   Clock& clock_;
@@ -123,6 +127,7 @@ class VrduinoApp {
   uint32_t testPassed_ = 0, testTotal_ = 0;
 
   char line_[protocol::kMaxLineChars];
+  bool unflushed_ = false;
 };
 
 #endif
