@@ -18,7 +18,8 @@ function readStat(pid) {
 }
 
 function readCmdline(pid) {
-  try { return readFileSync(`/proc/${pid}/cmdline`, 'latin1').split('\0'); } catch { return []; }
+  // Chromium rewrites its children's command lines into one space-separated string.
+  try { return readFileSync(`/proc/${pid}/cmdline`, 'latin1').split(/[\0 ]/); } catch { return []; }
 }
 
 /** CPU seconds so far per role among this process's descendants; bridgePid names the bridge. */
