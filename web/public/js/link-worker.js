@@ -1,12 +1,13 @@
 // The pages' WebSocket lives in this worker, off the main thread: a page that renders slowly (a
 // software renderer draws a frame in 50–100 ms) would otherwise take the bridge's 100–1000 messages
-// a second late, one task each, and let a queue grow. The worker stamps every line with its arrival
-// time and hands over everything received since the last request, once per request (the page asks
-// once per frame), so the main thread handles one message per frame whatever the line rate.
+// a second late, one task each, and let a queue grow. The worker stamps every message (the lines of
+// one serial read, see joinLines in shared/protocol.js) with its arrival time and hands over
+// everything received since the last request, once per request (the page asks once per frame and
+// splits the messages), so the main thread handles one message per frame whatever the line rate.
 // Messages from the page: {type: 'connect', url, retryMs}, {type: 'pull'}, {type: 'send', byte}.
-// To the page: {type: 'open'}, {type: 'close'}, {type: 'lines', lines: [[text, arrivalEpochMs], ...], dropped}.
+// To the page: {type: 'open'}, {type: 'close'}, {type: 'lines', lines: [[message, arrivalEpochMs], ...], dropped}.
 
-const MAX_PENDING = 20000; // lines kept between two requests (a hidden page does not ask)
+const MAX_PENDING = 20000; // messages kept between two requests (a hidden page does not ask)
 
 let socket = null;
 let url = null;

@@ -3,6 +3,7 @@
 // with a small nod. Its sample time `t` is the wall clock (µs mod 2³²) at which the sample was due,
 // so a page can measure the absolute delay. Used by the bridge tests, the e2e test until the virtual board is built, and the
 // benchmark (`--fake`).
+import { writeSync } from 'node:fs';
 import { SerialPort } from 'serialport';
 import { STREAM_MODES } from '../../shared/protocol.js';
 import { multiply, conjugate } from '../../shared/quaternion.js';
@@ -43,8 +44,20 @@ export class FakeBoard {
     }
   }
 
+  // Written straight to the port's non-blocking descriptor; what does not fit while the host is not
+  // reading is dropped (counted in droppedBytes), as a USB device's output is. Not through
+  // port.write(): serialport 13's poller watches one event kind at a time, so a write waiting for
+  // room and the read waiting for commands can leave the write waiting for ever.
   writeRaw(text) {
-    if (this.port && this.port.isOpen) this.port.write(text);
+    if (!this.port || !this.port.isOpen || !this.port.port) return;
+    const bytes = Buffer.from(text, 'latin1');
+    let done = 0;
+    try {
+      while (done < bytes.length) done += writeSync(this.port.port.fd, bytes, done, bytes.length - done);
+    } catch (e) {
+      if (e.code !== 'EAGAIN' && e.code !== 'EWOULDBLOCK' && e.code !== 'EIO') throw e;
+    }
+    this.droppedBytes = (this.droppedBytes ?? 0) + bytes.length - done;
   }
 
   /** Head tracker orientation at time s: a yaw swing (±yawAmplitude, period 10 s) and a small nod. */
