@@ -3,11 +3,12 @@
 // (the time a ready callback waits for the loop: median, 99th percentile, max, ms) and its
 // event-loop utilisation to stderr, as
 //   bridge-probe: at=EPOCH_MS eld_p50=MS eld_p99=MS eld_max=MS elu=FRACTION
-// which the benchmark reads back for its measured window.
+// which the benchmark reads back for its measured window. (The histogram samples every 10 ms, so
+// the probe itself costs the bridge little.)
 
 import { monitorEventLoopDelay, performance } from 'node:perf_hooks';
 
-const histogram = monitorEventLoopDelay({ resolution: 1 });
+const histogram = monitorEventLoopDelay({ resolution: 10 });
 histogram.enable();
 let lastElu = performance.eventLoopUtilization();
 

@@ -2,15 +2,22 @@
 // Latency and throughput of the whole chain: board on a pty → bridge (web/server.js) → WebSocket →
 // a page in headless Chromium. Not part of the tests. Prints, per line rate: lines per second that
 // reached the page, lines lost, the delay from a sample's board time to its arrival in the page
-// (median, 99th percentile, max), the render page's frame rate and the age of the sample it shows,
-// and the drift of the delay over the run (a growing queue shows as a positive slope).
+// (median, 99th percentile, max), the same split into stages (board → bridge → a WebSocket client in
+// this process; that client → the page's worker; the worker → the page's main thread, i.e. the
+// frame that takes the line), the render page's frame rate and the age of the sample each frame
+// shows, the drift of the delay over the run (a growing queue shows as a positive slope), WebSocket
+// messages per second, the bridge's event-loop delay (bench/bridge-probe.js, preloaded into the
+// bridge), and the CPU used by each process (bench/process-cpu.js) with the bridge's CPU per 1,000
+// lines/s. CPU time is less sensitive to other load on the machine than the delays.
 //
 // Delay method: the page records, for every timestamped line (HEAD, or RAW at 1 kHz), the board
 // time t (µs) and its arrival time (performance.timeOrigin + now, ms). The board's clock is mapped
 // to the page's by the minimum offset: offset = min(arrival − t) over the run's lines, so the fastest
 // line counts as 0 delay and every delay is measured above it (a lower bound of the true delay, too
 // low by the fastest transit, ≈ 0.2–2 ms here). With the fake board, whose t is the wall clock, the
-// absolute delay is printed as well.
+// absolute delay is printed as well. The later stages use the wall clock of both ends (same machine).
+// A virtual board starved of CPU falls behind real time ("board s per wall s" < 1); its delays
+// then grow for that reason alone.
 
 import { existsSync, mkdtempSync, rmSync } from 'node:fs';
 import os from 'node:os';
