@@ -8,14 +8,16 @@
 
 import { monitorEventLoopDelay, performance } from 'node:perf_hooks';
 
-const histogram = monitorEventLoopDelay({ resolution: 10 });
+const RESOLUTION_MS = 10;
+const histogram = monitorEventLoopDelay({ resolution: RESOLUTION_MS });
 histogram.enable();
 let lastElu = performance.eventLoopUtilization();
 
 const timer = setInterval(() => {
   const elu = performance.eventLoopUtilization(lastElu);
   lastElu = performance.eventLoopUtilization();
-  const ms = (ns) => (ns / 1e6).toFixed(3);
+  // The histogram holds whole timer intervals; the delay is what exceeds the resolution.
+  const ms = (ns) => Math.max(0, ns / 1e6 - RESOLUTION_MS).toFixed(3);
   process.stderr.write(`bridge-probe: at=${Math.round(performance.timeOrigin + performance.now())}`
     + ` eld_p50=${ms(histogram.percentile(50))} eld_p99=${ms(histogram.percentile(99))} eld_max=${ms(histogram.max)}`
     + ` elu=${elu.utilization.toFixed(4)}\n`);

@@ -192,10 +192,11 @@ async function measure(o, rateHz, browser, dir) {
   // Per stage: bridge → page = page arrival − arrival of the same line at the bench's client (same
   // wall clock); page → frame = when the page's main thread took the line − its arrival in the worker.
   const bridgeToPage = [];
+  const bridgeToPageAtS = [];
   const pageToFrame = [];
   for (let i = 0; i < n; i++) {
     const tapAt = tapArrivalByT.get(result.boardUs[i]);
-    if (tapAt !== undefined) bridgeToPage.push(result.arrivalMs[i] - tapAt);
+    if (tapAt !== undefined) { bridgeToPage.push(result.arrivalMs[i] - tapAt); bridgeToPageAtS.push(times[i]); }
     pageToFrame.push(result.handledMs[i] - result.arrivalMs[i]);
   }
   // Lines lost: gaps in the board time (nominal step 1/rate).
@@ -210,6 +211,8 @@ async function measure(o, rateHz, browser, dir) {
     rateHz, lines: n, linesPerS: n / o.duration, missing, sent,
     median: median(sorted), p99: percentile(sorted, 0.99), max: sorted.at(-1),
     slopeMsPerMin: slope(times, delays) * 60,
+    // On the wall clock alone: a queue between the bridge and the page grows this, a slow board clock does not.
+    bridgeToPageSlopeMsPerMin: bridgeToPage.length > 1 ? slope(bridgeToPageAtS, bridgeToPage) * 60 : undefined,
     firstTenth: median(delays.slice(0, Math.ceil(n / 10)).sort((a, b) => a - b)),
     lastTenth: median(delays.slice(-Math.ceil(n / 10)).sort((a, b) => a - b)),
     skipped: lastStatus.skipped ?? 0,
@@ -265,7 +268,8 @@ async function main() {
     console.log(`  stage bridge → page worker (bench client arrival → page arrival):  ${ms3(r.bridgeToPage)}`);
     console.log(`  stage page worker → main thread (frame):                           ${ms3(r.pageToFrame)}`);
     if (r.appliedMedian !== undefined) console.log(`  shown sample's age per frame: median ${f(r.appliedMedian)}, p99 ${f(r.appliedP99)} ms; ${f(r.fps, 1)} frames/s`);
-    console.log(`queue: drift ${f(r.slopeMsPerMin, 3)} ms/min, median first → last 10 %: ${f(r.firstTenth)} → ${f(r.lastTenth)}`);
+    console.log(`queue: drift ${f(r.slopeMsPerMin, 3)} ms/min, median first → last 10 %: ${f(r.firstTenth)} → ${f(r.lastTenth)}`
+      + `; bridge → page stage alone (wall clock): drift ${f(r.bridgeToPageSlopeMsPerMin, 3)} ms/min`);
     console.log(`WebSocket messages/s ${f(r.messagesPerS, 1)} (${f(r.linesPerMessage, 2)} timestamped lines per message)`);
     const l = r.loop;
     console.log(`bridge event loop: delay median ${f(l.eldP50)} ms, worst per-second p99 ${f(l.eldP99)} ms, max ${f(l.eldMax)} ms; utilisation ${f(l.elu, 3)}`);
