@@ -1,7 +1,13 @@
 # build/vrduino-eval: scores filters on recordings with truth (BROAD metric), table / JSON / HTML.
 find_package(Threads REQUIRED)
-add_executable(vrduino-eval main.cpp Evaluation.cpp TextReport.cpp JsonReport.cpp HtmlReport.cpp)
-target_link_libraries(vrduino-eval PRIVATE vr_filters vr_metric vr_recording Threads::Threads)
+# vr_eval: the evaluation, resampling and cross-validation (also linked by test/test_cross_validation).
+add_library(vr_eval STATIC Evaluation.cpp Resample.cpp CrossValidation.cpp CrossValidationReport.cpp)
+target_include_directories(vr_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vr_eval PUBLIC vr_filters vr_metric vr_recording Threads::Threads)
+vrduino_warnings(vr_eval)
+set_property(GLOBAL APPEND PROPERTY VRDUINO_HOST_LIBRARIES vr_eval)
+add_executable(vrduino-eval main.cpp TextReport.cpp JsonReport.cpp HtmlReport.cpp)
+target_link_libraries(vrduino-eval PRIVATE vr_eval)
 vrduino_warnings(vrduino-eval)
 
 set(recordings ${CMAKE_SOURCE_DIR}/test/data/recordings)
@@ -27,3 +33,12 @@ vrduino_eval_test(eval_plot 0 "-DARGS=--quiet|--filter|gyro,comp|--plot|${CMAKE_
                   "-DFILE_NOT_REGEX=<script|<link|<img|src=")
 vrduino_eval_test(eval_plot_unwritable 1 "-DARGS=--quiet|--filter|gyro|--plot|/nonexistent-dir/x.html|${recordings}/turn_tilted.csv"
                   "-DSTDERR_REGEX=cannot write the HTML report")
+# --cross-validate and --resample on the command line (the selection itself: test/test_cross_validation.cpp).
+vrduino_eval_test(eval_cv_help 0 "-DARGS=--help" "-DSTDOUT_REGEX=--resample HZ.*--cross-validate .*--grid OPT=V")
+vrduino_eval_test(eval_cv_too_few_trials 2 "-DARGS=--cross-validate|${recordings}/turn_tilted.csv" "-DSTDERR_REGEX=needs at least 3 trials")
+vrduino_eval_test(eval_cv_bad_grid 2 "-DARGS=--cross-validate|--grid|tau_acc_s=1,x|${recordings}/turn_tilted.csv" "-DSTDERR_REGEX=--tau_acc_s: 'x' is not a")
+vrduino_eval_test(eval_cv_grid_unknown_option 2 "-DARGS=--cross-validate|--grid|alpha=1,2|${recordings}/turn_tilted.csv" "-DSTDERR_REGEX=has no option 'alpha'")
+vrduino_eval_test(eval_grid_without_cv 2 "-DARGS=--grid|tau_acc_s=1,2|${recordings}/turn_tilted.csv" "-DSTDERR_REGEX=--grid needs --cross-validate")
+vrduino_eval_test(eval_cv_json 2 "-DARGS=--cross-validate|--json|${recordings}/turn_tilted.csv" "-DSTDERR_REGEX=text report only")
+vrduino_eval_test(eval_resample_bad 2 "-DARGS=--resample|fast|${recordings}/turn_tilted.csv" "-DSTDERR_REGEX=--resample: expected a rate in Hz")
+vrduino_eval_test(eval_resample_not_a_fraction 1 "-DARGS=--quiet|--filter|gyro|--resample|77|${recordings}/turn_tilted.csv" "-DSTDERR_REGEX=cannot resample from .* a lower rate must be")

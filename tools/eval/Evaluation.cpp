@@ -8,6 +8,8 @@
 #include <mutex>
 #include <thread>
 
+#include "Resample.h"
+
 namespace vreval {
 
 namespace {
@@ -32,11 +34,10 @@ Motion motionOf(const vrrec::Recording& rec) {
 }
 
 TrialEvaluation evaluateTrial(const std::string& path, const std::vector<FilterRun>& runs, bool keepSeries,
-                              std::FILE* progress, std::mutex& progressMutex, std::size_t index, std::size_t count) {
+                              std::FILE* progress, std::mutex& progressMutex, std::size_t index, std::size_t count,
+                              double resampleHz) {
   const auto start = std::chrono::steady_clock::now();
-  const vrrec::Recording rec = vrrec::readRecording(path);
-  if (!rec.hasTruth) throw vrrec::RecordingError(path, 0, 0, "has no truth columns (truth_w..truth_z): nothing to score");
-  if (!rec.hasScored) throw vrrec::RecordingError(path, 0, 0, "has no scored column: nothing to score");
+  const vrrec::Recording rec = loadTrial(path, resampleHz);
   TrialEvaluation trial;
   trial.name = rec.name();
   trial.path = path;
@@ -72,8 +73,16 @@ TrialEvaluation evaluateTrial(const std::string& path, const std::vector<FilterR
 
 }  // namespace
 
+vrrec::Recording loadTrial(const std::string& path, double resampleHz) {
+  vrrec::Recording rec = vrrec::readRecording(path);
+  if (!rec.hasTruth) throw vrrec::RecordingError(path, 0, 0, "has no truth columns (truth_w..truth_z): nothing to score");
+  if (!rec.hasScored) throw vrrec::RecordingError(path, 0, 0, "has no scored column: nothing to score");
+  if (resampleHz > 0.0) rec = resampleRecording(rec, resampleHz);
+  return rec;
+}
+
 Evaluation evaluate(const std::vector<std::string>& files, const std::vector<FilterRun>& runs, int threads,
-                    bool keepSeries, std::FILE* progress) {
+                    bool keepSeries, std::FILE* progress, double resampleHz) {
   Evaluation ev;
   ev.runs = runs;
   ev.trials.resize(files.size());
@@ -86,7 +95,7 @@ Evaluation evaluate(const std::vector<std::string>& files, const std::vector<Fil
       const std::size_t i = next.fetch_add(1);
       if (i >= files.size() || failed.load()) return;
       try {
-        ev.trials[i] = evaluateTrial(files[i], runs, keepSeries, progress, mutex, i, files.size());
+        ev.trials[i] = evaluateTrial(files[i], runs, keepSeries, progress, mutex, i, files.size(), resampleHz);
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
         if (!error) error = std::current_exception();

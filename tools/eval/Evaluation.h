@@ -44,8 +44,13 @@ struct Evaluation {
 // Runs every filter on every recording, `threads` trials at a time. Progress lines go to
 // progress (nullptr: none). Recordings are read inside, one trial at a time per thread; throws
 // vrrec::RecordingError for a bad file.
+// resampleHz > 0: every recording is first resampled to that rate (Resample.h).
 Evaluation evaluate(const std::vector<std::string>& files, const std::vector<FilterRun>& runs, int threads,
-                    bool keepSeries, std::FILE* progress);
+                    bool keepSeries, std::FILE* progress, double resampleHz = 0.0);
+
+// Reads a recording for scoring: it must have truth and a scored column; resampled when
+// resampleHz > 0. Throws vrrec::RecordingError.
+vrrec::Recording loadTrial(const std::string& path, double resampleHz);
 
 }  // namespace vreval
 

@@ -10,8 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "Evaluation.h"
 #include "CommandLine.h"
+#include "CrossValidation.h"
+#include "CrossValidationReport.h"
+#include "Evaluation.h"
 #include "FilterRegistry.h"
 #include "Report.h"
 
@@ -19,7 +21,9 @@ namespace {
 
 const char* const kUsage =
     "usage: vrduino-eval [--filter NAME[,NAME...]]... [filter options] [--json] [--plot FILE.html]\n"
-    "                    [--threads N] [--quiet] FILE_OR_DIR...\n"
+    "                    [--threads N] [--quiet] [--resample HZ] FILE_OR_DIR...\n"
+    "       vrduino-eval --cross-validate [--filter NAME] [--grid OPTION=V1,V2,...]... [--cv-table]\n"
+    "                    [filter options] [--threads N] [--quiet] [--resample HZ] FILE_OR_DIR...\n"
     "\n"
     "Runs filters on recordings with truth (CSV, see docs/evaluation.md) and scores them with the BROAD\n"
     "metric: inclination error, heading-aligned total error (RMS per trial, degrees) and heading drift\n"
@@ -35,6 +39,21 @@ const char* const kUsage =
     "                    and heading error over time above the motion\n"
     "  --threads N       trials evaluated in parallel (default 2)\n"
     "  --quiet           no progress lines on stderr\n"
+    "  --resample HZ     resample every recording first: a lower rate must be the recording's divided by a\n"
+    "                    whole number (block means; 285.7 Hz -> 142.9 or 95.2), a higher one is made by\n"
+    "                    holding the gyro and interpolating the accelerometer and the truth (e.g. 1000)\n"
+    "\n"
+    "Cross-validation (one filter, default recommended):\n"
+    "  --cross-validate  leave one trial out: every point of a small grid of settings is run once on every\n"
+    "                    trial; each trial is then scored with the point that has the lowest mean\n"
+    "                    inclination + mean total error on the OTHER trials. Prints per trial these\n"
+    "                    cross-validated figures next to the fixed defaults' (filter options given on the\n"
+    "                    command line change the defaults and the base of every point), their means, the\n"
+    "                    rule check of each data-adaptive component and the point chosen on all trials\n"
+    "  --grid OPT=V,...  replace the declared grid by these axes (repeat for more axes). Declared grid of\n"
+    "                    recommended: tau_acc_s {1,1.5,2,3} x acc_rejection_mps2 {0,0.5,1,2} x\n"
+    "                    tau_sensitivity_s {0,10} x tau_bias_motion_s {0,300}\n"
+    "  --cv-table        also print the figures of every grid point on every trial\n"
     "  --help            this text\n"
     "\n"
     "Exit status: 0 on success, 1 for a bad recording (the message names file, line and column),\n"
@@ -102,6 +121,60 @@ std::vector<std::string> collectFiles(const std::vector<std::string>& inputs) {
   return files;
 }
 
+int crossValidation(const std::vector<std::string>& specs, const vrfilters::OptionValues& global,
+                    const std::vector<std::string>& globalNames, std::vector<vreval::GridAxis> axes, bool printTable,
+                    bool json, const std::string& plotPath, int threads, bool quiet, double resampleHz,
+                    const std::vector<std::string>& inputs) {
+  if (json || !plotPath.empty()) throw UsageError("--cross-validate prints a text report only (no --json, no --plot)");
+  if (specs.size() > 1) throw UsageError("--cross-validate takes one filter (--filter NAME)");
+  const std::string name = specs.empty() ? std::string("recommended") : specs[0];
+  if (name.find(':') != std::string::npos)
+    throw UsageError("--cross-validate: give the filter's fixed settings as options (--OPTION VALUE), not in --filter");
+  const vrfilters::FilterInfo* info = vrfilters::findFilter(name);
+  if (info == nullptr) throw UsageError("--filter: unknown filter '" + name + "' (see --help)");
+  for (const std::string& n : globalNames) {
+    bool has = false;
+    for (const vrfilters::FilterOption& o : info->options) has = has || o.name == n;
+    if (!has) throw UsageError("--" + n + " is not a setting of filter " + name);
+  }
+  vreval::Grid grid;
+  if (!axes.empty()) {
+    grid.axes = axes;
+  } else if (name == "recommended") {
+    grid = vreval::recommendedGrid();
+  } else {
+    throw UsageError("--cross-validate: filter " + name + " has no declared grid; give one with --grid OPTION=V1,V2,...");
+  }
+  for (vreval::GridAxis& a : grid.axes) {
+    bool has = false;
+    for (const vrfilters::FilterOption& o : info->options) has = has || o.name == a.option;
+    if (!has) throw UsageError("--grid: filter " + name + " has no option '" + a.option + "'");
+    if (!axes.empty() && (a.option == "tau_sensitivity_s" || a.option == "tau_bias_motion_s")) a.adaptive = true;
+  }
+  const std::vector<vrfilters::OptionValues> points = grid.points();
+  try {  // every point within the options' ranges before the long work
+    for (const vrfilters::OptionValues& p : points) {
+      vrfilters::OptionValues v = global;
+      for (const auto& kv : p) v[kv.first] = kv.second;
+      vrfilters::resolveOptions(*info, v);
+    }
+    vrfilters::resolveOptions(*info, global);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  const std::vector<std::string> files = collectFiles(inputs);
+  if (files.size() < 3) throw UsageError("--cross-validate needs at least 3 trials, got " + std::to_string(files.size()));
+  if (!quiet)
+    std::fprintf(stderr, "cross-validation: %zu trials x %zu grid points (+ defaults) of %s on %d threads\n",
+                 files.size(), points.size(), name.c_str(), threads);
+  const vreval::CvTable table = vreval::runGrid(
+      files.size(), [&](std::size_t i) { return vreval::loadTrial(files[i], resampleHz); }, *info, global, points,
+      threads, quiet ? nullptr : stderr);
+  vreval::writeCrossValidationReport(std::cout, name, grid, table, printTable);
+  std::cout.flush();
+  return std::cout ? 0 : 1;
+}
+
 int run(int argc, char** argv) {
   std::vector<std::string> specs, inputs;
   vrfilters::OptionValues global;
@@ -109,6 +182,9 @@ int run(int argc, char** argv) {
   bool json = false, quiet = false;
   std::string plotPath;
   int threads = 2;
+  bool crossValidate = false, cvTable = false;
+  std::vector<vreval::GridAxis> gridAxes;
+  double resampleHz = 0.0;
   vrfilters::ArgCursor args(argc, argv);
   while (args.next()) {
     const std::string& arg = args.arg();
@@ -124,6 +200,23 @@ int run(int argc, char** argv) {
     } else if (arg == "--plot") {
       plotPath = args.value();
       if (plotPath.empty()) throw UsageError("--plot needs a file name");
+    } else if (arg == "--cross-validate") {
+      crossValidate = true;
+    } else if (arg == "--cv-table") {
+      cvTable = true;
+    } else if (arg == "--grid") {
+      try {
+        gridAxes.push_back(vreval::parseGridAxis(args.value()));
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+      }
+    } else if (arg == "--resample") {
+      const std::string v = args.value();
+      char* end = nullptr;
+      const double hz = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' || !(hz >= 1.0 && hz <= 100000.0))
+        throw UsageError("--resample: expected a rate in Hz from 1 to 100000, got '" + v + "'");
+      resampleHz = hz;
     } else if (arg == "--threads") {
       const std::string v = args.value();
       char* end = nullptr;
@@ -139,6 +232,10 @@ int run(int argc, char** argv) {
     }
   }
   if (inputs.empty()) throw UsageError("no recording given");
+  if (!crossValidate && (cvTable || !gridAxes.empty()))
+    throw UsageError(std::string(cvTable ? "--cv-table" : "--grid") + " needs --cross-validate");
+  if (crossValidate) return crossValidation(specs, global, globalNames, gridAxes, cvTable, json, plotPath,
+                                            threads, quiet, resampleHz, inputs);
   if (specs.empty()) {
     for (const vrfilters::FilterInfo& f : vrfilters::filterRegistry()) specs.push_back(f.name);
   }
@@ -151,7 +248,8 @@ int run(int argc, char** argv) {
     if (!used) throw UsageError("--" + name + " is not a setting of any selected filter");
   }
   const std::vector<std::string> files = collectFiles(inputs);
-  const vreval::Evaluation ev = vreval::evaluate(files, runs, threads, !plotPath.empty(), quiet ? nullptr : stderr);
+  const vreval::Evaluation ev =
+      vreval::evaluate(files, runs, threads, !plotPath.empty(), quiet ? nullptr : stderr, resampleHz);
   if (json) {
     vreval::writeJsonReport(std::cout, ev);
   } else {

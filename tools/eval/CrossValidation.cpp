@@ -1,0 +1,199 @@
+#include "CrossValidation.h"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+namespace vreval {
+
+std::vector<vrfilters::OptionValues> Grid::points() const {
+  std::vector<vrfilters::OptionValues> out(1);
+  for (const GridAxis& axis : axes) {
+    std::vector<vrfilters::OptionValues> next;
+    for (const vrfilters::OptionValues& p : out) {
+      for (double v : axis.values) {
+        vrfilters::OptionValues q = p;
+        q[axis.option] = v;
+        next.push_back(q);
+      }
+    }
+    out.swap(next);
+  }
+  return out;
+}
+
+Grid recommendedGrid() {
+  Grid g;
+  // Tilt: the gravity low-pass time constant (VQF's default is 3 s, ours was 1.5 s), around the
+  // range where linear acceleration and gyro drift trade off.
+  g.axes.push_back(GridAxis{"tau_acc_s", {1.0, 1.5, 2.0, 3.0}, false, 0.0});
+  // The two data-adaptive components, each on or off.
+  g.axes.push_back(GridAxis{"tau_sensitivity_s", {0.0, 10.0}, true, 0.0});
+  g.axes.push_back(GridAxis{"tau_bias_motion_s", {0.0, 300.0}, true, 0.0});
+  return g;
+}
+
+GridAxis parseGridAxis(const std::string& text) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw std::invalid_argument("--grid: expected OPTION=V1,V2,..., got '" + text + "'");
+  GridAxis axis;
+  axis.option = text.substr(0, eq);
+  std::istringstream in(text.substr(eq + 1));
+  std::string part;
+  while (std::getline(in, part, ',')) axis.values.push_back(vrfilters::parseOptionValue(axis.option, part));
+  if (axis.values.empty()) throw std::invalid_argument("--grid " + axis.option + ": no values");
+  return axis;
+}
+
+namespace {
+
+vrmetric::TrialScore score(const vrfilters::FilterInfo& filter, const vrfilters::OptionValues& values,
+                           const vrrec::Recording& rec) {
+  const std::size_t n = rec.samples.size();
+  const std::vector<Quaternion> est = vrfilters::runFilter(filter, values, rec);
+  std::vector<double> t(n);
+  std::vector<vrmetric::Quatd> q(n), truth(n);
+  std::vector<bool> scored(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const vrrec::RecordingSample& s = rec.samples[i];
+    t[i] = s.t;
+    truth[i] = vrmetric::Quatd{s.truth[0], s.truth[1], s.truth[2], s.truth[3]};
+    scored[i] = s.scored;
+    q[i] = vrmetric::Quatd{est[i].q[0], est[i].q[1], est[i].q[2], est[i].q[3]};
+  }
+  return vrmetric::scoreTrial(t, q, truth, scored).score;
+}
+
+}  // namespace
+
+CvTable runGrid(std::size_t trialCount, const TrialLoader& load, const vrfilters::FilterInfo& filter,
+                const vrfilters::OptionValues& base, const std::vector<vrfilters::OptionValues>& points, int threads,
+                std::FILE* progress) {
+  CvTable table;
+  table.points = points;
+  table.trials.resize(trialCount);
+  table.scores.assign(trialCount, std::vector<vrmetric::TrialScore>(points.size()));
+  table.fixed.resize(trialCount);
+  // Every point's complete option set, checked before any work.
+  std::vector<vrfilters::OptionValues> resolved;
+  for (const vrfilters::OptionValues& p : points) {
+    vrfilters::OptionValues v = base;
+    for (const auto& kv : p) v[kv.first] = kv.second;
+    resolved.push_back(vrfilters::resolveOptions(filter, v));
+  }
+  const vrfilters::OptionValues fixed = vrfilters::resolveOptions(filter, base);
+  std::atomic<std::size_t> next(0), done(0);
+  std::atomic<bool> failed(false);
+  std::exception_ptr error;
+  std::mutex mutex;
+  const auto start = std::chrono::steady_clock::now();
+  auto worker = [&]() {
+    for (;;) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= trialCount || failed.load()) return;
+      try {
+        const vrrec::Recording rec = load(i);
+        table.trials[i] = rec.name();
+        table.fixed[i] = score(filter, fixed, rec);
+        for (std::size_t p = 0; p < resolved.size(); ++p) table.scores[i][p] = score(filter, resolved[p], rec);
+        const std::size_t finished = done.fetch_add(1) + 1;
+        if (progress) {
+          std::lock_guard<std::mutex> lock(mutex);
+          const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          std::fprintf(progress, "[cv %zu/%zu] %s: %zu grid points + defaults scored (%.1f s so far)\n", finished,
+                       trialCount, table.trials[i].c_str(), resolved.size(), s);
+          std::fflush(progress);
+        }
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!error) error = std::current_exception();
+        failed.store(true);
+        return;
+      }
+    }
+  };
+  if (threads < 1) threads = 1;
+  std::vector<std::thread> pool;
+  for (int k = 1; k < threads && static_cast<std::size_t>(k) < trialCount; ++k) pool.emplace_back(worker);
+  worker();
+  for (std::thread& th : pool) th.join();
+  if (error) std::rethrow_exception(error);
+  return table;
+}
+
+double objective(const vrmetric::Summary& s) { return s.inclinationDeg + s.totalDeg; }
+
+std::size_t selectPoint(const CvTable& table, const std::vector<bool>& useTrial, const std::vector<bool>& allowedPoint) {
+  std::size_t best = table.points.size();
+  double bestJ = std::numeric_limits<double>::infinity();
+  for (std::size_t p = 0; p < table.points.size(); ++p) {
+    if (!allowedPoint.empty() && !allowedPoint[p]) continue;
+    std::vector<vrmetric::TrialScore> s;
+    for (std::size_t t = 0; t < table.trials.size(); ++t)
+      if (useTrial[t]) s.push_back(table.scores[t][p]);
+    const double j = objective(vrmetric::summarize(s));
+    if (j < bestJ) {  // NaN never wins
+      bestJ = j;
+      best = p;
+    }
+  }
+  if (best == table.points.size()) throw std::invalid_argument("cross-validation: no grid point has finite figures");
+  return best;
+}
+
+std::vector<CvFold> leaveOneTrialOut(const CvTable& table, const std::vector<bool>& allowedPoint) {
+  if (table.trials.size() < 2) throw std::invalid_argument("cross-validation needs at least two trials");
+  std::vector<CvFold> folds;
+  for (std::size_t k = 0; k < table.trials.size(); ++k) {
+    std::vector<bool> use(table.trials.size(), true);
+    use[k] = false;
+    CvFold f;
+    f.trial = k;
+    f.point = selectPoint(table, use, allowedPoint);
+    f.score = table.scores[k][f.point];
+    folds.push_back(f);
+  }
+  return folds;
+}
+
+std::vector<vrmetric::TrialScore> scoresOf(const std::vector<CvFold>& folds) {
+  std::vector<vrmetric::TrialScore> s;
+  for (const CvFold& f : folds) s.push_back(f.score);
+  return s;
+}
+
+ComponentCheck checkComponent(const CvTable& table, const GridAxis& axis) {
+  ComponentCheck c;
+  c.option = axis.option;
+  std::vector<bool> on(table.points.size()), off(table.points.size());
+  for (std::size_t p = 0; p < table.points.size(); ++p) {
+    const double v = table.points[p].at(axis.option);
+    off[p] = v == axis.offValue;
+    on[p] = !off[p];
+  }
+  c.on = leaveOneTrialOut(table, on);
+  c.off = leaveOneTrialOut(table, off);
+  c.onMean = vrmetric::summarize(scoresOf(c.on));
+  c.offMean = vrmetric::summarize(scoresOf(c.off));
+  c.improvesMean = objective(c.onMean) < objective(c.offMean);
+  for (std::size_t k = 0; k < c.on.size(); ++k) {
+    const double ri = c.on[k].score.inclinationDeg / c.off[k].score.inclinationDeg;
+    const double rt = c.on[k].score.totalDeg / c.off[k].score.totalDeg;
+    const double r = std::fmax(ri, rt);
+    if (r > c.worstRatio || std::isnan(r)) {
+      c.worstRatio = r;
+      c.worstTrial = table.trials[k];
+    }
+  }
+  c.passes = c.improvesMean && c.worstRatio <= 1.10;
+  return c;
+}
+
+}  // namespace vreval

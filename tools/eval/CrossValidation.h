@@ -1,0 +1,98 @@
+// Leave-one-trial-out cross-validation (vrduino-eval --cross-validate, docs/evaluation.md).
+//
+// Each filter setting of a small declared grid is run once on every trial and scored (the table).
+// Then, for each trial k, the grid point with the lowest objective on the other trials is chosen
+// and trial k is scored with it: a figure for k that nothing about k was used to choose. The
+// selection is only arithmetic over the table, so a grid of P points costs P runs per trial.
+//
+// Objective (declared, one number): mean inclination + mean total error over the training trials,
+// in degrees (mean of per-trial RMS, as the BROAD summary); ties go to the earlier grid point.
+#ifndef VRDUINO_TOOLS_CROSS_VALIDATION_H
+#define VRDUINO_TOOLS_CROSS_VALIDATION_H
+
+#include <cstdio>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "BroadMetric.h"
+#include "FilterRegistry.h"
+#include "RecordingFile.h"
+
+namespace vreval {
+
+// One setting searched over, with the values tried.
+struct GridAxis {
+  std::string option;          // a filter option name, e.g. "tau_acc_s"
+  std::vector<double> values;  // in the order listed (earlier wins ties)
+  // A data-adaptive component switched on and off by this axis (offValue = off): its rule is
+  // checked (checkComponent) and reported.
+  bool adaptive = false;
+  double offValue = 0.0;
+};
+
+struct Grid {
+  std::vector<GridAxis> axes;
+  // Every combination, the last axis varying fastest; each point holds only the grid's options.
+  std::vector<vrfilters::OptionValues> points() const;
+};
+
+// The declared grid for the `recommended` filter (docs/evaluation.md lists it with the reasons).
+Grid recommendedGrid();
+
+// "tau_acc_s=1,1.5,2" → an axis (std::invalid_argument for a bad value or an empty list).
+GridAxis parseGridAxis(const std::string& text);
+
+// The figures of every grid point on every trial, and of the fixed settings.
+struct CvTable {
+  std::vector<std::string> trials;                         // names
+  std::vector<vrfilters::OptionValues> points;             // grid settings
+  std::vector<std::vector<vrmetric::TrialScore>> scores;   // [trial][point]
+  std::vector<vrmetric::TrialScore> fixed;                 // [trial]: the fixed (default) settings
+};
+
+// Reads trial i (called once per trial, from worker threads).
+using TrialLoader = std::function<vrrec::Recording(std::size_t index)>;
+
+// Runs filter with base values overridden by each point, and with base alone, on every trial;
+// trials in `threads` parallel threads, progress lines to progress (nullptr: none). Throws what
+// the loader throws, std::invalid_argument for a point outside an option's range.
+CvTable runGrid(std::size_t trialCount, const TrialLoader& load, const vrfilters::FilterInfo& filter,
+                const vrfilters::OptionValues& base, const std::vector<vrfilters::OptionValues>& points, int threads,
+                std::FILE* progress);
+
+// The objective of a summary (lower is better).
+double objective(const vrmetric::Summary& s);
+
+// The allowed grid point with the lowest objective over the trials marked in use.
+std::size_t selectPoint(const CvTable& table, const std::vector<bool>& useTrial, const std::vector<bool>& allowedPoint);
+
+// One held-out trial: the point chosen on the others and the trial's figures with it.
+struct CvFold {
+  std::size_t trial = 0;
+  std::size_t point = 0;
+  vrmetric::TrialScore score;
+};
+
+// Leave-one-trial-out over the allowed points (empty: all).
+std::vector<CvFold> leaveOneTrialOut(const CvTable& table, const std::vector<bool>& allowedPoint = {});
+
+std::vector<vrmetric::TrialScore> scoresOf(const std::vector<CvFold>& folds);
+
+// The rule for a data-adaptive component: on by default only if, in cross-validation with
+// the rest of the grid searched, having it on improves the mean objective and worsens no trial's
+// inclination or total error by more than 10 % against having it off.
+struct ComponentCheck {
+  std::string option;
+  std::vector<CvFold> on, off;
+  vrmetric::Summary onMean, offMean;
+  double worstRatio = 0.0;   // largest on/off ratio of a trial's inclination or total
+  std::string worstTrial;
+  bool improvesMean = false;
+  bool passes = false;
+};
+ComponentCheck checkComponent(const CvTable& table, const GridAxis& axis);
+
+}  // namespace vreval
+
+#endif
