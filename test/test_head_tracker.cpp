@@ -115,7 +115,7 @@ TEST(HeadTracker, ConvergesFromAWrongTiltWithItsTimeConstant) {
   const double tau = D(s.tauAccS);
   HeadTracker tracker(s);
   Board board(500.0);
-  board.rest(tracker, 1.0);
+  board.rest(tracker, 1.0 + tau);  // past the start-up ramp (tauAccS)
   board.truth = fromAxisAngle(20.0, 0.0, 0.0, 1.0);
   auto expected = [&](double t) { return 20.0 * (1.0 + t / tau) * std::exp(-t / tau); };
   board.rest(tracker, 0.2 * tau);
@@ -188,7 +188,8 @@ TEST(HeadTracker, LearnsAnInjectedGyroBiasAtRestQuickly) {
 
 TEST(HeadTracker, LearnsAnInjectedGyroBiasInMotionSlowly) {
   HeadTrackerSettings s;
-  s.tauBiasMotionS = 20.0;
+  s.tauBiasMotionS = 20.0;    // on (off by default since the cross-validation)
+  s.tauAccS = 1.5f;           // the tilt loop the 8·τ expectation was written for (default 2 s)
   HeadTracker tracker(s);
   Board board(285.714, 5);
   board.gyroNoiseDps = 0.1;

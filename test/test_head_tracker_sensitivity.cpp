@@ -113,6 +113,7 @@ double distance(const Scalar* estimate, const double truth[9]) {
 HeadTrackerSettings withTau(double tauS) {
   HeadTrackerSettings s;
   s.tauSensitivityS = static_cast<Scalar>(tauS);
+  s.sensitivityHeading = 1.0f;  // the correction in full (the default applies only its tilt part)
   return s;
 }
 
@@ -284,3 +285,50 @@ TEST(HeadTrackerSensitivity, DegenerateInputNeverGivesNaN) {
 }
 
 }  // namespace
+
+namespace {
+// Angle between the estimated and the true "up" in sensor axes: the tilt error alone, degrees.
+double tiltOnlyErrorDeg(const Quaternion& estimate, const Q& truth) {
+  const double up[3] = {0, 1, 0};
+  double a[3], b[3];
+  rotate(conj(Q{estimate.q[0], estimate.q[1], estimate.q[2], estimate.q[3]}), up, a);
+  rotate(conj(truth), up, b);
+  const double c = (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) /
+                   std::sqrt((a[0] * a[0] + a[1] * a[1] + a[2] * a[2]) * (b[0] * b[0] + b[1] * b[1] + b[2] * b[2]));
+  return std::acos(std::min(1.0, c)) * kDeg;
+}
+}  // namespace
+
+TEST(HeadTrackerSensitivity, TiltOnlyModeCorrectsTheTiltButLeavesTheHeadingToTheGyro) {
+  // sensitivityHeading = 0 (the default): the learnt scale corrects only the horizontal part of
+  // the rotation error, so the tilt is better than without the estimation, and the heading drifts
+  // as it does without it.
+  const double e[9] = {0.02, 0, 0, 0, 0.02, 0, 0, 0, 0.02};
+  double tiltRms[3], growth[3], learnt[3];
+  for (int mode = 0; mode < 3; ++mode) {  // 0 off, 1 tilt only, 2 in full
+    HeadTrackerSettings s = withTau(mode == 0 ? 0.0 : 10.0);
+    s.sensitivityHeading = mode == 2 ? 1.0f : 0.0f;
+    HeadTracker tracker(s);
+    Board board(285.714);
+    board.setError(e);
+    board.rest(tracker, 3.0);
+    board.tumble(tracker, 200.0);
+    const double before = totalErrorDeg(tracker.orientation(), board.truth);
+    double sum2 = 0, worst = 0;
+    for (int tenth = 0; tenth < 1200; ++tenth) {
+      board.tumble(tracker, 0.1);
+      const double tilt = tiltOnlyErrorDeg(tracker.orientation(), board.truth);
+      sum2 += tilt * tilt;
+      worst = std::max(worst, std::fabs(totalErrorDeg(tracker.orientation(), board.truth) - before));
+    }
+    tiltRms[mode] = std::sqrt(sum2 / 1200.0);
+    growth[mode] = worst;
+    learnt[mode] = static_cast<double>(tracker.gyroSensitivityError()[0]);
+  }
+  EXPECT_NEAR(learnt[1], 0.02, 0.002);  // learnt as well as in full
+  EXPECT_NEAR(learnt[2], 0.02, 0.002);
+  EXPECT_LT(tiltRms[1], 0.5 * tiltRms[0]);  // the tilt gains
+  EXPECT_GT(growth[1], 5.0);                // the heading does not
+  EXPECT_GT(growth[1], 0.7 * growth[0]);
+  EXPECT_LT(growth[2], 0.1 * growth[0]);
+}

@@ -37,6 +37,7 @@ const SettingField kFields[] = {
     {"tau_sensitivity_s", "s", "gyro scale: time constant of the common scale error estimation in motion (0: off)", &HeadTrackerSettings::tauSensitivityS, 0.0, 1e6},
     {"sensitivity_min_rate_dps", "deg/s", "gyro scale: below this excitation the learning step shrinks, below half of it none", &HeadTrackerSettings::sensitivityMinRateDps, 0.0, 10000.0},
     {"sensitivity_scale_clip", "1", "gyro scale: largest scale error, learnt or set (fraction)", &HeadTrackerSettings::sensitivityScaleClip, 0.0, 1.0},
+    {"sensitivity_heading", "1", "gyro scale: 1 = the correction turns the orientation in full, 0 = only its tilt (horizontal) part", &HeadTrackerSettings::sensitivityHeading, 0.0, 1.0},
     {"sensitivity_cross_clip", "1", "gyro scale: largest cross-axis term of a set matrix (fraction)", &HeadTrackerSettings::sensitivityCrossClip, 0.0, 1.0},
     {"slow_period_s", "s", "period of the slow parts (rest detection, bias)", &HeadTrackerSettings::slowPeriodS, 0.0001, 10.0},
     {"max_delta_t_s", "s", "longer time steps are clamped to this", &HeadTrackerSettings::maxDeltaTS, 0.0001, 10.0},

@@ -33,8 +33,11 @@ Grid recommendedGrid() {
   // Tilt: the gravity low-pass time constant (VQF's default is 3 s, ours was 1.5 s), around the
   // range where linear acceleration and gyro drift trade off.
   g.axes.push_back(GridAxis{"tau_acc_s", {1.0, 1.5, 2.0, 3.0}, false, 0.0});
-  // The two data-adaptive components, each on or off.
+  // The data-adaptive components, each on or off: the gyro-scale estimation (at the time constant
+  // chosen in the first version), whether its correction also turns the heading or only the tilt,
+  // and the bias estimation in motion.
   g.axes.push_back(GridAxis{"tau_sensitivity_s", {0.0, 10.0}, true, 0.0});
+  g.axes.push_back(GridAxis{"sensitivity_heading", {0.0, 1.0}, true, 0.0});
   g.axes.push_back(GridAxis{"tau_bias_motion_s", {0.0, 300.0}, true, 0.0});
   return g;
 }
@@ -169,14 +172,15 @@ std::vector<vrmetric::TrialScore> scoresOf(const std::vector<CvFold>& folds) {
   return s;
 }
 
-ComponentCheck checkComponent(const CvTable& table, const GridAxis& axis) {
+ComponentCheck checkComponent(const CvTable& table, const GridAxis& axis, const std::vector<bool>& allowedPoint) {
   ComponentCheck c;
   c.option = axis.option;
   std::vector<bool> on(table.points.size()), off(table.points.size());
   for (std::size_t p = 0; p < table.points.size(); ++p) {
     const double v = table.points[p].at(axis.option);
-    off[p] = v == axis.offValue;
-    on[p] = !off[p];
+    const bool allowed = allowedPoint.empty() || allowedPoint[p];
+    off[p] = allowed && v == axis.offValue;
+    on[p] = allowed && v != axis.offValue;
   }
   c.on = leaveOneTrialOut(table, on);
   c.off = leaveOneTrialOut(table, off);
@@ -194,6 +198,36 @@ ComponentCheck checkComponent(const CvTable& table, const GridAxis& axis) {
   }
   c.passes = c.improvesMean && c.worstRatio <= 1.10;
   return c;
+}
+
+RuleOutcome applyComponentRule(const CvTable& table, const Grid& grid) {
+  RuleOutcome r;
+  r.allowedPoint.assign(table.points.size(), true);
+  std::vector<const GridAxis*> open;
+  for (const GridAxis& a : grid.axes) {
+    bool hasOn = false, hasOff = false;
+    for (double v : a.values) (v == a.offValue ? hasOff : hasOn) = true;
+    if (a.adaptive && hasOn && hasOff) open.push_back(&a);
+  }
+  while (!open.empty()) {
+    std::vector<ComponentCheck> round;
+    std::size_t worst = open.size();
+    for (std::size_t i = 0; i < open.size(); ++i) {
+      round.push_back(checkComponent(table, *open[i], r.allowedPoint));
+      const ComponentCheck& c = round.back();
+      // Of the failing ones, the one whose "off" costs least (lowest cross-validated objective
+      // with it off) goes first: a refinement of another component goes before that component.
+      if (!c.passes && (worst == open.size() || objective(c.offMean) < objective(round[worst].offMean))) worst = i;
+    }
+    r.rounds.push_back(round);
+    if (worst == open.size()) break;  // all pass
+    const GridAxis& a = *open[worst];
+    for (std::size_t p = 0; p < table.points.size(); ++p)
+      if (table.points[p].at(a.option) != a.offValue) r.allowedPoint[p] = false;
+    r.fixedOff.push_back(a.option);
+    open.erase(open.begin() + static_cast<std::ptrdiff_t>(worst));
+  }
+  return r;
 }
 
 }  // namespace vreval

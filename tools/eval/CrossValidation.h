@@ -91,7 +91,20 @@ struct ComponentCheck {
   bool improvesMean = false;
   bool passes = false;
 };
-ComponentCheck checkComponent(const CvTable& table, const GridAxis& axis);
+// allowedPoint restricts both sides (empty: all points).
+ComponentCheck checkComponent(const CvTable& table, const GridAxis& axis, const std::vector<bool>& allowedPoint = {});
+
+// The rule applied to every adaptive axis of the grid by backward elimination: check each
+// component not yet fixed (the others searched); if some fail, fix to off the one whose "off"
+// costs least (the lowest cross-validated objective with it off; so a refinement of another
+// component is fixed before that component), and check the rest again; stop when all that are
+// left pass.
+struct RuleOutcome {
+  std::vector<std::vector<ComponentCheck>> rounds;  // the checks of each round
+  std::vector<std::string> fixedOff;                 // in the order they were fixed
+  std::vector<bool> allowedPoint;                    // the grid points left
+};
+RuleOutcome applyComponentRule(const CvTable& table, const Grid& grid);
 
 }  // namespace vreval
 

@@ -72,37 +72,46 @@ void writeCrossValidationReport(std::ostream& out, const std::string& filterName
     out << "\n";
   }
 
-  const std::vector<CvFold> folds = leaveOneTrialOut(table);
-  out << pad("trial", w, false) << pad("cross-validated: incl.", 22, true) << pad("total", 7, true)
-      << pad("drift", 8, true) << "   | fixed defaults: incl.  total   drift | setting chosen on the other trials\n";
-  for (const CvFold& f : folds) {
-    out << pad(table.trials[f.trial], w, false) << pad("", 8, true) << figures(f.score) << "   |" << pad("", 16, true)
-        << figures(table.fixed[f.trial]) << " | " << describePoint(table.points[f.point]) << "\n";
-  }
-  out << pad("mean of " + std::to_string(n) + " trials", w, false) << pad("", 8, true)
-      << figures(vrmetric::summarize(scoresOf(folds))) << "   |" << pad("", 16, true)
-      << figures(vrmetric::summarize(table.fixed)) << " | (drift: mean of |per-trial drift|)\n\n";
-
-  for (const GridAxis& axis : grid.axes) {
-    if (!axis.adaptive) continue;
-    bool hasOn = false, hasOff = false;
-    for (double v : axis.values) (v == axis.offValue ? hasOff : hasOn) = true;
-    if (!hasOn || !hasOff) continue;
-    const ComponentCheck c = checkComponent(table, axis);
-    out << "data-adaptive component " << axis.option << " (rule: on by default only if, cross-validated, it lowers the\n"
-        << "mean objective and worsens no trial's inclination or total by more than 10 %)\n";
-    out << "  cross-validated with it on : " << figures(c.onMean) << "\n";
-    out << "  cross-validated with it off: " << figures(c.offMean) << "\n";
-    out << "  worst trial: " << c.worstTrial << ", on/off = " << num(c.worstRatio, 3) << "; mean objective "
-        << (c.improvesMean ? "lower" : "not lower") << " with it on => "
-        << (c.passes ? "passes: may be on by default" : "fails: off by default") << "\n\n";
+  // The rule for the data-adaptive components first: it decides which points remain.
+  const RuleOutcome rule = applyComponentRule(table, grid);
+  for (std::size_t r = 0; r < rule.rounds.size(); ++r) {
+    out << "data-adaptive components, round " << (r + 1) << " (rule: on by default only if, cross-validated with the\n"
+        << "rest of the grid searched, it lowers the mean objective and worsens no trial's inclination or total\n"
+        << "by more than 10 %; cross-validated means incl. / total / drift)\n";
+    for (const ComponentCheck& c : rule.rounds[r]) {
+      out << "  " << pad(c.option, 22, false) << " on:" << figures(c.onMean) << "   off:" << figures(c.offMean)
+          << "   worst trial " << c.worstTrial << " on/off " << num(c.worstRatio, 3) << ", mean "
+          << (c.improvesMean ? "better" : "not better") << " => " << (c.passes ? "passes" : "fails") << "\n";
+    }
+    if (r < rule.fixedOff.size()) out << "  => " << rule.fixedOff[r] << " fixed off; the rest checked again\n";
+    out << "\n";
   }
 
-  std::vector<bool> all(n, true);
-  const std::size_t chosen = selectPoint(table, all, {});
+  auto writeFolds = [&](const std::vector<CvFold>& folds) {
+    out << pad("trial", w, false) << pad("cross-validated: incl.", 22, true) << pad("total", 7, true)
+        << pad("drift", 8, true) << "   | fixed defaults: incl.  total   drift | setting chosen on the other trials\n";
+    for (const CvFold& f : folds) {
+      out << pad(table.trials[f.trial], w, false) << pad("", 8, true) << figures(f.score) << "   |" << pad("", 16, true)
+          << figures(table.fixed[f.trial]) << " | " << describePoint(table.points[f.point]) << "\n";
+    }
+    out << pad("mean of " + std::to_string(n) + " trials", w, false) << pad("", 8, true)
+        << figures(vrmetric::summarize(scoresOf(folds))) << "   |" << pad("", 16, true)
+        << figures(vrmetric::summarize(table.fixed)) << " | (drift: mean of |per-trial drift|)\n\n";
+  };
+  out << "cross-validated figures, components that failed the rule fixed off";
+  for (const std::string& o : rule.fixedOff) out << " (" << o << ")";
+  out << ":\n";
+  writeFolds(leaveOneTrialOut(table, rule.allowedPoint));
+  if (!rule.fixedOff.empty()) {
+    const vrmetric::Summary all = vrmetric::summarize(scoresOf(leaveOneTrialOut(table)));
+    out << "for comparison, cross-validated over the whole grid (the rule not applied):" << figures(all) << "\n\n";
+  }
+
+  std::vector<bool> every(n, true);
+  const std::size_t chosen = selectPoint(table, every, rule.allowedPoint);
   std::vector<vrmetric::TrialScore> col;
   for (std::size_t t = 0; t < n; ++t) col.push_back(table.scores[t][chosen]);
-  out << "the same search on all " << n << " trials chooses: " << describePoint(table.points[chosen]) << "\n"
+  out << "the same search on all " << n << " trials (rule applied) chooses: " << describePoint(table.points[chosen]) << "\n"
       << "  its figures on these trials (training figures, not a validation):" << figures(vrmetric::summarize(col)) << "\n";
 }
 

@@ -174,8 +174,20 @@ void HeadTracker::applySensitivity(const Scalar rateRadPerS[3]) {
   Scalar e[3];
   sensitivity_.apply(rateRadPerS, e);
   const Scalar s = 0.5f * blockS_;
-  const Scalar hx = e[0] * s, hy = e[1] * s, hz = e[2] * s;
   const Scalar w = q_.q[0], x = q_.q[1], y = q_.q[2], z = q_.q[3];
+  if (!(settings_.sensitivityHeading > 0.5f)) {
+    // Tilt part only: q ⊗ (1, h) = (1, R·h) ⊗ q, keeping the horizontal world components of R·h.
+    Scalar rows[6];
+    headtracker::horizontalRows(q_, rows);
+    const Scalar gx = (rows[0] * e[0] + rows[1] * e[1] + rows[2] * e[2]) * s;
+    const Scalar gz = (rows[3] * e[0] + rows[4] * e[1] + rows[5] * e[2]) * s;
+    q_.q[0] = w - gx * x - gz * z;
+    q_.q[1] = x + gx * w - gz * y;
+    q_.q[2] = y + gz * x - gx * z;
+    q_.q[3] = z + gz * w + gx * y;
+    return;
+  }
+  const Scalar hx = e[0] * s, hy = e[1] * s, hz = e[2] * s;
   q_.q[0] = w - x * hx - y * hy - z * hz;
   q_.q[1] = x + w * hx + y * hz - z * hy;
   q_.q[2] = y + w * hy - x * hz + z * hx;

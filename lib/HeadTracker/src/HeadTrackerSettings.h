@@ -1,5 +1,8 @@
 // Parameters of the HeadTracker, with units. The defaults are the recommended values (see
-// docs/head-tracker.md for what each one does and how they were chosen).
+// docs/head-tracker.md for what each one does and how they were chosen). tauAccS,
+// tauSensitivityS, sensitivityHeading and tauBiasMotionS were chosen by vrduino-eval
+// --cross-validate (its declared grid, the rule for data-adaptive components, then the search on
+// all trials); the others are physical or carried over from the first version.
 //
 // Every gain is a time constant in seconds, so the filter behaves the same at any sample rate.
 #ifndef VRDUINO_HEAD_TRACKER_SETTINGS_H
@@ -11,7 +14,7 @@ struct HeadTrackerSettings {
   // --- tilt correction -----------------------------------------------------------------------
   // Time constant of the low-pass filter on the world-frame accelerometer, in motion (s). The tilt
   // follows gravity with this time constant; linear acceleration shorter than it is averaged out.
-  Scalar tauAccS = 1.5f;
+  Scalar tauAccS = 2.0f;
   // The same while the board is at rest (s): no linear acceleration, so gravity can be trusted more.
   Scalar tauAccRestS = 1.5f;
   // Expected magnitude of gravity (m/s²) and the largest deviation of |acc| from it that a sample
@@ -44,7 +47,7 @@ struct HeadTrackerSettings {
   // In motion the bias follows what the tilt correction says with this time constant (s); only the
   // components perpendicular to gravity are seen at any instant, the rest as the board turns.
   // 0 disables the estimation in motion.
-  Scalar tauBiasMotionS = 300.0f;
+  Scalar tauBiasMotionS = 0.0f;
   // Largest bias the estimator accepts (deg/s per axis); rest is not detected while the
   // low-pass-filtered gyro exceeds it on some axis.
   Scalar biasClipDps = 5.0f;
@@ -58,6 +61,10 @@ struct HeadTrackerSettings {
   Scalar sensitivityMinRateDps = 30.0f;
   // Largest scale error and largest cross-axis term accepted (fractions; MPU-9250: ±3 %, ±2 %).
   Scalar sensitivityScaleClip = 0.03f;
+  // 1: the sensitivity correction (learnt or set) turns the orientation in full; 0: only its
+  // horizontal world components are applied (the tilt part), and the heading is the gyro's alone.
+  // The learning sees only the horizontal drift either way.
+  Scalar sensitivityHeading = 0.0f;
   Scalar sensitivityCrossClip = 0.02f;
 
   // --- bookkeeping ---------------------------------------------------------------------------
