@@ -317,7 +317,9 @@ bool finiteUnit(const Quaternion& q) {
     if (!std::isfinite(c)) return false;
     n2 += D(c) * D(c);
   }
-  return std::fabs(n2 - 1.0) < 1e-4;
+  // The gyro step does not correct the length per sample; renormalise() does once per block. At the
+  // gyro's full range (1990 °/s, the clip) and 1 ms steps a 10-sample block grows |q|² by 3·10⁻³.
+  return std::fabs(n2 - 1.0) < 4e-3;
 }
 
 TEST(HeadTracker, DegenerateInputNeverGivesNaN) {

@@ -17,6 +17,7 @@ namespace {
 const Scalar kMinAccSquared = 1e-6f;   // (1 mm/s²)²: below this the accelerometer gives no direction
 const Scalar kStartupMinS = 0.005f;    // shortest tilt time constant of the start-up ramp, s
 const Scalar kMaxBlockTurnRad = 0.5f;  // largest mean turn per block the accelerometer mean is corrected for
+const Scalar kLongStepS = 0.005f;      // time steps this long or longer: q is normalised after the gyro step
 }  // namespace
 
 HeadTracker::HeadTracker(const HeadTrackerSettings& settings)
@@ -66,19 +67,18 @@ void HeadTracker::integrateGyro(const Scalar g[3], Scalar dt) {
   const Scalar* b = bias_.bias();
   const Scalar s = 0.5f * vrmath::kRadPerDeg * dt;  // half angle per deg/s
   const Scalar hx = (g[0] - b[0]) * s, hy = (g[1] - b[1]) * s, hz = (g[2] - b[2]) * s;
-  const Scalar h2 = hx * hx + hy * hy + hz * hz;
   // q ← q · (1, h), first order in the half angle h. For a unit q this has squared length
-  // 1 + |h|², so scaling by 1 − |h|²/2 keeps it unit to second order (the Newton step of
-  // renormalise() follows once per block). Steps beyond about 10° (only with absurd rates or
-  // time steps) are renormalised at once.
-  const bool small = h2 < 0.01f;
-  const Scalar k = small ? 1.0f - 0.5f * h2 : 1.0f;
+  // 1 + |h|²; the length is not corrected per sample (that would cost 11 float operations), but
+  // once per block by the Newton step of renormalise(): a block of 10 samples at 1 kHz turning at
+  // the gyro's full 2000 °/s grows it by 3·10⁻³, and the step leaves 10⁻⁵ (then 10⁻¹⁰). A rotation does not
+  // depend on the length of q. Long steps (kLongStepS and more, i.e. below 200 Hz, or absurd
+  // time steps) are normalised at once.
   const Scalar w = q_.q[0], x = q_.q[1], y = q_.q[2], z = q_.q[3];
-  q_.q[0] = k * (w - x * hx - y * hy - z * hz);
-  q_.q[1] = k * (x + w * hx + y * hz - z * hy);
-  q_.q[2] = k * (y + w * hy - x * hz + z * hx);
-  q_.q[3] = k * (z + w * hz + x * hy - y * hx);
-  if (!small) q_.normalize();
+  q_.q[0] = w - x * hx - y * hy - z * hz;
+  q_.q[1] = x + w * hx + y * hz - z * hy;
+  q_.q[2] = y + w * hy - x * hz + z * hx;
+  q_.q[3] = z + w * hz + x * hy - y * hx;
+  if (!(dt < kLongStepS)) q_.normalize();
 }
 
 void HeadTracker::renormalise() {
@@ -105,8 +105,11 @@ Scalar HeadTracker::tiltInverseTau() const {
 }
 
 void HeadTracker::update(const Scalar gyrDps[3], const Scalar accMps2[3], Scalar deltaT) {
-  if (!isFinite(deltaT) || deltaT < 0.0f) return;
-  if (deltaT > settings_.maxDeltaTS) deltaT = settings_.maxDeltaTS;
+  // The comparisons of this per-sample path are on the floats' bits (see floatBits): integer
+  // compares instead of soft-float calls on the Teensy 3.2. A negative deltaT has the sign bit set.
+  const uint32_t dtBits = headtracker::floatBits(deltaT);
+  if (!isFinite(deltaT) || dtBits >= 0x80000000u) return;
+  if (dtBits > headtracker::floatBits(settings_.maxDeltaTS)) deltaT = settings_.maxDeltaTS;
   const bool gyrOk = allFinite3(gyrDps);
   const bool accOk = allFinite3(accMps2);
   const Scalar acc2 = accOk ? dot3(accMps2, accMps2) : 0.0f;
@@ -135,7 +138,9 @@ void HeadTracker::update(const Scalar gyrDps[3], const Scalar accMps2[3], Scalar
   }
   // Gravity: the sample in world coordinates, summed over the block; the low-pass filter and the
   // correction run once per block (slowStep), which at time constants of seconds is the same.
-  if (accFinite && acc2 >= accMin2_ && acc2 <= accMax2_ && !anyAtOrBeyond(accMps2, settings_.accSaturationMps2)) {
+  const uint32_t acc2Bits = headtracker::floatBits(acc2);  // acc2 ≥ 0
+  if (accFinite && acc2Bits >= headtracker::floatBits(accMin2_) && acc2Bits <= headtracker::floatBits(accMax2_) &&
+      !anyAtOrBeyond(accMps2, settings_.accSaturationMps2)) {
     // Summed in sensor coordinates; slowStep() rotates the block mean into the world once.
     for (int i = 0; i < 3; ++i) accSensorSum_[i] += accMps2[i];
     ++accCount_;
@@ -143,7 +148,7 @@ void HeadTracker::update(const Scalar gyrDps[3], const Scalar accMps2[3], Scalar
   if (gyrOk && accFinite) rest_.add(gyrDps, accMps2, acc2);
   blockS_ += deltaT;
   ++blockSamples_;
-  if (blockS_ >= settings_.slowPeriodS) slowStep();
+  if (headtracker::floatBits(blockS_) >= headtracker::floatBits(settings_.slowPeriodS)) slowStep();  // both ≥ 0
 }
 
 void HeadTracker::accelerometerBlockMeanWorld(const Scalar* rateRadPerS, Scalar out[3]) const {

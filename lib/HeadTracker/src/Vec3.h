@@ -17,6 +17,13 @@ inline uint32_t absBits(Scalar v) {
   return u & 0x7fffffffu;
 }
 inline bool isFinite(Scalar v) { return absBits(v) < 0x7f800000u; }  // false for NaN and ±inf
+// The raw bits (sign included): for a ≥ 0 finite and b ≥ 0, bits(a) < bits(b) ⇔ a < b, and a
+// negative a (sign bit set) compares above every non-negative b.
+inline uint32_t floatBits(Scalar v) {
+  uint32_t u;
+  memcpy(&u, &v, sizeof u);
+  return u;
+}
 // True if some |v[i]| ≥ limit (limit ≥ 0), or v[i] is NaN.
 inline bool anyAtOrBeyond(const Scalar v[3], Scalar limit) {
   const uint32_t l = absBits(limit);
