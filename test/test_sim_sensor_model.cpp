@@ -161,3 +161,56 @@ TEST(SensorModel, SameSeedSameNumbersAndResetReplays) {
     EXPECT_EQ(a.measure(i * 0.001, kZero, kGravityY).gyr_dps[1], first[static_cast<size_t>(i)]);
   }
 }
+
+TEST(SensorModelStress, BiasRampMisalignmentAndVibrationAreWhatTheSettingsSay) {
+  SensorModelSettings s = SensorModelSettings::ideal();
+  s.gyroBiasRampDpsPerS[0] = 0.01;
+  s.gyroBiasRampDpsPerS[1] = -0.02;
+  SensorModel ramp(s);
+  const double zero[3] = {0, 0, 0}, g[3] = {0, 9.80665, 0};
+  EXPECT_NEAR(ramp.measure(5.0, zero, g).gyr_dps[0], 0.0, 1e-12);  // the ramp starts at the first sample
+  const PhysicalSample later = ramp.measure(15.0, zero, g);
+  EXPECT_NEAR(later.gyr_dps[0], 0.1, 1e-9);
+  EXPECT_NEAR(later.gyr_dps[1], -0.2, 1e-9);
+
+  // 0.5° about z: a rate about x shows up on y by sin(0.5°) of it (ω − θ × ω).
+  s = SensorModelSettings::ideal();
+  s.gyroMisalignmentDeg[2] = 0.5;
+  SensorModel turned(s);
+  const double aboutX[3] = {100, 0, 0};
+  const PhysicalSample m = turned.measure(0.0, aboutX, g);
+  EXPECT_NEAR(m.gyr_dps[1], -100 * 0.5 * 3.14159265358979 / 180, 1e-9);
+  EXPECT_NEAR(m.gyr_dps[0], 100, 1e-9);
+
+  // Vibration: amplitude A at the set frequency, on the accelerometer only.
+  s = SensorModelSettings::ideal();
+  s.vibrationMps2 = 2.0;
+  s.vibrationHz = 40.0;
+  SensorModel shaken(s);
+  double peak = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const PhysicalSample v = shaken.measure(i * 1e-4, zero, g);
+    peak = std::max(peak, std::fabs(v.acc_mps2[0]));
+    EXPECT_EQ(v.gyr_dps[0], 0.0);
+  }
+  EXPECT_NEAR(peak, 2.0, 0.01);
+}
+
+TEST(SyntheticMotionStress, WobbleKeepsTheBoardMovingWithItsExactRate) {
+  SyntheticMotionSettings s;
+  s.wobbleDeg = 20.0;
+  const SyntheticMotion motion(s);
+  // Never at rest after the initial rest, even in the script's rest breaks.
+  for (double t = s.initialRestS + 0.5; t < 200.0; t += 0.25) ASSERT_FALSE(motion.at(t).atRest) << t;
+  EXPECT_TRUE(motion.at(1.0).atRest);
+  // The rate is the derivative of the orientation: q(t + h) ≈ q(t) ⊗ exp(ω h / 2).
+  const double t = 40.0, h = 1e-5;
+  const MotionState a = motion.at(t), b = motion.at(t + h);
+  const double qc[4] = {a.q[0], -a.q[1], -a.q[2], -a.q[3]};
+  // body-frame difference: a⁻¹ ⊗ b ≈ (1, ω h / 2)
+  const double d[4] = {qc[0] * b.q[0] - qc[1] * b.q[1] - qc[2] * b.q[2] - qc[3] * b.q[3],
+                       qc[0] * b.q[1] + qc[1] * b.q[0] + qc[2] * b.q[3] - qc[3] * b.q[2],
+                       qc[0] * b.q[2] - qc[1] * b.q[3] + qc[2] * b.q[0] + qc[3] * b.q[1],
+                       qc[0] * b.q[3] + qc[1] * b.q[2] - qc[2] * b.q[1] + qc[3] * b.q[0]};
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(2.0 * d[i + 1] / h * 180.0 / 3.14159265358979, a.gyr_dps[i], 0.01);
+}

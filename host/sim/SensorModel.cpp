@@ -1,5 +1,7 @@
 #include "SensorModel.h"
 
+#include "SimMath.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -69,6 +71,7 @@ PhysicalSample SensorModel::measure(double t_s, const double gyrTrueDps[3],
   if (!started_) {
     started_ = true;
     lastT_ = t_s;
+    firstT_ = t_s;
   }
   const double dt = std::max(0.0, t_s - lastT_);
   lastT_ = std::max(lastT_, t_s);
@@ -80,13 +83,24 @@ PhysicalSample SensorModel::measure(double t_s, const double gyrTrueDps[3],
   const double gyrLsb = gyroLsbDps(), accLsb = accelLsbMps2();
   PhysicalSample out;
   out.temperature_c = settings_.temperatureC;
+  // Misalignment: ω − θ × ω (θ small, radians).
+  const double th[3] = {settings_.gyroMisalignmentDeg[0] * simmath::kDegToRad, settings_.gyroMisalignmentDeg[1] * simmath::kDegToRad,
+                        settings_.gyroMisalignmentDeg[2] * simmath::kDegToRad};
+  const double* w = gyrTrueDps;
+  const double gyrSeen[3] = {w[0] - (th[1] * w[2] - th[2] * w[1]), w[1] - (th[2] * w[0] - th[0] * w[2]),
+                             w[2] - (th[0] * w[1] - th[1] * w[0])};
+  const double since = t_s - firstT_;
   for (int i = 0; i < 3; ++i) {
     gyrWalk_[i] += settings_.gyroBiasRandomWalkDpsPerSqrtS * sq * n[i];
     accWalk_[i] += settings_.accelBiasRandomWalkMps2PerSqrtS * sq * n[3 + i];
-    const double g = settings_.gyroScale[i] * gyrTrueDps[i] + settings_.gyroBiasDps[i] +
-                     gyrWalk_[i] + gyrStd * n[6 + i];
+    const double g = settings_.gyroScale[i] * gyrSeen[i] + settings_.gyroBiasDps[i] +
+                     settings_.gyroBiasRampDpsPerS[i] * since + gyrWalk_[i] + gyrStd * n[6 + i];
+    const double vibration =
+        settings_.vibrationMps2 != 0.0
+            ? settings_.vibrationMps2 * std::sin(2.0 * simmath::kPi * settings_.vibrationHz * t_s + 2.1 * i)
+            : 0.0;
     const double a = settings_.accelScale[i] * accTrueMps2[i] + settings_.accelBiasMps2[i] +
-                     accWalk_[i] + accStd * n[9 + i];
+                     accWalk_[i] + accStd * n[9 + i] + vibration;
     out.gyr_dps[i] = shape(g, gyrLsb);
     out.acc_mps2[i] = shape(a, accLsb);
   }

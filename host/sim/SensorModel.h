@@ -33,6 +33,16 @@ struct SensorModelSettings {
   // Scale factors (datasheet sensitivity tolerance ±3 %).
   double gyroScale[3] = {1.004, 0.997, 1.002};
   double accelScale[3] = {0.998, 1.003, 1.001};
+  // Stress conditions (all off by default; vrduino-synth's stress options, docs/head-tracker.md):
+  // a temperature-like linear bias ramp, deg/s per second from the first sample;
+  double gyroBiasRampDpsPerS[3] = {0, 0, 0};
+  // gyro axes misaligned against the body (and accelerometer) axes by this small rotation vector
+  // (deg): the gyro measures R(θ)ᵀ·ω ≈ ω − θ × ω;
+  double gyroMisalignmentDeg[3] = {0, 0, 0};
+  // vibration: a sinusoidal specific force of this amplitude (m/s²) and frequency (Hz), phases
+  // 0, 2.1, 4.2 rad on the three axes.
+  double vibrationMps2 = 0.0;
+  double vibrationHz = 40.0;
   mpu9250::GyroRange gyroRange = mpu9250::kGyro2000Dps;  // for quantisation and saturation
   mpu9250::AccelRange accelRange = mpu9250::kAccel8G;
   bool quantize = true;   // round to the range's LSB
@@ -80,6 +90,7 @@ class SensorModel {
   double gyrWalk_[3] = {0, 0, 0};
   double accWalk_[3] = {0, 0, 0};
   bool started_ = false;
+  double firstT_ = 0;
   double lastT_ = 0;
 };
 

@@ -149,6 +149,17 @@ MotionState SyntheticMotion::at(double t_s) const {
     accel[mv.channel] += mv.delta * stepD2(u) / (mv.durationS * mv.durationS);
   }
 
+  if (settings_.wobbleDeg != 0.0 && t_s > settings_.initialRestS) {
+    const double tau = t_s - settings_.initialRestS, a = settings_.wobbleDeg;
+    const double amp[3] = {a, 0.5 * a, 0.4 * a}, w[3] = {0.9, 0.61, 0.37};  // deg, rad/s
+    const Channel ch[3] = {kYaw, kPitch, kRoll};
+    for (int i = 0; i < 3; ++i) {
+      value[ch[i]] += amp[i] * std::sin(w[i] * tau);
+      rate[ch[i]] += amp[i] * w[i] * std::cos(w[i] * tau);
+    }
+    m.atRest = false;
+  }
+
   using namespace simmath;
   m.yawDeg = value[kYaw];
   m.pitchDeg = value[kPitch];

@@ -42,6 +42,10 @@ struct SyntheticMotionSettings {
   // The pose at rest (the constant part of the angles), degrees.
   double restYawDeg = 0.0, restPitchDeg = 6.0, restRollDeg = -3.0;
   bool loop = true;  // at() repeats the script with period periodS(); otherwise it rests at the end
+  // Amplitude of a slow continuous wobble added after the initial rest (degrees; 0: none): yaw
+  // A·sin(0.9 τ), pitch 0.5A·sin(0.61 τ), roll 0.4A·sin(0.37 τ) for τ = t − initialRestS, never
+  // repeating the script's rests, so the board is never still: long motion without rest.
+  double wobbleDeg = 0.0;
 };
 
 class SyntheticMotion {

@@ -34,7 +34,17 @@ const char* const kUsage =
     "  --seed N           sensor-model seed (default 1)\n"
     "  --script NAME      'full' (default for --out) or 'short' (default for --header)\n"
     "  --speed X          play the moves X times faster (default 1)\n"
-    "  --ideal            a perfect sensor: no noise, bias, scale error, quantisation or range\n"
+    "  --ideal            a perfect sensor: no noise, bias, scale error, quantisation or range\n"    "\n"
+    "Stress conditions (for docs/head-tracker.md's stress table; scripts/stress-table.sh):\n"
+    "  --gyro-bias-walk X     gyro bias random walk, deg/s per sqrt(s) (default 0.002)\n"
+    "  --gyro-bias-ramp X     temperature-like bias ramp, deg/s per s (+X, -X, +X on x, y, z)\n"
+    "  --gyro-scale-error F   per-axis gyro scale error, fraction (+F, -F, +F; e.g. 0.03)\n"
+    "  --misalignment-deg X   gyro axes turned by X deg about each axis against the accelerometer\n"
+    "  --acc-bias X           accelerometer bias, m/s^2 (+X, -X, +X)\n"
+    "  --vibration-mps2 A     sinusoidal vibration of the specific force, m/s^2 amplitude\n"
+    "  --vibration-hz F       its frequency (default 40 Hz)\n"
+    "  --wobble-deg A         never at rest after the initial rest: a slow wobble of A deg (yaw)\n"
+    "                         on top of the script\n"
     "  --help             show this text\n";
 
 bool parseDouble(const char* text, double& value) {
@@ -64,6 +74,10 @@ int main(int argc, char** argv) {
   double duration = -1, rate = -1, speed = 1;
   unsigned long seed = 1;
   bool ideal = false;
+  // Stress options: NaN = not given.
+  const double unset = std::nan("");
+  double biasWalk = unset, biasRamp = unset, scaleError = unset, misalign = unset, accBias = unset,
+         vibration = unset, vibrationHz = unset, wobble = unset;
   std::string regenerate = "build/vrduino-synth";
 
   for (int i = 1; i < argc; ++i) {
@@ -103,6 +117,27 @@ int main(int argc, char** argv) {
           return usageError("--speed must be a number > 0 (at most 100)");
       }
       if (arg != "--header" && arg != "--out") regenerate += " " + arg + " " + v;
+    } else if (arg == "--gyro-bias-walk" || arg == "--gyro-bias-ramp" || arg == "--gyro-scale-error" ||
+               arg == "--misalignment-deg" || arg == "--acc-bias" || arg == "--vibration-mps2" ||
+               arg == "--vibration-hz" || arg == "--wobble-deg") {
+      if (!value(v)) return usageError(arg + " needs a value");
+      double x = 0;
+      if (!parseDouble(v, x) || std::fabs(x) > 1000.0) return usageError(arg + " must be a number (|x| <= 1000)");
+      if (arg == "--gyro-bias-walk") biasWalk = x;
+      if (arg == "--gyro-bias-ramp") biasRamp = x;
+      if (arg == "--gyro-scale-error") {
+        if (std::fabs(x) >= 0.5) return usageError("--gyro-scale-error is a fraction below 0.5");
+        scaleError = x;
+      }
+      if (arg == "--misalignment-deg") misalign = x;
+      if (arg == "--acc-bias") accBias = x;
+      if (arg == "--vibration-mps2") vibration = x;
+      if (arg == "--vibration-hz") {
+        if (!(x > 0)) return usageError("--vibration-hz must be > 0");
+        vibrationHz = x;
+      }
+      if (arg == "--wobble-deg") wobble = x;
+      regenerate += " " + arg + " " + v;
     } else {
       return usageError("unknown argument '" + arg + "'");
     }
@@ -113,12 +148,23 @@ int main(int argc, char** argv) {
 
   SensorModelSettings sensor = ideal ? SensorModelSettings::ideal() : SensorModelSettings();
   sensor.seed = static_cast<uint32_t>(seed);
+  const double sign[3] = {1.0, -1.0, 1.0};
+  if (!std::isnan(biasWalk)) sensor.gyroBiasRandomWalkDpsPerSqrtS = biasWalk;
+  for (int i = 0; i < 3; ++i) {
+    if (!std::isnan(biasRamp)) sensor.gyroBiasRampDpsPerS[i] = sign[i] * biasRamp;
+    if (!std::isnan(scaleError)) sensor.gyroScale[i] = 1.0 + sign[i] * scaleError;
+    if (!std::isnan(misalign)) sensor.gyroMisalignmentDeg[i] = misalign;
+    if (!std::isnan(accBias)) sensor.accelBiasMps2[i] = sign[i] * accBias;
+  }
+  if (!std::isnan(vibration)) sensor.vibrationMps2 = vibration;
+  if (!std::isnan(vibrationHz)) sensor.vibrationHz = vibrationHz;
 
   auto motionFor = [&](MotionScript defaultScript) {
     SyntheticMotionSettings m;
     m.script = script.empty() ? defaultScript : (script == "short" ? MotionScript::kShort
                                                                    : MotionScript::kFull);
     m.speedScale = speed;
+    if (!std::isnan(wobble)) m.wobbleDeg = wobble;
     return m;
   };
 
