@@ -147,6 +147,7 @@ TEST(Resample, DecimationAveragesAndUpsamplingHoldsTheGyro) {
   EXPECT_EQ(half.samples[5].t, rec.samples[11].t);
   EXPECT_NEAR(half.samples[5].gyr[1], 0.5 * (rec.samples[10].gyr[1] + rec.samples[11].gyr[1]), 1e-12);
   EXPECT_EQ(half.samples[5].truth[0], rec.samples[11].truth[0]);
+  EXPECT_EQ(half.samples[5].acc[2], rec.samples[11].acc[2]);
   const vrrec::Recording up = vreval::resampleRecording(rec, 1000.0);
   EXPECT_NEAR(up.sampleRateHz(), 1000.0, 1e-9);
   EXPECT_NEAR(static_cast<double>(up.samples.size()), 5.0 * static_cast<double>(rec.samples.size()), 5.0);

@@ -379,3 +379,18 @@ TEST(HeadTracker, SetGyroBiasIsUsedAndKeptByReset) {
 }
 
 }  // namespace
+
+TEST(HeadTracker, LongTimeStepsIntegrateAConstantRateToThirdOrder) {
+  // 600 °/s about the vertical for 2 s at 95 Hz (10.5 ms steps, 6.3° per step): the first-order
+  // step would lose ⅔·|h|³ per step, 0.6 °/s here, which no tilt correction sees. Steps of 5 ms and
+  // more use the constant-rate step to third order.
+  for (double rateHz : {95.0, 1000.0}) {
+    HeadTracker tracker;
+    Board board(rateHz);
+    board.rest(tracker, 3.0);
+    const double spin[3] = {0.0, 600.0, 0.0};
+    const int n = static_cast<int>(std::lround(2.0 / board.dt));
+    for (int i = 0; i < n; ++i) board.step(tracker, spin);
+    EXPECT_LT(angleDeg(mul(fromTracker(tracker.orientation()), conj(board.truth))), 0.05) << rateHz << " Hz";
+  }
+}

@@ -32,15 +32,11 @@ vrrec::Recording decimate(const vrrec::Recording& in, std::size_t n, double rate
   const std::size_t blocks = in.samples.size() / n;
   out.samples.reserve(blocks);
   for (std::size_t b = 0; b < blocks; ++b) {
-    vrrec::RecordingSample s = in.samples[b * n + n - 1];  // time, mag, truth, scored of the last
+    vrrec::RecordingSample s = in.samples[b * n + n - 1];  // time, acc, mag, truth, scored of the last
     for (int a = 0; a < 3; ++a) {
-      double g = 0.0, acc = 0.0;
-      for (std::size_t k = 0; k < n; ++k) {
-        g += in.samples[b * n + k].gyr[a];
-        acc += in.samples[b * n + k].acc[a];
-      }
+      double g = 0.0;
+      for (std::size_t k = 0; k < n; ++k) g += in.samples[b * n + k].gyr[a];
       s.gyr[a] = g / static_cast<double>(n);
-      s.acc[a] = acc / static_cast<double>(n);
     }
     out.samples.push_back(s);
   }

@@ -74,11 +74,24 @@ void HeadTracker::integrateGyro(const Scalar g[3], Scalar dt) {
   // depend on the length of q. Long steps (kLongStepS and more, i.e. below 200 Hz, or absurd
   // time steps) are normalised at once.
   const Scalar w = q_.q[0], x = q_.q[1], y = q_.q[2], z = q_.q[3];
-  q_.q[0] = w - x * hx - y * hy - z * hz;
-  q_.q[1] = x + w * hx + y * hz - z * hy;
-  q_.q[2] = y + w * hy - x * hz + z * hx;
-  q_.q[3] = z + w * hz + x * hy - y * hx;
-  if (!(dt < kLongStepS)) q_.normalize();
+  if (headtracker::floatBits(dt) < headtracker::floatBits(kLongStepS)) {  // dt ≥ 0 here
+    q_.q[0] = w - x * hx - y * hy - z * hz;
+    q_.q[1] = x + w * hx + y * hz - z * hy;
+    q_.q[2] = y + w * hy - x * hz + z * hx;
+    q_.q[3] = z + w * hz + x * hy - y * hx;
+    return;
+  }
+  // Long steps (below 200 Hz, where there is more time per sample): the exact step for a constant
+  // rate, q ⊗ (cos|h|, h·sin|h|/|h|), to third order in |h| (the first-order step's angle error,
+  // ⅔·|h|³ per step, would be 0.6 °/s at 600 °/s and 95 Hz), then normalised.
+  const Scalar h2 = hx * hx + hy * hy + hz * hz;
+  const Scalar c = 1.0f - 0.5f * h2, k = 1.0f - h2 * (1.0f / 6.0f);
+  const Scalar ax = k * hx, ay = k * hy, az = k * hz;
+  q_.q[0] = c * w - x * ax - y * ay - z * az;
+  q_.q[1] = c * x + w * ax + y * az - z * ay;
+  q_.q[2] = c * y + w * ay - x * az + z * ax;
+  q_.q[3] = c * z + w * az + x * ay - y * ax;
+  q_.normalize();
 }
 
 void HeadTracker::renormalise() {
