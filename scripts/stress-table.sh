@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The synthetic stress set of docs/head-tracker.md: vrduino-synth recordings with known truth, one
-# per stress condition, scored by vrduino-eval (recommended filter at its defaults, and without the
-# scale estimation for comparison). Writes the recordings to a temporary folder, deleted after.
+# per stress condition, scored by vrduino-eval (recommended filter at its defaults, with the board's
+# start-up calibration, and with the bias estimation in motion). Recordings go to a temporary folder,
+# deleted after.
 #   scripts/stress-table.sh [BUILD_DIR] [--duration S] [--rate HZ]
 # Needs build/vrduino-synth and build/vrduino-eval
 # (cmake --build build --target vrduino-synth vrduino-eval).
@@ -11,7 +12,7 @@ duration=180
 rate=1000
 while [ $# -gt 0 ]; do
   case "$1" in
-    --help|-h) sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --help|-h) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     --duration) duration="${2:?--duration needs a value}"; shift 2 ;;
     --rate) rate="${2:?--rate needs a value}"; shift 2 ;;
     -*) echo "stress-table.sh: unknown option $1 (see --help)" >&2; exit 2 ;;

@@ -5,8 +5,10 @@
 //  - It starts level at once: the first usable accelerometer sample sets the tilt (heading 0).
 //  - Tilt follows gravity low-pass-filtered in the world frame (TiltCorrector); samples with an
 //    implausible magnitude or a saturated axis are left out.
-//  - The gyro bias is estimated all the time (GyroBiasEstimator): quickly while RestDetector says
-//    the board is at rest, slowly from the tilt corrections in motion.
+//  - The gyro bias is estimated (GyroBiasEstimator) while RestDetector says the board is at rest,
+//    and optionally, slowly, from the tilt corrections in motion (tauBiasMotionS; off by default).
+//  - The gyro's common scale error is learnt in motion (GyroSensitivityEstimator) and, by default,
+//    corrects the tilt only (sensitivityHeading).
 // All gains are time constants in seconds (HeadTrackerSettings), so the result hardly depends on
 // the sample rate. See docs/head-tracker.md.
 #ifndef VRDUINO_HEAD_TRACKER_H
