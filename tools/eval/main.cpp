@@ -42,6 +42,7 @@ const char* const kUsage =
     "  --resample HZ     resample every recording first: a lower rate must be the recording's divided by a\n"
     "                    whole number (block means; 285.7 Hz -> 142.9 or 95.2), a higher one is made by\n"
     "                    holding the gyro and interpolating the accelerometer and the truth (e.g. 1000)\n"
+    "  --help            this text\n"
     "\n"
     "Cross-validation (one filter, default recommended):\n"
     "  --cross-validate  leave one trial out: every point of a small grid of settings is run once on every\n"
@@ -50,11 +51,8 @@ const char* const kUsage =
     "                    cross-validated figures next to the fixed defaults' (filter options given on the\n"
     "                    command line change the defaults and the base of every point), their means, the\n"
     "                    rule check of each data-adaptive component and the point chosen on all trials\n"
-    "  --grid OPT=V,...  replace the declared grid by these axes (repeat for more axes). Declared grid of\n"
-    "                    recommended: tau_acc_s {1,1.5,2,3} x acc_rejection_mps2 {0,0.5,1,2} x\n"
-    "                    tau_sensitivity_s {0,10} x tau_bias_motion_s {0,300}\n"
+    "  --grid OPT=V,...  replace the declared grid (below) by these axes (repeat for more axes)\n"
     "  --cv-table        also print the figures of every grid point on every trial\n"
-    "  --help            this text\n"
     "\n"
     "Exit status: 0 on success, 1 for a bad recording (the message names file, line and column),\n"
     "2 for a bad command line.\n\n";
@@ -189,7 +187,14 @@ int run(int argc, char** argv) {
   while (args.next()) {
     const std::string& arg = args.arg();
     if (arg == "--help" || arg == "-h") {
-      std::cout << kUsage << vrfilters::describeFilters();
+      std::cout << kUsage << "Declared cross-validation grid of recommended (* = data-adaptive, off = 0):\n  ";
+      const vreval::Grid grid = vreval::recommendedGrid();
+      for (std::size_t a = 0; a < grid.axes.size(); ++a) {
+        std::cout << (a ? " x " : "") << grid.axes[a].option << (grid.axes[a].adaptive ? "*" : "") << " {";
+        for (std::size_t v = 0; v < grid.axes[a].values.size(); ++v) std::cout << (v ? "," : "") << grid.axes[a].values[v];
+        std::cout << "}";
+      }
+      std::cout << "\n\n" << vrfilters::describeFilters();
       return 0;
     } else if (arg == "--filter") {
       for (const std::string& s : split(args.value(), ',')) specs.push_back(s);
