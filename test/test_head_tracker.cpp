@@ -115,7 +115,7 @@ TEST(HeadTracker, ConvergesFromAWrongTiltWithItsTimeConstant) {
   const double tau = D(s.tauAccS);
   HeadTracker tracker(s);
   Board board(500.0);
-  board.rest(tracker, 1.0);
+  board.rest(tracker, 1.0 + tau);  // past the start-up ramp (tauAccS)
   board.truth = fromAxisAngle(20.0, 0.0, 0.0, 1.0);
   auto expected = [&](double t) { return 20.0 * (1.0 + t / tau) * std::exp(-t / tau); };
   board.rest(tracker, 0.2 * tau);
@@ -188,7 +188,8 @@ TEST(HeadTracker, LearnsAnInjectedGyroBiasAtRestQuickly) {
 
 TEST(HeadTracker, LearnsAnInjectedGyroBiasInMotionSlowly) {
   HeadTrackerSettings s;
-  s.tauBiasMotionS = 20.0;
+  s.tauBiasMotionS = 20.0;    // on (off by default since the cross-validation)
+  s.tauAccS = 1.5f;           // the tilt loop the 8·τ expectation was written for (default 2 s)
   HeadTracker tracker(s);
   Board board(285.714, 5);
   board.gyroNoiseDps = 0.1;
@@ -316,7 +317,9 @@ bool finiteUnit(const Quaternion& q) {
     if (!std::isfinite(c)) return false;
     n2 += D(c) * D(c);
   }
-  return std::fabs(n2 - 1.0) < 1e-4;
+  // The gyro step does not correct the length per sample; renormalise() does once per block. At the
+  // gyro's full range (1990 °/s, the clip) and 1 ms steps a 10-sample block grows |q|² by 3·10⁻³.
+  return std::fabs(n2 - 1.0) < 4e-3;
 }
 
 TEST(HeadTracker, DegenerateInputNeverGivesNaN) {
@@ -376,3 +379,18 @@ TEST(HeadTracker, SetGyroBiasIsUsedAndKeptByReset) {
 }
 
 }  // namespace
+
+TEST(HeadTracker, LongTimeStepsIntegrateAConstantRateToThirdOrder) {
+  // 600 °/s about the vertical for 2 s at 95 Hz (10.5 ms steps, 6.3° per step): the first-order
+  // step would lose ⅔·|h|³ per step, 0.6 °/s here, which no tilt correction sees. Steps of 5 ms and
+  // more use the constant-rate step to third order.
+  for (double rateHz : {95.0, 1000.0}) {
+    HeadTracker tracker;
+    Board board(rateHz);
+    board.rest(tracker, 3.0);
+    const double spin[3] = {0.0, 600.0, 0.0};
+    const int n = static_cast<int>(std::lround(2.0 / board.dt));
+    for (int i = 0; i < n; ++i) board.step(tracker, spin);
+    EXPECT_LT(angleDeg(mul(fromTracker(tracker.orientation()), conj(board.truth))), 0.05) << rateHz << " Hz";
+  }
+}
