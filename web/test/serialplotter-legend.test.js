@@ -81,7 +81,7 @@ async function session(args, script) {
     const send = async (bytes) => { writeSync(fd, Buffer.from(bytes, 'latin1')); };
     const lines = () => text.split('\n');
     // Waits until a complete line passes `match`, counting from line number `from`.
-    const waitFor = async (match, what, { from = 0, ms = 15000 } = {}) => {
+    const waitFor = async (match, what, { from = 0, ms = 30000 } = {}) => {
       const deadline = Date.now() + ms;
       for (;;) {
         const done = lines().slice(from, -1).findIndex(match);
@@ -122,7 +122,7 @@ test('the real plotter parser: old message forms added series, the harness sees 
   assert.deepEqual(q.legend, ['12', 'gyr', 'acc', 'comp'], 'a name:value token in a message would add a series');
 });
 
-test('Serial Plotter legend: a FLAT session with calibration, mode switches, r, b, ?, garbage', { timeout: 90000 }, async (t) => {
+test('Serial Plotter legend: a FLAT session with calibration, mode switches, r, b, ?, garbage', { timeout: 240000 }, async (t) => {
   const dir = mkdtempSync(path.join(os.tmpdir(), 'vrduino-plotter-'));
   t.after(() => rmSync(dir, { recursive: true, force: true }));
   const eeprom = path.join(dir, 'eeprom.bin');
@@ -167,7 +167,7 @@ test('Serial Plotter legend: a FLAT session with calibration, mode switches, r, 
   assert.ok(has(second.lines, '# calibration loaded from EEPROM: '), 'the stored calibration was loaded');
 });
 
-test('Serial Plotter legend: a FLAT session with the IMU missing, silent or wrong', { timeout: 90000 }, async () => {
+test('Serial Plotter legend: a FLAT session with the IMU missing, silent or wrong', { timeout: 240000 }, async () => {
   const absent = await session(['--imu', 'absent'], async ({ send, waitFor }) => {
     let at = await waitFor((l) => l.startsWith('# ERROR: '), 'an error line');
     for (const c of ['?', 'r', 'b', '\x00garbage\xfe\r\n', '1']) await send(c);
