@@ -80,18 +80,27 @@ async function session(args, script) {
     });
     const send = async (bytes) => { writeSync(fd, Buffer.from(bytes, 'latin1')); };
     const lines = () => text.split('\n');
-    // Waits until a complete line passes `match`, counting from line number `from`.
-    const waitFor = async (match, what, { from = 0, ms = 30000 } = {}) => {
+    // Waits until `done()` gives a value other than null; `what` names it in the error.
+    const waitUntil = async (done, what, ms = 30000) => {
       const deadline = Date.now() + ms;
       for (;;) {
-        const done = lines().slice(from, -1).findIndex(match);
-        if (done >= 0) return from + done + 1;
+        const value = done();
+        if (value !== null) return value;
         if (Date.now() > deadline) throw new Error(`no ${what} within ${ms} ms; board said:\n${text.slice(-1500)}`);
         await new Promise((r) => setTimeout(r, 20));
       }
     };
+    // Waits until a complete line passes `match`, counting from line number `from`; returns the
+    // number of the line after it.
+    const waitFor = (match, what, { from = 0 } = {}) => waitUntil(() => {
+      const done = lines().slice(from, -1).findIndex(match);
+      return done >= 0 ? from + done + 1 : null;
+    }, what);
+    // Waits until `n` complete FLAT lines have arrived.
+    const waitForFlatLines = (n) => waitUntil(
+      () => (lines().slice(0, -1).filter((l) => l.startsWith('FLAT ')).length >= n ? true : null), `${n} FLAT lines`);
     const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-    await script({ send, waitFor, sleep, count: () => lines().length - 1 });
+    await script({ send, waitFor, waitForFlatLines, sleep, count: () => lines().length - 1 });
   } finally {
     stream?.destroy();
     sim.stop();
@@ -157,9 +166,10 @@ test('Serial Plotter legend: a FLAT session with calibration, mode switches, r, 
 
   // Next power-up: the stored calibration is loaded; then the synthetic head motion starts (after
   // 3 s at rest) and a calibration asked for meanwhile is rejected.
-  const second = await session(['--motion', 'short', '--eeprom', eeprom], async ({ send, waitFor, sleep }) => {
+  const second = await session(['--motion', 'short', '--eeprom', eeprom], async ({ send, waitFor, waitForFlatLines }) => {
     const at = await waitFor((l) => l.startsWith('# calibration done'), 'start-up calibration');
-    await sleep(2500);
+    // 100 FLAT lines per second of board time: after the 330th the motion (from 3 s on) has begun.
+    await waitForFlatLines(330);
     await send('b');
     await waitFor((l) => l.startsWith('# WARNING: board moved during calibration'), 'a rejected calibration', { from: at });
   });
