@@ -80,18 +80,27 @@ async function session(args, script) {
     });
     const send = async (bytes) => { writeSync(fd, Buffer.from(bytes, 'latin1')); };
     const lines = () => text.split('\n');
-    // Waits until a complete line passes `match`, counting from line number `from`.
-    const waitFor = async (match, what, { from = 0, ms = 15000 } = {}) => {
+    // Waits until `done()` gives a value other than null; `what` names it in the error.
+    const waitUntil = async (done, what, ms = 30000) => {
       const deadline = Date.now() + ms;
       for (;;) {
-        const done = lines().slice(from, -1).findIndex(match);
-        if (done >= 0) return from + done + 1;
+        const value = done();
+        if (value !== null) return value;
         if (Date.now() > deadline) throw new Error(`no ${what} within ${ms} ms; board said:\n${text.slice(-1500)}`);
         await new Promise((r) => setTimeout(r, 20));
       }
     };
+    // Waits until a complete line passes `match`, counting from line number `from`; returns the
+    // number of the line after it.
+    const waitFor = (match, what, { from = 0 } = {}) => waitUntil(() => {
+      const done = lines().slice(from, -1).findIndex(match);
+      return done >= 0 ? from + done + 1 : null;
+    }, what);
+    // Waits until `n` complete FLAT lines have arrived.
+    const waitForFlatLines = (n) => waitUntil(
+      () => (lines().slice(0, -1).filter((l) => l.startsWith('FLAT ')).length >= n ? true : null), `${n} FLAT lines`);
     const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-    await script({ send, waitFor, sleep, count: () => lines().length - 1 });
+    await script({ send, waitFor, waitForFlatLines, sleep, count: () => lines().length - 1 });
   } finally {
     stream?.destroy();
     sim.stop();
@@ -122,7 +131,7 @@ test('the real plotter parser: old message forms added series, the harness sees 
   assert.deepEqual(q.legend, ['12', 'gyr', 'acc', 'comp'], 'a name:value token in a message would add a series');
 });
 
-test('Serial Plotter legend: a FLAT session with calibration, mode switches, r, b, ?, garbage', { timeout: 90000 }, async (t) => {
+test('Serial Plotter legend: a FLAT session with calibration, mode switches, r, b, ?, garbage', { timeout: 240000 }, async (t) => {
   const dir = mkdtempSync(path.join(os.tmpdir(), 'vrduino-plotter-'));
   t.after(() => rmSync(dir, { recursive: true, force: true }));
   const eeprom = path.join(dir, 'eeprom.bin');
@@ -157,9 +166,10 @@ test('Serial Plotter legend: a FLAT session with calibration, mode switches, r, 
 
   // Next power-up: the stored calibration is loaded; then the synthetic head motion starts (after
   // 3 s at rest) and a calibration asked for meanwhile is rejected.
-  const second = await session(['--motion', 'short', '--eeprom', eeprom], async ({ send, waitFor, sleep }) => {
+  const second = await session(['--motion', 'short', '--eeprom', eeprom], async ({ send, waitFor, waitForFlatLines }) => {
     const at = await waitFor((l) => l.startsWith('# calibration done'), 'start-up calibration');
-    await sleep(2500);
+    // 100 FLAT lines per second of board time: after the 330th the motion (from 3 s on) has begun.
+    await waitForFlatLines(330);
     await send('b');
     await waitFor((l) => l.startsWith('# WARNING: board moved during calibration'), 'a rejected calibration', { from: at });
   });
@@ -167,7 +177,7 @@ test('Serial Plotter legend: a FLAT session with calibration, mode switches, r, 
   assert.ok(has(second.lines, '# calibration loaded from EEPROM: '), 'the stored calibration was loaded');
 });
 
-test('Serial Plotter legend: a FLAT session with the IMU missing, silent or wrong', { timeout: 90000 }, async () => {
+test('Serial Plotter legend: a FLAT session with the IMU missing, silent or wrong', { timeout: 240000 }, async () => {
   const absent = await session(['--imu', 'absent'], async ({ send, waitFor }) => {
     let at = await waitFor((l) => l.startsWith('# ERROR: '), 'an error line');
     for (const c of ['?', 'r', 'b', '\x00garbage\xfe\r\n', '1']) await send(c);
