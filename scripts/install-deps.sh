@@ -4,25 +4,28 @@
 #   host      compilers, CMake, GoogleTest, Google Benchmark, Eigen, GLM
 #   firmware  the arm-none-eabi cross toolchain and qemu-system-arm (target builds and benchmarks)
 #   web       Node.js packages of web/ (npm ci), Chromium and socat (browser tests)
+#   fuzz      clang 14 and its libFuzzer runtime (libclang-rt-14-dev): scripts/fuzz.sh
 #   run       what scripts/start.sh needs: host plus the Node.js packages
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 want=${1:-all}
-case "$want" in host|firmware|web|run|all) ;; -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
-  *) echo "install-deps: unknown part '$want' (host, firmware, web, run or all)" >&2; exit 2 ;; esac
+case "$want" in host|firmware|web|fuzz|run|all) ;; -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
+  *) echo "install-deps: unknown part '$want' (host, firmware, web, fuzz, run or all)" >&2; exit 2 ;; esac
 
 host_pkgs="cmake g++ make libgtest-dev libgmock-dev libbenchmark-dev libeigen3-dev libglm-dev"
 firmware_pkgs="gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm"
 web_pkgs="chromium socat"
+fuzz_pkgs="clang-14 libclang-rt-14-dev"
 
 pkgs=""
 case "$want" in
   host) pkgs="$host_pkgs" ;;
   firmware) pkgs="$host_pkgs $firmware_pkgs" ;;
   web) pkgs="$web_pkgs" ;;
+  fuzz) pkgs="$fuzz_pkgs" ;;
   run) pkgs="$host_pkgs" ;;
-  all) pkgs="$host_pkgs $firmware_pkgs $web_pkgs" ;;
+  all) pkgs="$host_pkgs $firmware_pkgs $web_pkgs $fuzz_pkgs" ;;
 esac
 command -v node >/dev/null 2>&1 || pkgs="$pkgs nodejs"
 # Debian's nodejs 18 ships npm separately; NodeSource's nodejs 20 brings its own.

@@ -3,9 +3,10 @@
 #   1. installs what is missing (scripts/install-deps.sh all),
 #   2. host build + unit/integration tests (ctest),
 #   3. the same suite under AddressSanitizer + UndefinedBehaviorSanitizer,
-#   4. the Teensy 3.2 / 4.0 firmware cross-build (sizes, no double-precision routines),
-#   5. builds the benchmarks (they are run by hand: see docs/performance.md),
-#   6. the web tests: node unit tests and the end-to-end browser tests.
+#   4. a short libFuzzer run (5 s per target, their checked-in corpora first: scripts/fuzz.sh),
+#   5. the Teensy 3.2 / 4.0 firmware cross-build (sizes, no double-precision routines),
+#   6. builds the benchmarks (they are run by hand: see docs/performance.md),
+#   7. the web tests: node unit tests and the end-to-end browser tests.
 # Usage: scripts/test-all.sh [--no-sanitize]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,7 +15,7 @@ sanitize=1
 for arg in "$@"; do
   case "$arg" in
     --no-sanitize) sanitize=0 ;;
-    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
     *) echo "test-all: unknown option '$arg'" >&2; exit 2 ;;
   esac
 done
@@ -38,6 +39,9 @@ if [ "$sanitize" -eq 1 ]; then
   cmake --build build-asan -j"$jobs"
   ctest --test-dir build-asan --output-on-failure -j"$jobs"
 fi
+
+step "fuzzing (libFuzzer, 5 s per target; the long run: scripts/fuzz.sh --minutes N)"
+scripts/fuzz.sh --seconds 5
 
 if [ -f firmware/CMakeLists.txt ]; then
   step "firmware for Teensy 3.2 and 4.0"

@@ -69,9 +69,10 @@ void HeadTracker::integrateGyro(const Scalar g[3], Scalar dt) {
   const Scalar h2 = hx * hx + hy * hy + hz * hz;
   // q ← q · (1, h), first order in the half angle h. For a unit q this has squared length
   // 1 + |h|², so scaling by 1 − |h|²/2 keeps it unit to second order (the Newton step of
-  // renormalise() follows once per block). Steps beyond about 10° (only with absurd rates or
-  // time steps) are renormalised at once.
-  const bool small = h2 < 0.01f;
+  // renormalise() follows once per block). That leaves a length error of about ¾|h|⁴ per step;
+  // steps beyond about 3.6° (|h|² ≥ 1e-3: above 3600 °/s at 1 kHz, 360 °/s at 100 Hz) are
+  // renormalised at once, so that even a block of such steps stays unit within 1e-4.
+  const bool small = h2 < 1e-3f;
   const Scalar k = small ? 1.0f - 0.5f * h2 : 1.0f;
   const Scalar w = q_.q[0], x = q_.q[1], y = q_.q[2], z = q_.q[3];
   q_.q[0] = k * (w - x * hx - y * hy - z * hz);
@@ -83,8 +84,9 @@ void HeadTracker::integrateGyro(const Scalar g[3], Scalar dt) {
 
 void HeadTracker::renormalise() {
   const Scalar n2 = q_.dot(q_);
-  if (n2 > 0.9f && n2 < 1.1f) {
-    // One Newton step for 1/sqrt(n2) about 1: relative error below (1 − n2)².
+  if (n2 > 0.98f && n2 < 1.02f) {
+    // One Newton step for 1/sqrt(n2) about 1: relative error below (1 − n2)², under 4e-4 here.
+    // (From 0.9 it left the length 1.5e-3 short: found by fuzz_trackers after an absurd block.)
     const Scalar k = 1.5f - 0.5f * n2;
     for (Scalar& c : q_.q) c *= k;
   } else {

@@ -73,7 +73,10 @@ bool integrateGyroFast(Quaternion& q, const Scalar gyr[3], Scalar deltaT) {
 
 Scalar computeFlatlandRollGyr(Scalar flatlandRollGyrPrev, const Scalar gyr[3], Scalar deltaT) {
   if (!isFinite(gyr[2]) || !validStep(deltaT)) return flatlandRollGyrPrev;
-  return flatlandRollGyrPrev + gyr[2] * deltaT;
+  // An absurd rate (e.g. 3e38 deg/s) would overflow the angle to infinity (and the complementary
+  // filter to nan): such a sample is ignored like a non-finite one (found by fuzz_trackers).
+  const Scalar next = flatlandRollGyrPrev + gyr[2] * deltaT;
+  return isFinite(next) ? next : flatlandRollGyrPrev;
 }
 
 Scalar computeFlatlandRollAcc(const Scalar acc[3]) {

@@ -1,0 +1,114 @@
+// libFuzzer target: the trackers' update functions (OrientationTracker's course filters and the
+// recommended HeadTracker) on samples made from the input: raw float bits (NaN, infinity,
+// denormals, 3.4e38) or values from a table of extremes, time steps from 0 µs to a whole uint32_t
+// wrap, and resets. After every sample every output must be finite and every quaternion a unit
+// rotation: the estimate may be wrong for absurd input, but never garbage.
+#include <cstdint>
+#include <cstring>
+
+#include "FuzzCheck.h"
+#include "HeadTracker.h"
+#include "OrientationTracker.h"
+#include "ScriptedImu.h"
+#include "SettableClock.h"
+
+namespace {
+
+struct Reader {
+  const uint8_t* p;
+  size_t n;
+  bool get(void* out, size_t k) {
+    if (n < k) return false;
+    std::memcpy(out, p, k);
+    p += k;
+    n -= k;
+    return true;
+  }
+};
+
+const float kExtremes[] = {0.0f, -0.0f, 1e-45f, 1e-30f, 1.0f, -1.0f, 9.81f, -9.81f, 2000.0f, -2000.0f, 1e20f,
+                           -1e20f, 3.4e38f, -3.4e38f, 1e38f, INFINITY, -INFINITY, NAN};
+
+float nextValue(Reader& r) {
+  uint8_t mode = 0;
+  if (!r.get(&mode, 1)) return 0.0f;
+  if (mode < 128) {  // a value from the table of extremes, scaled a little
+    return kExtremes[mode % (sizeof kExtremes / sizeof kExtremes[0])] * (1.0f + static_cast<float>(mode / 18) * 0.25f);
+  }
+  float v = 0.0f;
+  r.get(&v, sizeof v);  // raw bits: any float
+  return v;
+}
+
+uint32_t nextStepUs(Reader& r) {
+  uint8_t mode = 0;
+  if (!r.get(&mode, 1)) return 1000;
+  switch (mode % 8) {
+    case 0: return 0;
+    case 1: return 1;
+    case 2: return 0xFFFFFFFFu;        // one µs short of a full wrap: a step "backwards"
+    case 3: return 0x80000000u;        // half the counter
+    case 4: {
+      uint32_t v = 0;
+      r.get(&v, sizeof v);
+      return v;
+    }
+    default: return 1000u * (mode / 8u + 1u);  // 1 .. 32 ms
+  }
+}
+
+void checkOutputs(const OrientationTracker& t, const HeadTracker& h) {
+  FUZZ_CHECK(isUnitRotation(t.getQuaternionGyr()), "QG %g %g %g %g", t.getQuaternionGyr().q[0],
+             t.getQuaternionGyr().q[1], t.getQuaternionGyr().q[2], t.getQuaternionGyr().q[3]);
+  FUZZ_CHECK(isUnitRotation(t.getQuaternionComp()), "QC %g %g %g %g", t.getQuaternionComp().q[0],
+             t.getQuaternionComp().q[1], t.getQuaternionComp().q[2], t.getQuaternionComp().q[3]);
+  FUZZ_CHECK(isUnitRotation(h.orientation()), "QH %g %g %g %g", h.orientation().q[0], h.orientation().q[1],
+             h.orientation().q[2], h.orientation().q[3]);
+  FUZZ_CHECK(std::isfinite(t.getFlatlandRollGyr()) && std::isfinite(t.getFlatlandRollAcc()) &&
+                 std::isfinite(t.getFlatlandRollComp()),
+             "flatland %g %g %g", t.getFlatlandRollGyr(), t.getFlatlandRollAcc(), t.getFlatlandRollComp());
+  for (int i = 0; i < 3; ++i) FUZZ_CHECK(std::isfinite(t.getEulerAcc()[i]), "euler[%d] %g", i, t.getEulerAcc()[i]);
+  FUZZ_CHECK(std::isfinite(t.getDeltaT()) && t.getDeltaT() >= 0.0f, "deltaT %g", t.getDeltaT());
+  Scalar bias[3];
+  h.gyroBias(bias);
+  for (int i = 0; i < 3; ++i) FUZZ_CHECK(std::isfinite(bias[i]), "head gyro bias[%d] %g", i, bias[i]);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  Reader r{data, size};
+  uint8_t setup = 0;
+  r.get(&setup, 1);
+  uint32_t startUs = 0;
+  r.get(&startUs, sizeof startUs);  // e.g. just before the wrap
+  const Scalar alpha = static_cast<Scalar>(setup % 11) / 10.0f;
+  ScriptedImu imu;
+  SettableClock clock(startUs);
+  OrientationTracker tracker(imu, clock, alpha);
+  HeadTracker head;
+  if (setup & 0x80) {
+    Scalar bias[3] = {nextValue(r), nextValue(r), nextValue(r)};
+    tracker.setImuBias(bias);  // non-finite is refused
+    head.setGyroBias(bias);
+  }
+  for (int step = 0; step < 400 && r.n > 0; ++step) {
+    ImuSample s{};
+    for (int i = 0; i < 3; ++i) s.gyr[i] = nextValue(r);
+    for (int i = 0; i < 3; ++i) s.acc[i] = nextValue(r);
+    imu.add(s);
+    clock.advance(nextStepUs(r));
+    if (tracker.updateImuVariables()) tracker.updateOrientation();
+    // HeadTracker gets the same sample with a time step of its own (any float, also negative).
+    const Scalar dt = (step % 3 == 0) ? nextValue(r) : tracker.getDeltaT();
+    head.update(s.gyr, s.acc, dt);
+    checkOutputs(tracker, head);
+    uint8_t control = 0;
+    if (r.get(&control, 1)) {
+      if (control == 0xF0) tracker.resetOrientation();
+      if (control == 0xF1) head.reset();
+      if (control == 0xF2) tracker.resetTime();
+    }
+  }
+  return 0;
+}
