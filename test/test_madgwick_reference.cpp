@@ -98,3 +98,20 @@ TEST(MadgwickImu, GainSetsTheConvergenceRate) {
 }
 
 }  // namespace
+
+// A rate near the float limit (within the range a recording may hold) overflowed the normalisation:
+// vrduino-replay --filter madgwick wrote a row 0,0,0,0. Such a sample is skipped now.
+TEST(MadgwickImu, AnOverflowingRateLeavesAUnitQuaternion) {
+  MadgwickImu f(0.033f);
+  const Scalar acc[3] = {0.0f, 0.0f, 9.81f};
+  const Scalar slow[3] = {10.0f, 0.0f, 0.0f};
+  for (int i = 0; i < 10; ++i) f.update(slow, acc, 0.01f);
+  const Quaternion before = f.orientation();
+  const Scalar huge[3] = {3.0e38f, -3.0e38f, 0.0f};
+  f.update(huge, acc, 0.01f);
+  const Quaternion after = f.orientation();
+  EXPECT_NEAR(after.length(), 1.0f, 1e-5f);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(after.q[i], before.q[i]) << i;
+  f.update(slow, acc, 0.01f);
+  EXPECT_NEAR(f.orientation().length(), 1.0f, 1e-5f);
+}

@@ -41,7 +41,11 @@ void MadgwickImu::update(const Scalar gyrDps[3], const Scalar acc[3], Scalar dt)
   q_.q[2] = y + dy * dt;
   q_.q[3] = z + dz * dt;
   const Scalar n2 = q_.dot(q_);
-  if (n2 > 0.0f) {
+  if (!(n2 - n2 == 0.0f)) {
+    // Overflowed (a rate near the float limit, e.g. 3e38 deg/s): normalising would give a zero or
+    // nan quaternion, so the sample is skipped.
+    q_ = Quaternion(w, x, y, z);
+  } else if (n2 > 0.0f) {
     const Scalar inv = 1.0f / sqrtf(n2);
     for (Scalar& c : q_.q) c *= inv;
   } else {
