@@ -1,6 +1,9 @@
 // The register-level simulated MPU-9250 itself: reset, data-ready, conversion, timing, faults.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <cstring>
+
 #include "SimClock.h"
 #include "SimulatedMpu9250.h"
 
@@ -197,4 +200,47 @@ TEST(SimulatedMpu9250, Faults) {
   c.clock.advanceUs(10000);
   EXPECT_EQ(c.status() & 1, 0);
   EXPECT_EQ(c.chip.samplesTaken(), 0u);
+}
+
+// A constant source gives identical frames (the driver's frozen-IMU case); with dither every gyro
+// and accelerometer word is within ±1 LSB of the undithered one, changes from frame to frame, and
+// averages to it. The temperature word is left alone; saturated words stay within int16.
+TEST(SimulatedMpu9250, DitherAddsAtMostOneLsbAndBreaksIdenticalFrames) {
+  for (const bool dither : {false, true}) {
+    Chip c;
+    c.enableDataReady();
+    ASSERT_TRUE(c.chip.writeRegister(0x68, 0x1A, 0x01));
+    ASSERT_TRUE(c.chip.writeRegister(0x68, 0x1B, 0x18));  // ±2000 °/s: 16.4 LSB per °/s
+    c.chip.setDither(dither, 7);
+    EXPECT_EQ(c.chip.dither(), dither);
+    c.source.value.gyr_dps[0] = 30.0;     // 492 LSB
+    c.source.value.gyr_dps[2] = 5000.0;   // saturated: 32767
+    c.source.value.acc_mps2[1] = 9.80665; // 1 g at ±2 g: 16384 LSB
+    int identical = 0, longestIdentical = 0;
+    int16_t firstTemp = 0;
+    double sumGyrX = 0.0;
+    uint8_t previous[14] = {};
+    const int frames = 2000;
+    for (int i = 0; i < frames; ++i) {
+      c.clock.advanceUs(1000);
+      uint8_t d[15];
+      ASSERT_TRUE(c.chip.readRegisters(0x68, 0x3A, d, 15));
+      const int16_t gx = wordAt(d + 9), gz = wordAt(d + 13), ay = wordAt(d + 3), temp = wordAt(d + 7);
+      EXPECT_LE(std::abs(gx - 492), dither ? 1 : 0);
+      EXPECT_LE(std::abs(ay - 16384), dither ? 1 : 0);
+      EXPECT_GE(gz, 32766);
+      if (i == 0) firstTemp = temp;
+      EXPECT_EQ(temp, firstTemp);
+      sumGyrX += gx;
+      identical = i > 0 && std::memcmp(previous, d + 1, 14) == 0 ? identical + 1 : 0;
+      if (identical > longestIdentical) longestIdentical = identical;
+      std::memcpy(previous, d + 1, 14);
+    }
+    if (dither) {
+      EXPECT_LT(longestIdentical, 5) << "dithered frames must not repeat for long";
+      EXPECT_NEAR(sumGyrX / frames, 492.0, 0.1);
+    } else {
+      EXPECT_EQ(longestIdentical, frames - 1);
+    }
+  }
 }
