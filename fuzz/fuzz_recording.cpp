@@ -8,6 +8,7 @@
 #include <cfloat>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "FuzzCheck.h"
@@ -15,13 +16,19 @@
 
 namespace {
 
-std::string tempFile() {
-  static std::string path;
-  if (path.empty()) {
+// The file the reader reads: one per process, removed at exit.
+struct TempFile {
+  std::string path;
+  TempFile() {
     const char* dir = std::getenv("TMPDIR");
     path = std::string(dir ? dir : "/tmp") + "/vrduino-fuzz-recording-" + std::to_string(getpid()) + ".csv";
   }
-  return path;
+  ~TempFile() { std::remove(path.c_str()); }
+};
+
+const std::string& tempFile() {
+  static TempFile file;
+  return file.path;
 }
 
 void checkRecording(const vrrec::Recording& r) {
