@@ -18,6 +18,10 @@ const Scalar kMinAccSquared = 1e-6f;   // (1 mm/s²)²: below this the accelerom
 const Scalar kStartupMinS = 0.005f;    // shortest tilt time constant of the start-up ramp, s
 const Scalar kMaxBlockTurnRad = 0.5f;  // largest mean turn per block the accelerometer mean is corrected for
 const Scalar kLongStepS = 0.005f;      // time steps this long or longer: q is normalised after the gyro step
+// Half-angle steps this large on some axis are normalised at once: 0.02 rad is 2,292 °/s at 1 kHz
+// (beyond the MPU-9250's ±2000 °/s), 573 °/s at 250 Hz; ten of them grow the squared length by at
+// most 1.2 %, inside the range of the per-block Newton step.
+const Scalar kLargeHalfAngleRad = 0.02f;
 }  // namespace
 
 HeadTracker::HeadTracker(const HeadTrackerSettings& settings)
@@ -74,11 +78,16 @@ void HeadTracker::integrateGyro(const Scalar g[3], Scalar dt) {
   // depend on the length of q. Long steps (kLongStepS and more, i.e. below 200 Hz, or absurd
   // time steps) are normalised at once.
   const Scalar w = q_.q[0], x = q_.q[1], y = q_.q[2], z = q_.q[3];
-  if (headtracker::floatBits(dt) < headtracker::floatBits(kLongStepS)) {  // dt ≥ 0 here
+  const Scalar h[3] = {hx, hy, hz};
+  const bool large = headtracker::anyAtOrBeyond(h, kLargeHalfAngleRad);
+  if (large || headtracker::floatBits(dt) < headtracker::floatBits(kLongStepS)) {  // dt ≥ 0 here
     q_.q[0] = w - x * hx - y * hy - z * hz;
     q_.q[1] = x + w * hx + y * hz - z * hy;
     q_.q[2] = y + w * hy - x * hz + z * hx;
     q_.q[3] = z + w * hz + x * hy - y * hx;
+    // A step this large (beyond the gyro's range at 1 kHz, or absurd input) would take the length
+    // out of the per-block Newton step's range, or overflow within a block: normalised at once.
+    if (large) q_.normalize();
     return;
   }
   // Long steps (below 200 Hz, where there is more time per sample): the exact step for a constant
@@ -94,15 +103,28 @@ void HeadTracker::integrateGyro(const Scalar g[3], Scalar dt) {
   q_.normalize();
 }
 
-void HeadTracker::renormalise() {
-  const Scalar n2 = q_.dot(q_);
-  if (n2 > 0.9f && n2 < 1.1f) {
-    // One Newton step for 1/sqrt(n2) about 1: relative error below (1 − n2)².
+namespace {
+// Brings a quaternion near unit length back to it: one Newton step for 1/sqrt(n2) about 1 (relative
+// error below (1 − n2)², under 4e-4 in the range taken; from 0.9 it left the length 1.5e-3 short,
+// found by fuzz_trackers after an absurd block), or the exact way when far from it (never in
+// normal operation).
+void makeUnit(Quaternion& q) {
+  const Scalar n2 = q.dot(q);
+  if (n2 > 0.98f && n2 < 1.02f) {
     const Scalar k = 1.5f - 0.5f * n2;
-    for (Scalar& c : q_.q) c *= k;
+    for (Scalar& c : q.q) c *= k;
   } else {
-    q_.normalize();  // far from unit length (never in normal operation): the exact way
+    q.normalize();
   }
+}
+}  // namespace
+
+void HeadTracker::renormalise() { makeUnit(q_); }
+
+Quaternion HeadTracker::orientation() const {
+  Quaternion q = q_;
+  makeUnit(q);
+  return q;
 }
 
 Scalar HeadTracker::tiltInverseTau() const {

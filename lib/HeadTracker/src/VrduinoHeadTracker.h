@@ -39,8 +39,9 @@ class HeadTracker {
   void update(const Scalar gyrDps[3], const Scalar accMps2[3], Scalar deltaT);
 
   // The orientation, mapping sensor coordinates to the y-up world (identity before the first
-  // usable accelerometer sample).
-  const Quaternion& orientation() const { return q_; }
+  // usable accelerometer sample), of unit length. (The state itself is brought back to unit
+  // length once per block, not per sample: see integrateGyro; the copy returned here is.)
+  Quaternion orientation() const;
 
   // Sets the gyro sensitivity error estimate Ê (row-major, clamped to the settings' limits), e.g.
   // from a previous session or a calibration: true rate = (I + Ê)·measured.

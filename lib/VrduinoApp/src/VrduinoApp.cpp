@@ -35,7 +35,7 @@ VrduinoApp::VrduinoApp(ImuDevice& imu, Clock& clock, ByteStream& serial, ByteSto
   tracker_.setAlphaIntervalUs(settings.alphaImuFilterIntervalUs);
 }
 
-const Quaternion& VrduinoApp::headOrientation() const {
+Quaternion VrduinoApp::headOrientation() const {
   return head_.orientation();
 }
 

@@ -55,7 +55,7 @@ class VrduinoApp {
   bool calibrating() const { return calibration_.running(); }
   const CalibrationValues& calibration() const { return calib_; }  // the values in use
   const OrientationTracker& tracker() const { return tracker_; }
-  const Quaternion& headOrientation() const;                    // QH
+  Quaternion headOrientation() const;                    // QH
   uint32_t readsPerSecond() const { return readsPerSecond_; }   // the latest nReads/sec
   uint32_t samplesFiltered() const { return samplesFiltered_; } // since setup()
   uint32_t selfTestPasses() const { return testPassed_; }
