@@ -56,7 +56,7 @@ async function waitUntil(pred, ms, what) {
 
 test('message format: one line is itself, several are joined by \\n and split back in order', () => {
   assert.equal(joinLines(['QC 1 0 0 0']), 'QC 1 0 0 0');
-  const lines = [headLine(1), '# mode 7 HEAD', headLine(2)];
+  const lines = [headLine(1), '# mode: 7 HEAD', headLine(2)];
   assert.equal(joinLines(lines), lines.join('\n'));
   assert.deepEqual(splitMessage(joinLines(lines)), lines);
   assert.deepEqual(splitMessage('QC 1 0 0 0'), ['QC 1 0 0 0']);

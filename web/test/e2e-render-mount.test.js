@@ -96,13 +96,13 @@ const views = (page) => page.evaluate(() => ({ ...window.vrduinoRender.views }))
 // Waits until the HUD matches (a single read could fall in a scheduling stall of a busy machine).
 const hudMatches = (page, re) => until(page, ([src, flags]) => new RegExp(src, flags).test(document.getElementById('hud').textContent),
   [re.source, re.flags], `HUD matches ${re}`);
-const modeAcks = () => tap.messages.filter((m) => /^# mode \d/.test(m));
+const modeAcks = () => tap.messages.filter((m) => /^# mode:? \d/.test(m));
 
 test('render page, default URL: HEAD asked for in the start-up mode, QC followed when chosen, course mounting', { skip }, async () => {
   const page = await browser.newPage();
   await page.goto(`${server.base}/render.html`);
   // The virtual board starts in INFO (its start-up mode): the page asks for HEAD, once.
-  await tap.next((m) => m === '# mode 7 HEAD', 20000, 'the page asked for HEAD lines');
+  await tap.next((m) => m === '# mode: 7 HEAD', 20000, 'the page asked for HEAD lines');
   await until(page, () => window.vrduinoRender.pose.sample?.line === 'HEAD' && window.vrduinoRender.samples > 50, null, 'HEAD lines followed');
   await hudMatches(page, /following QH of HEAD lines · prediction on/);
   await hudMatches(page, /mount: front of the HMD, facing forward \(the course\)/);
@@ -111,7 +111,7 @@ test('render page, default URL: HEAD asked for in the start-up mode, QC followed
 
   // The user chooses QC (as the handout says: send 5), here from another client of the bridge.
   const acksBefore = modeAcks().length;
-  const qcAck = tap.next((m) => m === '# mode 5 QC', 20000, 'QC acknowledged');
+  const qcAck = tap.next((m) => m === '# mode: 5 QC', 20000, 'QC acknowledged');
   tap.send('5');
   await qcAck;
   await until(page, () => window.vrduinoRender.pose.sample?.line === 'QC', null, 'QC lines followed');
@@ -120,7 +120,7 @@ test('render page, default URL: HEAD asked for in the start-up mode, QC followed
   assert.ok(await page.evaluate((n) => window.vrduinoRender.samples > n + 50, startSamples), 'the view keeps following QC lines');
   await hudMatches(page, /following QC lines \(QH chosen but not streamed\) · prediction off: QC lines carry no time or rate/);
   assertViews(await views(page), LOOKING_DOWN, 'QC, front mount');
-  assert.deepEqual(modeAcks().slice(acksBefore), ['# mode 5 QC'], 'the page did not switch the mode back');
+  assert.deepEqual(modeAcks().slice(acksBefore), ['# mode: 5 QC'], 'the page did not switch the mode back');
 
   // Re-centring resets the heading only: looking 20° down stays looking 20° down.
   await page.keyboard.press('r');
@@ -134,7 +134,7 @@ test('render page, default URL: HEAD asked for in the start-up mode, QC followed
   await fresh.goto(`${server.base}/render.html`);
   await until(fresh, () => window.vrduinoRender.pose.sample?.line === 'QC' && window.vrduinoRender.samples > 20, null, 'QC followed on a fresh page');
   await fresh.waitForTimeout(2500);
-  assert.deepEqual(modeAcks().slice(acksBefore), ['# mode 5 QC'], 'a fresh page left the QC mode alone');
+  assert.deepEqual(modeAcks().slice(acksBefore), ['# mode: 5 QC'], 'a fresh page left the QC mode alone');
   assertViews(await views(fresh), LOOKING_DOWN, 'fresh page, QC');
   assert.deepEqual(fresh.errors, []);
   await fresh.close();
