@@ -6,7 +6,9 @@ import { parseOptions, UsageError, USAGE } from './lib/options.js';
 import { SerialLink } from './lib/serial-link.js';
 import { WsHub } from './lib/ws-hub.js';
 import { createStaticServer } from './lib/static-server.js';
-import { Recorder } from './lib/recorder.js';
+import { Recorder, explainWriteError } from './lib/recorder.js';
+import { AccessPolicy } from './lib/access.js';
+import { ThrottledLog } from './lib/throttled-log.js';
 import { SimLauncher } from './lib/sim-launcher.js';
 import { attachTerminal } from './lib/terminal.js';
 import { Bridge } from './lib/bridge.js';
@@ -45,8 +47,10 @@ async function main() {
       options.sim = true;
     }
   }
+  const refusals = new ThrottledLog(log);
+  let exitCode = 0; // set to 1 by faults the user must hear about again at exit
   if (options.sim) {
-    // Whatever ends this process, the virtual board goes with it.
+    // Whatever ends this process, the virtual board and its temporary folder go with it.
     process.on('exit', () => { if (sim) sim.stop({ now: true }); });
     sim = new SimLauncher({ bin: options.simBin, args: options.simArgs });
     let partial = '';
@@ -59,28 +63,44 @@ async function main() {
       portPath = await sim.start();
     } catch (err) {
       log(err.message);
+      await sim.stop();
       process.exit(1);
     }
-    log(`virtual board started: ${options.simBin} --pty ${portPath}`);
+    log(`virtual board started (pid ${sim.child?.pid}): ${options.simBin} --pty ${portPath}`);
   }
 
-  const http = createStaticServer();
-  const hub = new WsHub({ server: http });
-  const link = new SerialLink({ path: portPath, pollMs: options.pollMs, maxLineBytes: options.maxLine });
+  const access = new AccessPolicy({ host: options.host, allowNoOrigin: options.allowNoOrigin });
+  const http = createStaticServer({ access, onRefused: (text) => refusals.report('refused HTTP requests', text) });
+  const hub = new WsHub({
+    server: http, access, maxClients: options.maxClients, commandRate: options.commandRate,
+    slowClientMs: options.slowClientS * 1000,
+  });
+  hub.on('refused', (kind, text) => refusals.report(`refused WebSockets (${kind})`, text));
+  hub.on('error', () => {}); // the HTTP server's own errors (e.g. the port is busy) are told below
+  const link = new SerialLink({ path: portPath, pollMs: options.pollMs });
   link.on('debug', (text) => { if (process.env.VRDUINO_DEBUG) log(text); });
+  link.on('open-failed', (path, reason) => log(`cannot open ${path}: ${reason}; still trying`));
   let recorder = null;
   if (options.record) {
     try {
-      recorder = new Recorder(options.record, { source: portPath ?? 'Teensy' });
+      recorder = new Recorder(options.record, {
+        source: portPath ?? 'Teensy',
+        onError: (err) => {
+          exitCode = 1;
+          log(`RECORDING STOPPED: cannot write ${options.record}: ${explainWriteError(err)} (${err.message});`
+            + ` it holds the first ${recorder.rows} samples, whole rows; the pages keep streaming`);
+        },
+        onSkip: (kind, text) => refusals.report(`recording notes (${kind})`, text),
+      });
     } catch (err) {
-      log(`cannot write ${options.record}: ${err.message}`);
+      log(`cannot record to ${options.record}: ${explainWriteError(err)} (${err.message})`);
       process.exit(1);
     }
-    recorder.out.on('error', (err) => { log(`recording failed: ${err.message}`); });
+    if (recorder.failed) process.exit(1); // the header could not be written; told by onError
     log(`recording the RAW stream to ${options.record}`);
   }
   const bridge = new Bridge({
-    link, hub, recorder, log, printing: !options.quiet, startMode: options.mode,
+    link, hub, recorder, log, refusals, printing: !options.quiet, startMode: options.mode,
     print: (line) => { if (stdoutOpen) process.stdout.write(`${line}\n`); },
   });
 
@@ -89,18 +109,21 @@ async function main() {
     if (quitting) return;
     quitting = true;
     log(bridge.statsText());
+    refusals.flush({ force: true });
     bridge.log = () => {};
     detach();
     bridge.stop();
-    if (sim) sim.stop();
+    const simStopped = sim ? sim.stop() : Promise.resolve();
     await link.stop();
     await hub.close();
     http.close();
+    await simStopped;
     if (recorder) {
       await recorder.close();
-      log(`recording: ${recorder.rows} samples written to ${options.record}`);
+      log(recorder.summary());
+      if (recorder.failed) code = Math.max(code, 1);
     }
-    process.exit(code);
+    process.exit(Math.max(code, exitCode));
   };
   const detach = attachTerminal({
     onCommand: (byte) => bridge.command(byte),
@@ -112,26 +135,52 @@ async function main() {
   process.on('SIGINT', () => quit(0));
   process.on('SIGTERM', () => quit(0));
   if (sim) {
-    sim.on('exit', (code, signal) => {
+    let restarts = 0;
+    sim.on('exit', async (code, signal) => {
       if (quitting) return;
-      log(`the virtual board ended (exit code ${code}, signal ${signal}); stopping`);
-      quit(1);
+      const why = SimLauncher.describeExit(code, signal, sim.lastStderr);
+      if (restarts >= options.simRestarts) {
+        log(`the virtual board ended (${why}); it was restarted ${restarts} times already (--sim-restarts ${options.simRestarts}): stopping`);
+        quit(1);
+        return;
+      }
+      restarts += 1;
+      log(`the virtual board ended (${why}); restarting it (${restarts} of at most ${options.simRestarts})`);
+      try {
+        await sim.start();
+        log(`virtual board restarted (pid ${sim.child?.pid})`);
+      } catch (err) {
+        log(`cannot restart the virtual board: ${err.message}; stopping`);
+        quit(1);
+      }
     });
   }
 
   http.on('error', (err) => {
-    log(`cannot listen on ${options.host}:${options.httpPort}: ${err.message}`);
+    log(`cannot listen on ${options.host}:${options.httpPort}: ${explainListenError(err, options)}`);
     quit(1);
   });
   http.listen(options.httpPort, options.host, () => {
     const { port } = http.address();
+    access.setPort(port);
     const host = options.host.includes(':') ? `[${options.host}]` : options.host;
-    const base = `http://${host === '0.0.0.0' ? '127.0.0.1' : host}:${port}`;
+    const base = `http://${host === '0.0.0.0' || host === '[::]' ? '127.0.0.1' : host}:${port}`;
     log(`serving on ${base}/`);
     if (stdoutOpen) process.stdout.write(`VRduino pages:\n  visualizer: ${base}/visualizer.html\n  render:     ${base}/render.html\n`
       + `  WebSocket:  ws://${base.slice(7)}/ws\n`);
     link.start();
   });
+}
+
+/** Why the HTTP port cannot be listened on, and what to do. */
+function explainListenError(err, options) {
+  switch (err.code) {
+    case 'EADDRINUSE': return `port ${options.httpPort} is in use (another bridge running?); stop it or pick another with --http-port N (0 = any free port)`;
+    case 'EADDRNOTAVAIL': return `${options.host} is not an address of this machine (--host)`;
+    case 'ENOTFOUND': case 'EAI_AGAIN': return `${options.host} is not a known host name (--host)`;
+    case 'EACCES': return `permission denied (ports below 1024 need privileges; pick another with --http-port N)`;
+    default: return err.message;
+  }
 }
 
 // The bridge must keep serving: an unexpected error is reported, not fatal.

@@ -15,13 +15,15 @@ export class Bridge extends EventEmitter {
    * @param log       function(text) for messages to the user
    * @param print     function(line) for the lines, while printing is on
    * @param startMode command byte sent whenever the board connects, or null
+   * @param refusals  ThrottledLog for what pages send that is refused (so it cannot flood the log)
    */
-  constructor({ link, hub, recorder = null, log = () => {}, print = () => {}, printing = true, startMode = null }) {
+  constructor({ link, hub, recorder = null, log = () => {}, print = () => {}, printing = true, startMode = null, refusals = null }) {
     super();
     this.link = link;
     this.hub = hub;
     this.recorder = recorder;
     this.log = log;
+    this.refusals = refusals ?? { report: (_kind, text) => this.log(text), flush: () => {} };
     this.print = print;
     this.printing = printing;
     this.startMode = startMode;
@@ -49,7 +51,15 @@ export class Bridge extends EventEmitter {
       this.log(`page connected (${client.remoteLabel}), ${hub.clientCount} open`);
       hub.send(client, this.statusLine());
     });
-    hub.on('client-disconnected', (client) => this.log(`page disconnected (${client.remoteLabel}), ${hub.clientCount} open`));
+    hub.on('client-disconnected', (client) => {
+      const skipped = client.skipped > 0 ? `; ${client.skipped} lines were skipped for it (it did not read fast enough)` : '';
+      this.log(`page disconnected (${client.remoteLabel}), ${hub.clientCount} open${skipped}`);
+    });
+    hub.on('slow-client', (client) => this.log(`disconnecting page ${client.remoteLabel}: it has not read its lines`
+      + ` for ${hub.slowClientMs / 1000} s (--slow-client-s); ${client.skipped} lines skipped for it`));
+    hub.on('rate-limited', (client) => {
+      this.refusals.report('commands over the rate limit', `refused commands from page ${client.remoteLabel}: more than ${hub.commandRate} per second (--command-rate)`);
+    });
     hub.on('message', (text, client) => this.onPageMessage(text, client));
     this.ticker = setInterval(() => this.tick(), 1000);
     this.ticker.unref();
@@ -75,7 +85,7 @@ export class Bridge extends EventEmitter {
     }
     this.counts.refused += 1;
     const shown = JSON.stringify(text.length > 16 ? `${text.slice(0, 16)}...` : text);
-    this.log(`refused a page command that is not a protocol command: ${shown}`);
+    this.refusals.report('refused page commands', `refused a page command that is not a protocol command: ${shown}`);
     this.hub.send(client, `# bridge: refused=${this.counts.refused} (not a protocol command byte)`);
   }
 
@@ -93,14 +103,24 @@ export class Bridge extends EventEmitter {
     const c = this.counts;
     return `# bridge: board=${this.link.connected ? 'connected' : 'disconnected'} rate=${this.rate}`
       + ` lines=${c.lines} garbage=${c.garbage} overlong=${c.overlong} refused=${c.refused}`
-      + ` skipped=${this.hub.skipped} clients=${this.hub.clientCount}`;
+      + ` skipped=${this.hub.skipped} clients=${this.hub.clientCount} refused_clients=${this.hub.counts.refusedClients}`
+      + ` rate_limited=${this.hub.counts.rateLimited} slow_disconnects=${this.hub.counts.slowDisconnects}`
+      + ` max_backlog=${this.hub.maxBacklogBytes}${this.recorderStatus()}`;
   }
 
   statsText() {
     const c = this.counts;
     return `board ${this.link.connected ? `connected (${this.link.connectedPath})` : 'not connected'}, ${this.rate} lines/s,`
       + ` ${c.lines} lines, dropped ${c.garbage} garbage + ${c.overlong} over-long, refused ${c.refused} page commands,`
-      + ` skipped ${this.hub.skipped} for slow pages, ${this.hub.clientCount} pages open`;
+      + ` skipped ${this.hub.skipped} for slow pages (${this.hub.counts.slowDisconnects} disconnected for not reading,`
+      + ` largest send backlog ${this.hub.maxBacklogBytes} bytes), refused ${this.hub.counts.refusedClients} WebSocket clients`
+      + ` and ${this.hub.counts.rateLimited} commands over the rate limit, ${this.hub.clientCount} pages open`;
+  }
+
+  recorderStatus() {
+    const r = this.recorder;
+    if (!r) return '';
+    return ` recording=${r.failed ? 'failed' : 'ok'} recorded=${r.rows + r.pendingRows} record_skipped=${r.skipped} record_lost=${r.lost}`;
   }
 
   tick() {
@@ -112,6 +132,7 @@ export class Bridge extends EventEmitter {
       this.log(`dropped ${this.counts.garbage} garbage and ${this.counts.overlong} over-long lines so far${last}`);
       this.garbageReported = dropped;
     }
+    this.refusals.flush();
     this.hub.broadcast(this.statusLine());
   }
 

@@ -4,10 +4,11 @@
 // the protocol parser, which refuses it. A trailing CR is removed.
 
 import { Transform } from 'node:stream';
+import { MAX_LINE_BYTES } from '../shared/protocol.js';
 
 export class LineSplitter extends Transform {
   /** @param maxLineBytes longest line passed on; longer ones are dropped whole and counted */
-  constructor({ maxLineBytes = 256 } = {}) {
+  constructor({ maxLineBytes = MAX_LINE_BYTES } = {}) {
     super({ readableObjectMode: true });
     this.maxLineBytes = maxLineBytes;
     this.parts = [];

@@ -3,6 +3,7 @@
 
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { MAX_LINE_BYTES } from '../shared/protocol.js';
 
 const REPO_DIR = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 
@@ -27,8 +28,17 @@ Server:
                        (the recording CSV format read by vrduino-replay / vrduino-eval)
   --mode N             send stream mode N (0-7) to the board whenever it connects
   --quiet              start with the line printing off (toggle with d)
-  --max-line N         drop board lines longer than N bytes (default 256)
   --poll-ms N          how often to look for an unplugged board (default 500)
+
+Access and limits (docs/reliability.md):
+  --allow-no-origin    accept WebSocket clients that send no Origin header (non-browser programs);
+                       browsers always send one, and only the bridge's own pages' origins are accepted
+  --max-clients N      WebSocket clients at once (default 16); more are refused
+  --command-rate N     commands a client may send per second (default 20, bursts of as many); more
+                       are refused and counted
+  --slow-client-s S    a client that has not read its lines for S seconds (its send queue above
+                       64 kB all that time) is disconnected (default 10); until then it skips lines
+  --sim-restarts N     with --sim: restart a virtual board that dies at most N times (default 3)
   --help               show this help
 
 Keys in this terminal: 0-7 stream mode, r reset, b re-measure bias, ? board help,
@@ -45,8 +55,9 @@ function intArg(name, text, min, max) {
 export function parseOptions(argv) {
   const o = {
     port: null, sim: false, auto: false, simBin: path.join(REPO_DIR, 'build', 'vrduino-sim'), simArgs: [],
-    host: '127.0.0.1', httpPort: 8081, record: null, mode: null, quiet: false, maxLine: 256,
-    pollMs: 500, help: false,
+    host: '127.0.0.1', httpPort: 8081, record: null, mode: null, quiet: false,
+    pollMs: 500, help: false, allowNoOrigin: false, maxClients: 16, commandRate: 20, slowClientS: 10,
+    simRestarts: 3,
   };
   const args = [...argv];
   const value = (name) => {
@@ -71,7 +82,12 @@ export function parseOptions(argv) {
       case '--record': o.record = path.resolve(value(arg)); break;
       case '--mode': o.mode = String(intArg(arg, args.shift(), 0, 7)); break;
       case '--quiet': o.quiet = true; break;
-      case '--max-line': o.maxLine = intArg(arg, args.shift(), 16, 65536); break;
+      case '--max-line': throw new UsageError(`--max-line is gone: the line limit is the protocol's, ${MAX_LINE_BYTES} characters (docs/protocol.md)`);
+      case '--allow-no-origin': o.allowNoOrigin = true; break;
+      case '--max-clients': o.maxClients = intArg(arg, args.shift(), 1, 10000); break;
+      case '--command-rate': o.commandRate = intArg(arg, args.shift(), 1, 100000); break;
+      case '--slow-client-s': o.slowClientS = intArg(arg, args.shift(), 1, 3600); break;
+      case '--sim-restarts': o.simRestarts = intArg(arg, args.shift(), 0, 100); break;
       case '--poll-ms': o.pollMs = intArg(arg, args.shift(), 10, 60000); break;
       default: throw new UsageError(`unknown option '${arg}'`);
     }

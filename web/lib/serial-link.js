@@ -7,14 +7,29 @@
 //   'overlong' (count)               a line longer than the limit was dropped
 //   'connected' (path), 'disconnected' (path, reason)
 //   'waiting' (description)          once per disconnection, while polling for the board
+//   'open-failed' (path, reason)     the device exists but cannot be opened, and why (once per
+//                                    different reason; the link keeps trying)
 
 import { EventEmitter } from 'node:events';
 import { existsSync, realpathSync } from 'node:fs';
 import { SerialPort } from 'serialport';
 import { LineSplitter } from './line-splitter.js';
+import { MAX_LINE_BYTES } from '../shared/protocol.js';
 import { findTeensy } from './port-finder.js';
 
 const AUTO_TARGET = 'a Teensy (USB 16c0:0483): plug in the VRduino, or run with --sim for the virtual board';
+
+/** Why a serial device that exists cannot be opened, in words a user can act on. */
+export function explainOpenError(path, err) {
+  const m = String(err.message ?? err);
+  if (err.code === 'EACCES' || err.code === 'EPERM' || /permission denied|operation not permitted/i.test(m)) {
+    return `permission denied: this user may not open ${path} (ls -l ${path}); on Linux add the user to the`
+      + ' group that owns serial ports, usually dialout (sudo usermod -aG dialout $USER, then log out and in)';
+  }
+  if (/inappropriate ioctl|not a typewriter|ENOTTY|is a directory/i.test(m)) return `${path} is not a serial device (${m})`;
+  if (err.code === 'EBUSY' || /resource busy|cannot lock/i.test(m)) return `${path} is in use by another program (a serial monitor?): ${m}`;
+  return m;
+}
 
 function realDevice(path) {
   try { return realpathSync(path); } catch { return null; }
@@ -28,7 +43,7 @@ export class SerialLink extends EventEmitter {
    * @param maxLineBytes longer lines are dropped
    * @param find         finder used when path is null (for tests)
    */
-  constructor({ path = null, pollMs = 500, baudRate = 115200, maxLineBytes = 256, find = findTeensy } = {}) {
+  constructor({ path = null, pollMs = 500, baudRate = 115200, maxLineBytes = MAX_LINE_BYTES, find = findTeensy } = {}) {
     super();
     this.path = path;
     this.pollMs = pollMs;
@@ -40,6 +55,8 @@ export class SerialLink extends EventEmitter {
     this.timer = null;
     this.stopped = true;
     this.opening = false;
+    this.openProblem = null; // the last reason told through 'open-failed'
+    this.lastTriedPath = null;
   }
 
   get connected() {
@@ -82,9 +99,16 @@ export class SerialLink extends EventEmitter {
         this.schedule();
         return;
       }
+      this.lastTriedPath = path;
       await this.open(path);
+      this.openProblem = null;
     } catch (err) {
       this.emit('debug', `open failed: ${err.message}`);
+      const reason = explainOpenError(this.lastTriedPath, err);
+      if (reason !== this.openProblem) {
+        this.openProblem = reason;
+        this.emit('open-failed', this.lastTriedPath, reason);
+      }
       this.schedule();
     } finally {
       this.opening = false;

@@ -1,8 +1,11 @@
 // Starts the virtual VRduino (`build/vrduino-sim --pty PATH`) as a child process and waits until
-// its pseudo-terminal link appears, so the serial link can open it like a real board.
+// its pseudo-terminal link appears, so the serial link can open it like a real board. start() may
+// be called again after the simulator ended (a restart): the pty link keeps its path, so the serial
+// link finds the new board where the old one was. The temporary folder of the link is removed when
+// the simulator is stopped.
 
 import { spawn } from 'node:child_process';
-import { existsSync, mkdtempSync, rmSync } from 'node:fs';
+import { existsSync, mkdtempSync, rmSync, lstatSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { EventEmitter } from 'node:events';
@@ -20,6 +23,13 @@ export class SimLauncher extends EventEmitter {
     this.child = null;
     this.dir = null;
     this.ptyPath = null;
+    this.lastStderr = ''; // the simulator's last line on stderr (the reason it ended, often)
+  }
+
+  /** Why the simulator ended, for messages: exit code or signal and its last words. */
+  static describeExit(code, signal, lastLine) {
+    const how = signal ? `killed by ${signal}` : `exit code ${code}`;
+    return lastLine ? `${how}; its last message: ${lastLine}` : how;
   }
 
   /** Starts the simulator; resolves with the pty path once it exists. */
@@ -29,12 +39,20 @@ export class SimLauncher extends EventEmitter {
         + '  build it with: cmake -S . -B build && cmake --build build --target vrduino-sim -j2\n'
         + '  or give its path with --sim-bin PATH');
     }
-    this.dir = mkdtempSync(path.join(os.tmpdir(), 'vrduino-sim-'));
-    this.ptyPath = path.join(this.dir, 'tty');
+    if (!this.dir) {
+      this.dir = mkdtempSync(path.join(os.tmpdir(), 'vrduino-sim-'));
+      this.ptyPath = path.join(this.dir, 'tty');
+    }
+    // A simulator that was killed leaves its link behind, pointing at a pty that is gone.
+    try { lstatSync(this.ptyPath); rmSync(this.ptyPath, { force: true }); } catch { /* no old link */ }
     const child = spawn(this.bin, ['--pty', this.ptyPath, ...this.args], { stdio: ['ignore', 'ignore', 'pipe'] });
     this.child = child;
     child.stderr.setEncoding('utf8');
-    child.stderr.on('data', (text) => this.emit('stderr', text));
+    child.stderr.on('data', (text) => {
+      const lines = text.split('\n').filter((l) => l.trim() !== '');
+      if (lines.length > 0) this.lastStderr = lines.at(-1).slice(0, 200);
+      this.emit('stderr', text);
+    });
     const exited = new Promise((resolve) => {
       child.on('exit', (code, signal) => {
         this.child = null;
@@ -61,14 +79,23 @@ export class SimLauncher extends EventEmitter {
     return this.ptyPath;
   }
 
-  /** Ends the simulator; `now` removes the pty directory at once (for process exit). */
+  /**
+   * Ends the simulator and removes the pty's temporary folder once it has ended (`now`: at once,
+   * for process exit). Resolves when both are done.
+   */
   stop({ now = false } = {}) {
-    if (this.child) this.child.kill('SIGTERM');
-    if (this.dir) {
-      const dir = this.dir;
-      this.dir = null;
-      if (now) rmSync(dir, { recursive: true, force: true });
-      else setTimeout(() => rmSync(dir, { recursive: true, force: true }), 200).unref();
+    const child = this.child;
+    const dir = this.dir;
+    this.dir = null;
+    const remove = () => { if (dir) rmSync(dir, { recursive: true, force: true }); };
+    if (child) child.kill('SIGTERM');
+    if (now || !child) {
+      remove();
+      return Promise.resolve();
     }
+    return new Promise((resolve) => {
+      const timer = setTimeout(() => { child.kill('SIGKILL'); }, 2000);
+      child.once('exit', () => { clearTimeout(timer); remove(); resolve(); });
+    });
   }
 }

@@ -40,8 +40,18 @@ export function resolveUrlPath(urlPath) {
   return null;
 }
 
-export function createStaticServer() {
+/**
+ * @param access     AccessPolicy: requests whose Host is not the bridge's are refused (403)
+ * @param onRefused  function(text) told about each refused request
+ */
+export function createStaticServer({ access = null, onRefused = () => {} } = {}) {
   return http.createServer((req, res) => {
+    const problem = access ? access.checkHost(req) : null;
+    if (problem) {
+      onRefused(`refused an HTTP request from ${req.socket.remoteAddress}: ${problem}`);
+      res.writeHead(403, { 'Content-Type': 'text/plain' }).end('refused: this bridge answers only requests addressed to it (see docs/reliability.md)\n');
+      return;
+    }
     if (req.method !== 'GET' && req.method !== 'HEAD') {
       res.writeHead(405, { Allow: 'GET, HEAD' }).end();
       return;

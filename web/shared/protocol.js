@@ -18,8 +18,13 @@ export function isCommandByte(text) {
   return typeof text === 'string' && text.length === 1 && COMMAND_SET.has(text);
 }
 
-/** Longest line the board prints is a HEAD line (< 120 bytes); anything much longer is noise. */
-export const MAX_LINE_BYTES = 256;
+/**
+ * The one line-length limit of the protocol, without the line end: the longest line the board can
+ * print is a HEAD line with every float at its widest (39 integer digits, docs/protocol.md), 516
+ * characters. The bridge drops longer lines before parsing them and this parser refuses them, so a
+ * line that the board may print is never garbage and nothing longer reaches a page.
+ */
+export const MAX_LINE_BYTES = 516;
 
 // Line layouts: prefix token, then the number of numeric fields and which of them are integers.
 // `fields` names the values (in order) for convenience; `values` keeps them as an array.

@@ -64,7 +64,7 @@ test('garbage and over-long board lines are dropped and counted; the bridge keep
     const c = await connectClient(server.wsUrl);
     await c.next(status((s) => s.board === 'connected'), 5000, 'board connected');
     board.writeRaw('hello world\nQC 1 2 3\n\xff\xfe\x00\x01binary\nQC nanx 0 0 0\n');
-    board.writeRaw(`QC ${'7'.repeat(300)} 0 0 0\n`);              // over-long, with a line end
+    board.writeRaw(`QC ${'7'.repeat(600)} 0 0 0\n`);              // over-long, with a line end
     board.writeRaw(`${'x'.repeat(5000)}`);                          // no line end for 5000 bytes...
     board.writeRaw('\nQC 0.500 0.500 0.500 0.500\n');               // ...then a good line
     const good = await c.next(isQC, 3000, 'the good line after the noise');
@@ -155,11 +155,13 @@ test('--record switches the board to RAW and writes the recording CSV', async ()
   const pty = await startPtyPair(dir, { boardName: 'b5', hostName: 'h5' });
   const board = new FakeBoard({ path: pty.boardPath, rateHz: 1000, mode: 2 });
   await board.open();
-  board.start();
   const file = path.join(dir, 'rec.csv');
   const server = await startServer(['--port', pty.hostPath, '--record', file]);
   try {
     await server.waitFor(/board connected/);
+    // Streaming starts once the bridge has the port open: 1 kHz into a pty nobody reads yet
+    // sometimes stalled socat's relay for good (seen on the loaded test machine).
+    board.start();
     // Wait for the rows rather than a fixed time: a loaded machine may take longer to switch modes.
     const countRows = () => {
       try { return readFileSync(file, 'utf8').split('\n').filter((l) => /^[0-9]/.test(l)).length; } catch { return 0; }
@@ -177,7 +179,7 @@ test('--record switches the board to RAW and writes the recording CSV', async ()
   assert.ok(lines[0].startsWith('# '));
   assert.equal(lines[1], 't_s,gyr_x_dps,gyr_y_dps,gyr_z_dps,acc_x_mps2,acc_y_mps2,acc_z_mps2');
   const rows = lines.slice(2).filter((l) => !l.startsWith('#')).map((l) => l.split(',').map(Number));
-  assert.ok(rows.length > 300, `${rows.length} rows (more than 300 expected within 20 s at 1 kHz)`);
+  assert.ok(rows.length > 300, `${rows.length} rows (more than 300 expected within 20 s at 1 kHz); the bridge said:\n${server.stderr}`);
   assert.equal(rows[0][0], 0);
   for (let i = 1; i < rows.length; i++) assert.ok(rows[i][0] > rows[i - 1][0], 'time increases');
   const span = rows.at(-1)[0] - rows[0][0];

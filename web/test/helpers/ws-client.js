@@ -1,8 +1,17 @@
-// A WebSocket client for tests that keeps every message and can wait for one that matches.
+// A WebSocket client for tests that keeps every message and can wait for one that matches. Like a
+// page of the bridge it sends the Origin of the bridge's own pages (the bridge refuses a WebSocket
+// without one unless started with --allow-no-origin); `origin: null` sends none, `headers` more.
+
 import WebSocket from 'ws';
 
-export async function connectClient(url) {
-  const socket = new WebSocket(url);
+/** The Origin of the pages served by the bridge whose WebSocket is at `url`. */
+export function pageOrigin(url) {
+  const u = new URL(url);
+  return `http://${u.host}`;
+}
+
+export async function connectClient(url, { origin = pageOrigin(url), headers = {} } = {}) {
+  const socket = new WebSocket(url, origin === null ? { headers } : { origin, headers });
   const messages = [];
   const arrivals = []; // wall-clock ms of each message
   const waiters = new Set();
