@@ -68,7 +68,8 @@ export class WsHub extends EventEmitter {
     const problem = this.access ? this.access.checkUpgrade(req) : null;
     if (problem) {
       this.counts.refusedClients += 1;
-      this.emit('refused', 'origin', `refused a WebSocket from ${who}: ${problem}`);
+      const kind = problem.startsWith('Host') ? 'host' : problem.startsWith('no Origin') ? 'no origin' : 'origin';
+      this.emit('refused', kind, `refused a WebSocket from ${who}: ${problem}`);
       done(false, 403, 'Forbidden');
       return;
     }

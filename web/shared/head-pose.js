@@ -2,7 +2,7 @@
 // tracker's QH by default, or the course filter's QC), re-centring, and prediction to frame time.
 // Pure logic, fed with parsed protocol lines and local times in ms.
 
-import { conjugate, multiply, normalize, IDENTITY } from './quaternion.js';
+import { conjugate, multiply, normalize, normalizeOrNull, IDENTITY } from './quaternion.js';
 import { predictOrientation } from './prediction.js';
 import { MinOffsetClock } from './clock-sync.js';
 
@@ -23,14 +23,18 @@ export class HeadPose {
     if (!parsed) return false;
     if (parsed.kind === 'HEAD') {
       const v = parsed.values;
-      const q = this.source === 'QC' ? v.slice(5, 9) : v.slice(1, 5);
+      const q = normalizeOrNull(this.source === 'QC' ? v.slice(5, 9) : v.slice(1, 5));
+      if (!q) return false; // nan or zero: keep the last good orientation
       this.lastDelayMs = this.clock.observe(v[0], arrivalMs);
-      this.sample = { q: normalize(q), rate: v.slice(9, 12), boardUs: v[0], arrivalMs };
+      const rate = v.slice(9, 12);
+      this.sample = { q, rate: rate.every(Number.isFinite) ? rate : null, boardUs: v[0], arrivalMs };
       return true;
     }
     if (parsed.kind === this.source) {
       // THREED/QC modes carry no time and no rate: follow without prediction.
-      this.sample = { q: normalize(parsed.values), rate: null, boardUs: null, arrivalMs };
+      const q = normalizeOrNull(parsed.values);
+      if (!q) return false; // nan or zero: keep the last good orientation
+      this.sample = { q, rate: null, boardUs: null, arrivalMs };
       return true;
     }
     return false;

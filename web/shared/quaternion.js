@@ -24,6 +24,18 @@ export function normalize(q) {
   return [q[0] / n, q[1] / n, q[2] / n, q[3] / n];
 }
 
+/**
+ * The unit quaternion of q, or null when q is no rotation: a non-finite component (the board
+ * prints nan/inf) or a length below minLength (a zero quaternion). Users keep their last good
+ * orientation instead of falling back to the identity.
+ */
+export function normalizeOrNull(q, minLength = 1e-6) {
+  if (!Array.isArray(q) || q.length !== 4 || !q.every(Number.isFinite)) return null;
+  const n = Math.hypot(q[0], q[1], q[2], q[3]);
+  if (!(n >= minLength) || !Number.isFinite(n)) return null;
+  return [q[0] / n, q[1] / n, q[2] / n, q[3] / n];
+}
+
 /** Rotation by `angleRad` about the unit vector `axis`. */
 export function fromAxisAngle(axis, angleRad) {
   const s = Math.sin(angleRad / 2);

@@ -10,12 +10,12 @@ export const CHROMIUM_ARGS = [
   '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run',
 ];
 
-export async function launchBrowser({ width = 960, height = 540 } = {}) {
+export async function launchBrowser({ width = 960, height = 540, args = [] } = {}) {
   const profile = mkdtempSync(path.join(os.tmpdir(), 'vrduino-chromium-'));
   const context = await chromium.launchPersistentContext(profile, {
     executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
     headless: true,
-    args: CHROMIUM_ARGS,
+    args: [...CHROMIUM_ARGS, ...args],
     viewport: { width, height },
   });
   return {

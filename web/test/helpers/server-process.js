@@ -1,12 +1,34 @@
 // Runs web/server.js as a child process for tests, on a free port, and waits until it serves.
 import { spawn } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
+import { readFileSync } from 'node:fs';
 
 const SERVER = fileURLToPath(new URL('../../server.js', import.meta.url));
 
-export async function startServer(args, { timeoutMs = 10000 } = {}) {
+/**
+ * When the tests run as root, options that run the bridge as the unprivileged user nobody, so
+ * that file permissions apply to it as they do to a user (root may open anything); else {}.
+ */
+export function unprivileged() {
+  return process.getuid && process.getuid() === 0 ? { uid: 65534, gid: 65534 } : {};
+}
+
+/** Runs the bridge until it exits by itself (for start-up faults); resolves {code, signal, stderr, stdout}. */
+export function runToExit(args, { timeoutMs = 15000, spawnOptions = {} } = {}) {
+  const child = spawn(process.execPath, [SERVER, '--quiet', '--poll-ms', '100', ...args], { stdio: ['pipe', 'pipe', 'pipe'], ...spawnOptions });
+  let stderr = '';
+  let stdout = '';
+  child.stdout.on('data', (d) => { stdout += d; });
+  child.stderr.on('data', (d) => { stderr += d; });
+  return new Promise((resolve, reject) => {
+    const timer = setTimeout(() => { child.kill('SIGKILL'); reject(new Error(`the bridge did not exit within ${timeoutMs} ms:\n${stderr}`)); }, timeoutMs);
+    child.on('exit', (code, signal) => { clearTimeout(timer); resolve({ code, signal, stderr, stdout }); });
+  });
+}
+
+export async function startServer(args, { timeoutMs = 10000, spawnOptions = {} } = {}) {
   const child = spawn(process.execPath, [SERVER, '--http-port', '0', '--quiet', '--poll-ms', '100', ...args],
-    { stdio: ['pipe', 'pipe', 'pipe'] });
+    { stdio: ['pipe', 'pipe', 'pipe'], ...spawnOptions });
   const state = { stdout: '', stderr: '' };
   child.stdout.on('data', (d) => { state.stdout += d; });
   child.stderr.on('data', (d) => { state.stderr += d; });
@@ -23,6 +45,7 @@ export async function startServer(args, { timeoutMs = 10000 } = {}) {
   return {
     child,
     base,
+    port: Number(new URL(base).port),
     wsUrl: `${base.replace('http', 'ws')}/ws`,
     get stderr() { return state.stderr; },
     get stdout() { return state.stdout; },
@@ -37,6 +60,12 @@ export async function startServer(args, { timeoutMs = 10000 } = {}) {
     async stop() {
       if (child.exitCode === null && child.signalCode === null) child.kill('SIGTERM');
       return exited;
+    },
+    exited,
+    /** The bridge's resident memory in kB (Linux /proc). */
+    rssKb() {
+      const m = /VmRSS:\s+(\d+) kB/.exec(readFileSync(`/proc/${child.pid}/status`, 'utf8'));
+      return m ? Number(m[1]) : null;
     },
   };
 }
