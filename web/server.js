@@ -85,10 +85,10 @@ async function main() {
     try {
       recorder = new Recorder(options.record, {
         source: portPath ?? 'Teensy',
-        onError: (err) => {
+        onError: (err, rec) => {
           exitCode = 1;
           log(`RECORDING STOPPED: cannot write ${options.record}: ${explainWriteError(err)} (${err.message});`
-            + ` it holds the first ${recorder.rows} samples, whole rows; the pages keep streaming`);
+            + ` it holds the first ${rec.rows} samples, whole rows; the pages keep streaming`);
         },
         onSkip: (kind, text) => refusals.report(`recording notes (${kind})`, text),
       });

@@ -35,7 +35,7 @@ export class Recorder {
    * @param source        what is recorded (for the comment line)
    * @param nominalStepS  sample period of the RAW stream
    * @param flushMs       rows are written at least this often
-   * @param onError       function(err) called once when writing fails
+   * @param onError       function(err, recorder) called once when writing fails (maybe from the constructor)
    * @param onSkip        function(kind, text) for each sample not written or segment started
    * Throws (with err.code) when the file cannot be opened.
    */
@@ -81,7 +81,7 @@ export class Recorder {
   /** Writes the pending rows, all or none of them. */
   flush() {
     if (this.failed || this.pending.length === 0 || this.fd === null) return;
-    const buf = Buffer.from(this.pending.join(''), 'latin1');
+    const buf = Buffer.from(this.pending.join(''), 'utf8');
     const rows = this.pendingRows;
     this.pending = [];
     this.pendingBytes = 0;
@@ -104,7 +104,7 @@ export class Recorder {
     this.lost += rowsNotWritten;
     // A batch written in part ends mid-row: cut the file back to the last whole batch.
     try { ftruncateSync(this.fd, this.committedBytes); } catch { /* not a regular file (e.g. /dev/full) */ }
-    this.onError(err);
+    this.onError(err, this);
   }
 
   /** A new segment starts (board reconnected, or its counter restarted): time continues. */

@@ -9,6 +9,7 @@ import { LineSplitter } from '../lib/line-splitter.js';
 import { findInSysfs } from '../lib/port-finder.js';
 import { Recorder } from '../lib/recorder.js';
 import { parseOptions, UsageError } from '../lib/options.js';
+import { ThrottledLog } from '../lib/throttled-log.js';
 import { parseLine } from '../shared/protocol.js';
 
 function split(chunks, maxLineBytes) {
@@ -94,7 +95,72 @@ test('options: defaults, values, and clear errors', () => {
   assert.equal(o.mode, '6');
   assert.deepEqual(parseOptions(['--auto', '--replay', 'r.csv']).simArgs, ['--replay', path.resolve('r.csv')]);
   for (const bad of [['--http-port', 'x'], ['--http-port', '70000'], ['--port'], ['--sim', '--port', 'p'],
-    ['--replay', 'f'], ['--mode', '8'], ['--auto', '--sim'], ['--auto', '--port', 'p'], ['--wat'], ['--record', 'f', '--mode', '2']]) {
+    ['--replay', 'f'], ['--mode', '8'], ['--auto', '--sim'], ['--auto', '--port', 'p'], ['--wat'], ['--record', 'f', '--mode', '2'], ['--max-line', '1000'], ['--max-clients', '0'],
+    ['--command-rate', 'x'], ['--slow-client-s', '0']]) {
     assert.throws(() => parseOptions(bad), UsageError, bad.join(' '));
   }
+});
+
+test('recorder: a board clock restart without a reconnect starts a new segment; repeats and nan are counted and told', async () => {
+  const dir = mkdtempSync(path.join(os.tmpdir(), 'vrduino-rec-'));
+  try {
+    const file = path.join(dir, 'r.csv');
+    const told = [];
+    const rec = new Recorder(file, { onSkip: (kind, text) => told.push([kind, text]) });
+    const raw = (t) => parseLine(`RAW ${t} 1.000 2.000 3.000 0.1000 0.2000 9.8000`);
+    rec.write(raw(5000000));
+    rec.write(raw(5001000));
+    rec.write(raw(5001000));         // repeated time: skipped
+    rec.write(raw(20));              // the board's clock restarted (a reset), no reconnect
+    rec.write(raw(1020));
+    rec.write(parseLine('RAW 2020 nan 0.000 0.000 0.0000 0.0000 0.0000'));
+    await rec.close();
+    const rows = readFileSync(file, 'utf8').trim().split('\n').filter((l) => /^\d/.test(l)).map((l) => l.split(',')[0]);
+    assert.deepEqual(rows, ['0.000000', '0.001000', '0.002000', '0.003000'], 'no sample after the restart is lost');
+    assert.equal(rec.rows, 4);
+    assert.deepEqual(rec.skippedBy, { nonFinite: 1, repeated: 1 });
+    assert.deepEqual(told.map((t) => t[0]), ['repeated', 'restart', 'nonFinite']);
+    assert.match(readFileSync(file, 'utf8'), /# board clock restarted \(from 5001000 to 20 µs\) without a reconnect; time continues at t_s = 0\.002000/);
+    assert.match(rec.summary(), /4 samples written .*skipped 2 samples \(1 non-finite, 1 repeated time\); 2 segments/);
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
+
+test('access policy: own names with the port only; a wildcard --host adds this machine\'s addresses', async () => {
+  const { AccessPolicy } = await import('../lib/access.js');
+  const req = (host, origin) => ({ headers: { host, ...(origin === undefined ? {} : { origin }) } });
+  const a = new AccessPolicy({ host: '127.0.0.1' });
+  assert.match(a.checkHost(req('127.0.0.1:8081')), /not an address/, 'nothing before the port is known');
+  a.setPort(8081);
+  for (const h of ['127.0.0.1:8081', 'localhost:8081', 'LOCALHOST:8081', '[::1]:8081']) assert.equal(a.checkHost(req(h)), null, h);
+  for (const h of ['127.0.0.1:8082', 'localhost', 'evil.example:8081', '127.0.0.1.nip.io:8081', '']) assert.ok(a.checkHost(req(h)), h);
+  assert.equal(a.checkHost({ headers: {} }), 'no Host header');
+  assert.equal(a.checkUpgrade(req('localhost:8081', 'http://127.0.0.1:8081')), null);
+  assert.match(a.checkUpgrade(req('localhost:8081', 'https://127.0.0.1:8081')), /not a page/);
+  assert.match(a.checkUpgrade(req('localhost:8081')), /no Origin header/);
+  assert.equal(new AccessPolicy({ allowNoOrigin: true }).checkUpgrade(req('x', undefined)) !== null, true, 'Host still checked');
+  const w = new AccessPolicy({ host: '0.0.0.0', addresses: () => ['192.168.1.5', '[fe80::1]'] });
+  w.setPort(9000);
+  assert.equal(w.checkUpgrade(req('192.168.1.5:9000', 'http://192.168.1.5:9000')), null);
+  assert.equal(w.checkHost(req('[fe80::1]:9000')), null);
+  assert.ok(w.checkHost(req('192.168.1.6:9000')));
+  const n = new AccessPolicy({ host: 'vrduino.local' });
+  n.setPort(80);
+  assert.equal(n.checkUpgrade(req('vrduino.local', 'http://vrduino.local')), null, 'port 80 may be left out');
+});
+
+test('throttled log: one line per kind and interval, the held-back count told later', () => {
+  let t = 0;
+  const out = [];
+  const log = new ThrottledLog((s) => out.push(s), { intervalMs: 1000, now: () => t });
+  for (let i = 0; i < 100; i++) log.report('a', `a${i}`);
+  log.report('b', 'b0');
+  assert.deepEqual(out, ['a0', 'b0']);
+  t = 1500;
+  log.report('a', 'a100');
+  assert.deepEqual(out.at(-1), 'a100 (and 99 more like it not shown)');
+  log.report('a', 'a101');
+  log.flush({ force: true });
+  assert.deepEqual(out.at(-1), '1 more a not shown');
 });

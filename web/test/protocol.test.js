@@ -100,3 +100,19 @@ test('only the protocol command bytes are commands', () => {
   for (const c of COMMAND_BYTES) assert.ok(isCommandByte(c), c);
   for (const c of ['8', 'x', 'd', 'R', '\n', '\r', '', '12', ' ', 'rr']) assert.equal(isCommandByte(c), false, JSON.stringify(c));
 });
+
+test('the widest line the board can print (HEAD, every float at 39 digits) parses; one character more is refused', () => {
+  // docs/protocol.md: floats print in full, so the widest HEAD line is 515 characters (516 with '\n').
+  const q = ' -340282346638528859811704183484516925440.0000';
+  const w = ' -340282346638528859811704183484516925440.00';
+  const widest = `HEAD 4294967295${q.repeat(8)}${w.repeat(3)}`;
+  assert.equal(widest.length, 515);
+  assert.ok(widest.length <= MAX_LINE_BYTES, 'within the one shared limit');
+  const parsed = parseLine(widest);
+  assert.ok(parsed, 'the widest HEAD line is a protocol line');
+  assert.equal(parsed.kind, 'HEAD');
+  assert.equal(parsed.values[1], -340282346638528859811704183484516925440);
+  assert.equal(parseLine(`${widest}\r`).kind, 'HEAD', 'with a CR too');
+  assert.equal(parseLine(`# ${'x'.repeat(MAX_LINE_BYTES - 2)}`).kind, 'MESSAGE', 'exactly the limit');
+  assert.equal(parseLine(`# ${'x'.repeat(MAX_LINE_BYTES - 1)}`), null, 'one more');
+});
