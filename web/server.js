@@ -48,6 +48,7 @@ async function main() {
     }
   }
   const refusals = new ThrottledLog(log);
+  let notPrinted = 0; // lines the terminal or pipe did not take in time
   let exitCode = 0; // set to 1 by faults the user must hear about again at exit
   if (options.sim) {
     // Whatever ends this process, the virtual board and its temporary folder go with it.
@@ -101,7 +102,17 @@ async function main() {
   }
   const bridge = new Bridge({
     link, hub, recorder, log, refusals, printing: !options.quiet, startMode: options.mode,
-    print: (line) => { if (stdoutOpen) process.stdout.write(`${line}\n`); },
+    print: (line) => {
+      if (!stdoutOpen) return;
+      // A pipe that is not read (`| less` scrolled back, a stopped consumer) would queue the lines
+      // in memory without end: skip printing while 256 kB wait, and say so.
+      if (process.stdout.writableLength > 256 * 1024) {
+        notPrinted += 1;
+        refusals.report('lines not printed', `standard output does not keep up: ${notPrinted} lines not printed so far (the pages get them all; d turns printing off)`);
+        return;
+      }
+      process.stdout.write(`${line}\n`);
+    },
   });
 
   let quitting = false;
@@ -109,6 +120,7 @@ async function main() {
     if (quitting) return;
     quitting = true;
     log(bridge.statsText());
+    if (notPrinted > 0) log(`${notPrinted} lines were not printed: standard output did not keep up`);
     refusals.flush({ force: true });
     bridge.log = () => {};
     detach();

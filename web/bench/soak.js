@@ -94,15 +94,23 @@ async function main() {
   const browser = await launchBrowser({ width: 640, height: 360 });
   const pages = [];
   const records = [];
-  const stalled = new Set();
+  const stalled = [];
   let stalledOpened = 0;
-  let stopping = false;
+  let droppedSeen = 0;
   const openStalled = async () => {
     const c = await connectClient(server.wsUrl);
     c.socket._socket.pause(); // never reads: its backlog grows until the bridge drops it
     stalledOpened += 1;
-    stalled.add(c);
-    c.socket.on('close', () => { stalled.delete(c); if (!stopping) openStalled().catch(() => {}); });
+    stalled.push(c);
+  };
+  // A paused socket does not see its own close: the bridge's count of clients dropped for not
+  // reading tells; the oldest never-reading client is the one that fell behind first.
+  const replaceDropped = async (s) => {
+    while ((s.slow_disconnects ?? 0) > droppedSeen && stalled.length > 0) {
+      droppedSeen += 1;
+      stalled.shift().socket.terminate();
+      await openStalled();
+    }
   };
   const tap = await connectClient(server.wsUrl); // every line the bridge sends, and its status lines
   const tapUs = [];
@@ -139,6 +147,7 @@ async function main() {
       const got = await drain();
       got.forEach((g, i) => records[i].add(g.boardUs, g.arrivalMs));
       drainTap();
+      await replaceDropped(lastStatus);
       const rss = server.rssKb();
       rssSamples.push(rss);
       process.stderr.write(`  ${((Date.now() - t0) / 60000).toFixed(1)} min: RSS ${rss} kB, lines in pages ${records.map((r) => r.lines).join('/')}\n`);
@@ -146,7 +155,6 @@ async function main() {
     const rssEnd = server.rssKb();
     drainTap();
     const status = lastStatus;
-    stopping = true;
     console.log(`\nsoak: ${o.minutes} min at 1 kHz RAW (virtual board), ${os.cpus().length} CPUs, load average ${os.loadavg().map((x) => x.toFixed(1)).join(' ')}, ${new Date().toISOString()}`);
     console.log(`bridge RSS: start ${rssStart} kB, end ${rssEnd} kB, largest ${Math.max(...rssSamples)} kB (sampled every ${o.every} s)`);
     console.log(`never-reading clients: ${stalledOpened} opened, ${status.slow_disconnects ?? '?'} dropped by the bridge for not reading, `
@@ -165,7 +173,6 @@ async function main() {
     process.exitCode = lostTotal === 0 ? 0 : 1;
     if (lostTotal > 0) console.log(`LOST ${lostTotal} lines in reading pages`);
   } finally {
-    stopping = true;
     for (const c of stalled) c.socket.terminate();
     await tap.close();
     await browser.close();

@@ -231,3 +231,31 @@ test('a virtual board that keeps dying: restarted a bounded number of times, the
   const ptyDir = /--pty (\S+)\/tty/.exec(r.stderr)[1];
   assert.equal(existsSync(ptyDir), false, 'its temporary folder is removed');
 });
+
+test('standard output piped to a program that never reads: the bridge\'s memory stays bounded, the pages get every line', async () => {
+  const b = await withBoard('pipe', { rateHz: 100, mode: 0 });
+  // The bridge's stdout is a pipe nobody reads (startServer keeps it; here printing is on).
+  const server = await startServer(['--port', b.pty.hostPath], { quiet: false });
+  server.child.stdout.pause();
+  try {
+    const c = await connectClient(server.wsUrl);
+    await c.next(status((s) => s.board === 'connected'), 5000, 'board connected');
+    let seq = 0;
+    for (let burst = 0; burst < 20; burst++) {
+      let text = '';
+      for (let i = 0; i < 2000; i++, seq++) text += `RAW ${seq} ${'1'.repeat(40)}.000 2.000 3.000 4.0000 5.0000 6.0000\n`;
+      b.board.writeRaw(text);
+      await sleep(50);
+    }
+    const last = `RAW ${seq - 1} `;
+    for (let i = 0; i < 300 && !c.messages.some((m) => m.startsWith(last)); i++) await sleep(100);
+    assert.equal(c.messages.filter((m) => m.startsWith('RAW ')).length, seq, 'the page got every line');
+    await server.waitFor(/standard output does not keep up: \d+ lines not printed so far/);
+    await c.close();
+  } finally {
+    server.child.stdout.resume();
+    await server.stop();
+    await b.stop();
+  }
+  assert.match(server.stderr, /\d+ lines were not printed: standard output did not keep up/);
+});

@@ -26,8 +26,8 @@ export function runToExit(args, { timeoutMs = 15000, spawnOptions = {} } = {}) {
   });
 }
 
-export async function startServer(args, { timeoutMs = 10000, spawnOptions = {} } = {}) {
-  const child = spawn(process.execPath, [SERVER, '--http-port', '0', '--quiet', '--poll-ms', '100', ...args],
+export async function startServer(args, { timeoutMs = 10000, spawnOptions = {}, quiet = true } = {}) {
+  const child = spawn(process.execPath, [SERVER, '--http-port', '0', ...(quiet ? ['--quiet'] : []), '--poll-ms', '100', ...args],
     { stdio: ['pipe', 'pipe', 'pipe'], ...spawnOptions });
   const state = { stdout: '', stderr: '' };
   child.stdout.on('data', (d) => { state.stdout += d; });
