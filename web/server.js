@@ -148,8 +148,10 @@ async function main() {
   process.on('SIGTERM', () => quit(0));
   if (sim) {
     let restarts = 0;
+    let startedAt = Date.now();
     sim.on('exit', async (code, signal) => {
       if (quitting) return;
+      if (Date.now() - startedAt > 60000) restarts = 0; // it ran a minute: count its failures afresh
       const why = SimLauncher.describeExit(code, signal, sim.lastStderr);
       if (restarts >= options.simRestarts) {
         log(`the virtual board ended (${why}); it was restarted ${restarts} times already (--sim-restarts ${options.simRestarts}): stopping`);
@@ -160,6 +162,7 @@ async function main() {
       log(`the virtual board ended (${why}); restarting it (${restarts} of at most ${options.simRestarts})`);
       try {
         await sim.start();
+        startedAt = Date.now();
         log(`virtual board restarted (pid ${sim.child?.pid})`);
       } catch (err) {
         log(`cannot restart the virtual board: ${err.message}; stopping`);

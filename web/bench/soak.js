@@ -7,7 +7,8 @@
 // process — in the board-time span the page covers, minus the lines the page got; must be 0), the
 // gaps in the board's sample times (lines lost before the bridge too: a CPU-starved virtual board
 // or serial link), the delay percentiles, and the bridge's memory (RSS) at the start, the end and
-// its largest, sampled through the run. Not part of the tests.
+// its largest, sampled through the run (and its JavaScript heap in use, from its status line). Not
+// part of the tests.
 //
 // Delay: arrival in the page − board sample time, above the run's fastest line (the minimum-offset
 // clock mapping of bench/latency.js): a lower bound of the true delay.
@@ -138,7 +139,9 @@ async function main() {
     await drain(); // the warm-up is not measured
     drainTap();
     const rssStart = server.rssKb();
+    const heapStart = lastStatus.heap_kb;
     const rssSamples = [rssStart];
+    const heapSamples = [heapStart];
     const t0 = Date.now();
     const endMs = t0 + o.minutes * 60000;
     process.stderr.write(`soak: ${o.minutes} min, ${o.pages} reading pages, ${o.neverReading} never-reading clients; bridge RSS ${rssStart} kB at start\n`);
@@ -150,13 +153,15 @@ async function main() {
       await replaceDropped(lastStatus);
       const rss = server.rssKb();
       rssSamples.push(rss);
-      process.stderr.write(`  ${((Date.now() - t0) / 60000).toFixed(1)} min: RSS ${rss} kB, lines in pages ${records.map((r) => r.lines).join('/')}\n`);
+      heapSamples.push(lastStatus.heap_kb);
+      process.stderr.write(`  ${((Date.now() - t0) / 60000).toFixed(1)} min: RSS ${rss} kB, heap ${lastStatus.heap_kb} kB, lines in pages ${records.map((r) => r.lines).join('/')}\n`);
     }
     const rssEnd = server.rssKb();
     drainTap();
     const status = lastStatus;
     console.log(`\nsoak: ${o.minutes} min at 1 kHz RAW (virtual board), ${os.cpus().length} CPUs, load average ${os.loadavg().map((x) => x.toFixed(1)).join(' ')}, ${new Date().toISOString()}`);
-    console.log(`bridge RSS: start ${rssStart} kB, end ${rssEnd} kB, largest ${Math.max(...rssSamples)} kB (sampled every ${o.every} s)`);
+    console.log(`bridge RSS: start ${rssStart} kB, end ${rssEnd} kB, largest ${Math.max(...rssSamples)} kB (sampled every ${o.every} s);`
+      + ` JavaScript heap in use: start ${heapStart} kB, end ${status.heap_kb} kB, largest ${Math.max(...heapSamples)} kB`);
     console.log(`never-reading clients: ${stalledOpened} opened, ${status.slow_disconnects ?? '?'} dropped by the bridge for not reading, `
       + `${status.skipped ?? '?'} lines skipped for them, largest send backlog ${status.max_backlog ?? '?'} bytes`);
     console.log('page | lines | lines/s | lost bridge→page | board-time gaps (lost before the bridge too) | delay median ms | p99 | p99.9 | max');

@@ -5,6 +5,7 @@
 // `# bridge: KEY=VALUE ...`, which every parser already skips.
 
 import { EventEmitter } from 'node:events';
+import { existsSync } from 'node:fs';
 import { parseLine, isCommandByte } from '../shared/protocol.js';
 
 export class Bridge extends EventEmitter {
@@ -46,7 +47,10 @@ export class Bridge extends EventEmitter {
       this.log(`board disconnected: ${path} (${reason}); waiting for it to come back`);
       this.hub.broadcast(this.statusLine());
     });
-    link.on('waiting', (what) => this.log(`waiting for ${what} ...`));
+    link.on('waiting', (what) => {
+      const missing = what.startsWith('/') && !existsSync(what) ? ' (not there yet: is the board plugged in, is the path right?)' : '';
+      this.log(`waiting for ${what}${missing} ...`);
+    });
     hub.on('client-connected', (client) => {
       this.log(`page connected (${client.remoteLabel}), ${hub.clientCount} open`);
       hub.send(client, this.statusLine());
@@ -105,7 +109,7 @@ export class Bridge extends EventEmitter {
       + ` lines=${c.lines} garbage=${c.garbage} overlong=${c.overlong} refused=${c.refused}`
       + ` skipped=${this.hub.skipped} clients=${this.hub.clientCount} refused_clients=${this.hub.counts.refusedClients}`
       + ` rate_limited=${this.hub.counts.rateLimited} slow_disconnects=${this.hub.counts.slowDisconnects}`
-      + ` max_backlog=${this.hub.maxBacklogBytes}${this.recorderStatus()}`;
+      + ` max_backlog=${this.hub.maxBacklogBytes} heap_kb=${Math.round(process.memoryUsage().heapUsed / 1024)}${this.recorderStatus()}`;
   }
 
   statsText() {

@@ -38,7 +38,8 @@ Access and limits (docs/reliability.md):
                        are refused and counted
   --slow-client-s S    a client that has not read its lines for S seconds (its send queue above
                        64 kB all that time) is disconnected (default 10); until then it skips lines
-  --sim-restarts N     with --sim: restart a virtual board that dies at most N times (default 3)
+  --sim-restarts N     with --sim: restart a virtual board that dies, at most N times in a row
+                       (default 3; one that ran for a minute counts afresh)
   --help               show this help
 
 Keys in this terminal: 0-7 stream mode, r reset, b re-measure bias, ? board help,

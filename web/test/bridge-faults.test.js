@@ -13,7 +13,7 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { startPtyPair } from './helpers/pty-pair.js';
 import { FakeBoard } from './helpers/fake-board.js';
-import { startServer, runToExit, unprivileged } from './helpers/server-process.js';
+import { startServer, runToExit, unprivileged, unprivilegedProblem } from './helpers/server-process.js';
 import { connectClient, parseBridgeStatus } from './helpers/ws-client.js';
 import { MAX_LINE_BYTES } from '../shared/protocol.js';
 
@@ -30,6 +30,7 @@ after(() => {
   rmSync(dir, { recursive: true, force: true });
 });
 
+const asUserProblem = unprivilegedProblem(); // file permissions do not bind root: run the bridge as nobody
 const status = (pred) => (m) => { const s = parseBridgeStatus(m); return s !== null && pred(s); };
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
@@ -58,7 +59,7 @@ test('--record into a missing folder: told at once, exit 1', async () => {
   assert.doesNotMatch(r.stderr, /serving on/);
 });
 
-test('--record to a read-only file: told at once, exit 1', async () => {
+test('--record to a read-only file: told at once, exit 1', { skip: asUserProblem ?? false }, async () => {
   const file = path.join(dir, 'read-only.csv');
   writeFileSync(file, 'keep me\n');
   chmodSync(file, 0o444);
@@ -149,7 +150,7 @@ test('a --host that is not an address of this machine, or no known name: a clear
   assert.match(n.stderr, /cannot listen on no-such-host\.invalid:0: .*(not a known host name|ENOTFOUND|EAI_AGAIN)/);
 });
 
-test('a serial device the user may not open (chmod 000 pty): the bridge says why, names dialout, and keeps trying', async () => {
+test('a serial device the user may not open (chmod 000 pty): the bridge says why, names dialout, and keeps trying', { skip: asUserProblem ?? false }, async () => {
   const b = await withBoard('denied', { rateHz: 100, mode: 5 });
   chmodSync(realpathSync(b.pty.hostPath), 0o000);
   const server = await startServer(['--port', b.pty.hostPath], { spawnOptions: unprivileged() });
@@ -258,4 +259,52 @@ test('standard output piped to a program that never reads: the bridge\'s memory 
     await b.stop();
   }
   assert.match(server.stderr, /\d+ lines were not printed: standard output did not keep up/);
+});
+
+test('a --port that does not exist: the bridge says it waits for it and why', async () => {
+  const server = await startServer(['--port', path.join(dir, 'missing-dev')]);
+  try {
+    await server.waitFor(/waiting for .*missing-dev \(not there yet: is the board plugged in, is the path right\?\)/);
+    assert.ok(server.alive());
+  } finally {
+    await server.stop();
+  }
+});
+
+test('recording while the board is unplugged and plugged back (socat pty pair): whole rows, the break noted, exit 0', async () => {
+  let pty = await startPtyPair(dir, { boardName: 'rp-b', hostName: 'rp-h' });
+  let board = new FakeBoard({ path: pty.boardPath, rateHz: 1000, mode: 6 });
+  await board.open();
+  const file = path.join(dir, 'replug.csv');
+  const server = await startServer(['--port', pty.hostPath, '--record', file]);
+  let end;
+  try {
+    await server.waitFor(/board connected/);
+    board.start();
+    const c = await connectClient(server.wsUrl);
+    await c.next(status((s) => s.recorded > 200), 15000, '200 samples');
+    await board.stop();
+    await pty.stop(); // unplugged
+    await server.waitFor(/board disconnected/);
+    pty = await startPtyPair(dir, { boardName: 'rp-b', hostName: 'rp-h' });
+    board = new FakeBoard({ path: pty.boardPath, rateHz: 1000, mode: 6 });
+    await board.open();
+    await server.waitFor(/board connected(.|\n)*board connected/, 10000);
+    board.start();
+    const before = parseBridgeStatus(await c.next(status(() => true), 3000, 'status')).recorded;
+    await c.next(status((s) => s.recorded > before + 200), 15000, '200 more samples');
+    await c.close();
+  } finally {
+    end = await server.stop();
+    await board.stop();
+    await pty.stop();
+  }
+  assert.equal(end.code, 0, server.stderr);
+  const m = /recording: (\d+) samples written to .*; 2 segments/.exec(server.stderr);
+  assert.ok(m, server.stderr);
+  assert.equal(assertWholeRows(file), Number(m[1]));
+  const text = readFileSync(file, 'utf8');
+  assert.match(text, /\n# board reconnected; time continues at t_s = \d+\.\d{6}\n/);
+  const times = text.split('\n').filter((l) => /^\d/.test(l)).map((l) => Number(l.split(',')[0]));
+  for (let i = 1; i < times.length; i++) assert.ok(times[i] > times[i - 1], `t_s increases at row ${i}`);
 });

@@ -1,5 +1,5 @@
 // Runs web/server.js as a child process for tests, on a free port, and waits until it serves.
-import { spawn } from 'node:child_process';
+import { spawn, spawnSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
 import { readFileSync } from 'node:fs';
 
@@ -11,6 +11,13 @@ const SERVER = fileURLToPath(new URL('../../server.js', import.meta.url));
  */
 export function unprivileged() {
   return process.getuid && process.getuid() === 0 ? { uid: 65534, gid: 65534 } : {};
+}
+
+/** null when the bridge can run with unprivileged(), else why not (e.g. the clone is in /root). */
+export function unprivilegedProblem() {
+  const r = spawnSync(process.execPath, ['-e', `require('fs').accessSync(${JSON.stringify(SERVER)}, require('fs').constants.R_OK)`],
+    { ...unprivileged(), encoding: 'utf8' });
+  return r.status === 0 ? null : `the user nobody cannot read ${SERVER} (${(r.stderr || r.error?.message || '').split('\n')[0]})`;
 }
 
 /** Runs the bridge until it exits by itself (for start-up faults); resolves {code, signal, stderr, stdout}. */
