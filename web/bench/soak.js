@@ -159,6 +159,7 @@ async function main() {
     const rssEnd = server.rssKb();
     drainTap();
     const status = lastStatus;
+    heapSamples.push(status.heap_kb);
     console.log(`\nsoak: ${o.minutes} min at 1 kHz RAW (virtual board), ${os.cpus().length} CPUs, load average ${os.loadavg().map((x) => x.toFixed(1)).join(' ')}, ${new Date().toISOString()}`);
     console.log(`bridge RSS: start ${rssStart} kB, end ${rssEnd} kB, largest ${Math.max(...rssSamples)} kB (sampled every ${o.every} s);`
       + ` JavaScript heap in use: start ${heapStart} kB, end ${status.heap_kb} kB, largest ${Math.max(...heapSamples)} kB`);
