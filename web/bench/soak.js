@@ -24,7 +24,7 @@ import { connectClient, parseBridgeStatus } from '../test/helpers/ws-client.js';
 const REPO = fileURLToPath(new URL('../../', import.meta.url));
 const USAGE = `Usage: node web/bench/soak.js [options]
   --minutes M        measured minutes (default 10)
-  --pages N          reading pages in headless Chromium (default 2)
+  --pages N          reading pages in headless Chromium (default 2; 0: the bridge's memory alone)
   --never-reading N  clients that never read (default 1; replaced when the bridge drops one)
   --warmup S         seconds before measuring (default 5)
   --every S          seconds between progress lines and memory samples (default 30)
@@ -42,7 +42,7 @@ function parseArgs(argv) {
     const a = argv[i];
     if (a === '--help' || a === '-h') { console.log(USAGE); process.exit(0); }
     else if (a === '--minutes') o.minutes = num(a, argv[++i], 0.05);
-    else if (a === '--pages') o.pages = num(a, argv[++i], 1);
+    else if (a === '--pages') o.pages = num(a, argv[++i], 0);
     else if (a === '--never-reading') o.neverReading = num(a, argv[++i], 0);
     else if (a === '--warmup') o.warmup = num(a, argv[++i], 0);
     else if (a === '--every') o.every = num(a, argv[++i], 1);
@@ -176,6 +176,7 @@ async function main() {
       console.log(`${r.name} | ${r.lines} | ${(r.lines / (o.minutes * 60)).toFixed(1)} | ${lost} | ${r.lost} | ${percentile(d, 0.5).toFixed(2)}`
         + ` | ${percentile(d, 0.99).toFixed(2)} | ${percentile(d, 0.999).toFixed(2)} | ${d.at(-1).toFixed(2)}`);
     }
+    if (records.length === 0) console.log('(no pages)');
     process.exitCode = lostTotal === 0 ? 0 : 1;
     if (lostTotal > 0) console.log(`LOST ${lostTotal} lines in reading pages`);
   } finally {
