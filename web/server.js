@@ -5,7 +5,9 @@
 import './lib/dependency-check.js'; // first: without `npm install`, says what to run and exits
 import { parseOptions, UsageError, USAGE } from './lib/options.js';
 import { createStaticServer } from './lib/static-server.js';
-import { Recorder } from './lib/recorder.js';
+import { Recorder, explainWriteError } from './lib/recorder.js';
+import { AccessPolicy } from './lib/access.js';
+import { ThrottledLog } from './lib/throttled-log.js';
 import { SimLauncher } from './lib/sim-launcher.js';
 import { attachTerminal } from './lib/terminal.js';
 import { Bridge } from './lib/bridge.js';
@@ -48,8 +50,11 @@ async function main() {
       options.sim = true;
     }
   }
+  const refusals = new ThrottledLog(log);
+  let notPrinted = 0; // lines the terminal or pipe did not take in time
+  let exitCode = 0; // set to 1 by faults the user must hear about again at exit
   if (options.sim) {
-    // Whatever ends this process, the virtual board goes with it.
+    // Whatever ends this process, the virtual board and its temporary folder go with it.
     process.on('exit', () => { if (sim) sim.stop({ now: true }); });
     sim = new SimLauncher({ bin: options.simBin, args: options.simArgs });
     let partial = '';
@@ -62,29 +67,55 @@ async function main() {
       portPath = await sim.start();
     } catch (err) {
       log(err.message);
+      await sim.stop();
       process.exit(1);
     }
-    log(`virtual board started: ${options.simBin} --pty ${portPath}`);
+    log(`virtual board started (pid ${sim.child?.pid}): ${options.simBin} --pty ${portPath}`);
   }
 
-  const http = createStaticServer();
-  const hub = new WsHub({ server: http });
-  const link = new SerialLink({ path: portPath, pollMs: options.pollMs, maxLineBytes: options.maxLine });
+  const access = new AccessPolicy({ host: options.host, allowNoOrigin: options.allowNoOrigin });
+  const http = createStaticServer({ access, onRefused: (text) => refusals.report('refused HTTP requests', text) });
+  const hub = new WsHub({
+    server: http, access, maxClients: options.maxClients, commandRate: options.commandRate,
+    slowClientMs: options.slowClientS * 1000,
+  });
+  hub.on('refused', (kind, text) => refusals.report(`refused WebSockets (${kind})`, text));
+  hub.on('error', () => {}); // the HTTP server's own errors (e.g. the port is busy) are told below
+  const link = new SerialLink({ path: portPath, pollMs: options.pollMs });
   link.on('debug', (text) => { if (process.env.VRDUINO_DEBUG) log(text); });
+  link.on('open-failed', (path, reason) => log(`cannot open ${path}: ${reason}; still trying`));
   let recorder = null;
   if (options.record) {
     try {
-      recorder = new Recorder(options.record, { source: portPath ?? 'Teensy' });
+      recorder = new Recorder(options.record, {
+        source: portPath ?? 'Teensy',
+        onError: (err, rec) => {
+          exitCode = 1;
+          log(`RECORDING STOPPED: cannot write ${options.record}: ${explainWriteError(err)} (${err.message});`
+            + ` it holds the first ${rec.rows} samples, whole rows; the pages keep streaming`);
+        },
+        onSkip: (kind, text) => refusals.report(`recording notes (${kind})`, text),
+      });
     } catch (err) {
-      log(`cannot write ${options.record}: ${err.message}`);
+      log(`cannot record to ${options.record}: ${explainWriteError(err)} (${err.message})`);
       process.exit(1);
     }
-    recorder.out.on('error', (err) => { log(`recording failed: ${err.message}`); });
+    if (recorder.failed) process.exit(1); // the header could not be written; told by onError
     log(`recording the RAW stream to ${options.record}`);
   }
   const bridge = new Bridge({
-    link, hub, recorder, log, printing: !options.quiet, startMode: options.mode,
-    print: (line) => { if (stdoutOpen) process.stdout.write(`${line}\n`); },
+    link, hub, recorder, log, refusals, printing: !options.quiet, startMode: options.mode,
+    print: (line) => {
+      if (!stdoutOpen) return;
+      // A pipe that is not read (`| less` scrolled back, a stopped consumer) would queue the lines
+      // in memory without end: skip printing while 256 kB wait, and say so.
+      if (process.stdout.writableLength > 256 * 1024) {
+        notPrinted += 1;
+        refusals.report('lines not printed', `standard output does not keep up: ${notPrinted} lines not printed so far (the pages get them all; d turns printing off)`);
+        return;
+      }
+      process.stdout.write(`${line}\n`);
+    },
   });
 
   let quitting = false;
@@ -92,18 +123,22 @@ async function main() {
     if (quitting) return;
     quitting = true;
     log(bridge.statsText());
+    if (notPrinted > 0) log(`${notPrinted} lines were not printed: standard output did not keep up`);
+    refusals.flush({ force: true });
     bridge.log = () => {};
     detach();
     bridge.stop();
-    if (sim) sim.stop();
+    const simStopped = sim ? sim.stop() : Promise.resolve();
     await link.stop();
     await hub.close();
     http.close();
+    await simStopped;
     if (recorder) {
       await recorder.close();
-      log(`recording: ${recorder.rows} samples written to ${options.record}`);
+      log(recorder.summary());
+      if (recorder.failed) code = Math.max(code, 1);
     }
-    process.exit(code);
+    process.exit(Math.max(code, exitCode));
   };
   const detach = attachTerminal({
     onCommand: (byte) => bridge.command(byte),
@@ -115,26 +150,55 @@ async function main() {
   process.on('SIGINT', () => quit(0));
   process.on('SIGTERM', () => quit(0));
   if (sim) {
-    sim.on('exit', (code, signal) => {
+    let restarts = 0;
+    let startedAt = Date.now();
+    sim.on('exit', async (code, signal) => {
       if (quitting) return;
-      log(`the virtual board ended (exit code ${code}, signal ${signal}); stopping`);
-      quit(1);
+      if (Date.now() - startedAt > 60000) restarts = 0; // it ran a minute: count its failures afresh
+      const why = SimLauncher.describeExit(code, signal, sim.lastStderr);
+      if (restarts >= options.simRestarts) {
+        log(`the virtual board ended (${why}); it was restarted ${restarts} times already (--sim-restarts ${options.simRestarts}): stopping`);
+        quit(1);
+        return;
+      }
+      restarts += 1;
+      log(`the virtual board ended (${why}); restarting it (${restarts} of at most ${options.simRestarts})`);
+      try {
+        await sim.start();
+        startedAt = Date.now();
+        log(`virtual board restarted (pid ${sim.child?.pid})`);
+      } catch (err) {
+        log(`cannot restart the virtual board: ${err.message}; stopping`);
+        quit(1);
+      }
     });
   }
 
   http.on('error', (err) => {
-    log(`cannot listen on ${options.host}:${options.httpPort}: ${err.message}`);
+    log(`cannot listen on ${options.host}:${options.httpPort}: ${explainListenError(err, options)}`);
     quit(1);
   });
   http.listen(options.httpPort, options.host, () => {
     const { port } = http.address();
+    access.setPort(port);
     const host = options.host.includes(':') ? `[${options.host}]` : options.host;
-    const base = `http://${host === '0.0.0.0' ? '127.0.0.1' : host}:${port}`;
+    const base = `http://${host === '0.0.0.0' || host === '[::]' ? '127.0.0.1' : host}:${port}`;
     log(`serving on ${base}/`);
     if (stdoutOpen) process.stdout.write(`VRduino pages:\n  visualizer: ${base}/visualizer.html\n  render:     ${base}/render.html\n`
       + `  WebSocket:  ws://${base.slice(7)}/ws\n`);
     link.start();
   });
+}
+
+/** Why the HTTP port cannot be listened on, and what to do. */
+function explainListenError(err, options) {
+  switch (err.code) {
+    case 'EADDRINUSE': return `port ${options.httpPort} is in use (another bridge running?); stop it or pick another with --http-port N (0 = any free port)`;
+    case 'EADDRNOTAVAIL': return `${options.host} is not an address of this machine (--host)`;
+    case 'ENOTFOUND': case 'EAI_AGAIN': return `${options.host} is not a known host name (--host)`;
+    case 'EACCES': return `permission denied (ports below 1024 need privileges; pick another with --http-port N)`;
+    default: return err.message;
+  }
 }
 
 // The bridge must keep serving: an unexpected error is reported, not fatal.

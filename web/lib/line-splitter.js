@@ -5,9 +5,11 @@
 // and returns its complete lines at once (the bridge sends them to the pages as one message); an
 // unfinished line waits for the next read.
 
+import { MAX_LINE_BYTES } from '../shared/protocol.js';
+
 export class LineSplitter {
   /** @param maxLineBytes longest line passed on; longer ones are dropped whole and counted */
-  constructor({ maxLineBytes = 256 } = {}) {
+  constructor({ maxLineBytes = MAX_LINE_BYTES } = {}) {
     this.maxLineBytes = maxLineBytes;
     this.rest = '';          // the unfinished line so far
     this.discarding = false; // inside an over-long line: drop bytes up to the next '\n'

@@ -11,9 +11,8 @@
 // Re-centring removes the heading only (a rotation about the world vertical), so the horizon stays
 // level.
 
-import { multiply, normalize, fromAxisAngle, headingRad, IDENTITY } from './quaternion.js';
+import { multiply, normalize, normalizeOrNull, fromAxisAngle, headingRad, IDENTITY } from './quaternion.js';
 import { predictOrientation } from './prediction.js';
-import { allFinite } from './protocol.js';
 import { MinOffsetClock } from './clock-sync.js';
 import { DEFAULT_MOUNTING, headFromBoard } from './board-mounting.js';
 
@@ -53,31 +52,40 @@ export class HeadPose {
   /** Feeds one parsed line; returns true when it changed the followed orientation. */
   update(parsed, arrivalMs) {
     if (!parsed) return false;
-    // The firmware prints nan/inf for a broken value (docs/protocol.md): keep the last good sample.
-    if (parsed.values && !allFinite(parsed.values)) return false;
+    // The firmware prints nan/inf for a broken value (docs/protocol.md), and a zero quaternion is
+    // no rotation: such a line is ignored and the last good orientation stays.
     if (parsed.kind === 'HEAD') {
       const v = parsed.values;
+      if (!normalizeOrNull(this.source === 'QC' ? v.slice(5, 9) : v.slice(1, 5))) return false;
       this.lastSeenMs.QH = arrivalMs;
       this.lastSeenMs.QC = arrivalMs;
       this.lastDelayMs = this.clock.observe(v[0], arrivalMs);
-      this.sample = { q: null, rate: v.slice(9, 12), boardUs: v[0], arrivalMs, line: 'HEAD', filter: null, values: v };
+      const rate = v.slice(9, 12);
+      this.sample = {
+        q: null, rate: rate.every(Number.isFinite) ? rate : null, boardUs: v[0], arrivalMs, line: 'HEAD', filter: null, values: v,
+      };
       this.pickFromHead();
       return true;
     }
     if (FILTERS.includes(parsed.kind)) {
+      const q = normalizeOrNull(parsed.values);
+      if (!q) return false;
       this.lastSeenMs[parsed.kind] = arrivalMs;
       const chosenStreamed = arrivalMs - this.lastSeenMs[this.source] <= this.staleMs;
       if (parsed.kind !== this.source && chosenStreamed) return false;
-      this.sample = { q: normalize(parsed.values), rate: null, boardUs: null, arrivalMs, line: parsed.kind, filter: parsed.kind };
+      this.sample = { q, rate: null, boardUs: null, arrivalMs, line: parsed.kind, filter: parsed.kind };
       return true;
     }
     return false;
   }
 
-  /** The chosen filter's quaternion of the latest HEAD line (which carries both). */
+  /** The chosen filter's quaternion of the latest HEAD line (which carries both); a filter whose
+   *  quaternion in that line is nan or zero leaves the orientation as it was. */
   pickFromHead() {
     const s = this.sample;
-    s.q = normalize(this.source === 'QC' ? s.values.slice(5, 9) : s.values.slice(1, 5));
+    const q = normalizeOrNull(this.source === 'QC' ? s.values.slice(5, 9) : s.values.slice(1, 5));
+    if (!q) return;
+    s.q = q;
     s.filter = this.source;
   }
 

@@ -1,12 +1,20 @@
 // A WebSocket client for tests that keeps every line it receives and can wait for one that matches.
 // The bridge may send several lines in one message (separated by '\n'); they are kept one by one,
-// each with the arrival time of its message. The client says where it comes from (Origin: the
-// bridge's own page origin), as a page would.
+// each with the arrival time of its message. Like a page of the bridge it sends the Origin of the
+// bridge's own pages (the bridge refuses a WebSocket without one unless started with
+// --allow-no-origin); `origin: null` sends none, `headers` more.
+
 import WebSocket from 'ws';
 import { splitMessage } from '../../shared/protocol.js';
 
-export async function connectClient(url, { origin = new URL(url).origin.replace(/^ws/, 'http') } = {}) {
-  const socket = new WebSocket(url, { origin });
+/** The Origin of the pages served by the bridge whose WebSocket is at `url`. */
+export function pageOrigin(url) {
+  const u = new URL(url);
+  return `http://${u.host}`;
+}
+
+export async function connectClient(url, { origin = pageOrigin(url), headers = {} } = {}) {
+  const socket = new WebSocket(url, origin === null ? { headers } : { origin, headers });
   const messages = []; // lines
   const arrivals = []; // wall-clock ms of each line's message
   let frames = 0;      // WebSocket messages
