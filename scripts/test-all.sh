@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets up and runs every test of the VRduino toolkit on a Debian 12 machine:
 #   1. installs what is missing (scripts/install-deps.sh all),
-#   2. host build + unit/integration tests (ctest),
+#   2. host build + unit/integration tests (ctest; with the firmware checks: the sketch built by
+#      Debian's arduino-builder as the Arduino IDE builds it),
 #   3. the same suite under AddressSanitizer + UndefinedBehaviorSanitizer,
 #   4. a short libFuzzer run (5 s per target, their checked-in corpora first: scripts/fuzz.sh),
 #   5. the Teensy 3.2 / 4.0 firmware cross-build (sizes, no double-precision routines),
@@ -15,7 +16,7 @@ sanitize=1
 for arg in "$@"; do
   case "$arg" in
     --no-sanitize) sanitize=0 ;;
-    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
     *) echo "test-all: unknown option '$arg'" >&2; exit 2 ;;
   esac
 done
@@ -37,7 +38,9 @@ if [ "$sanitize" -eq 1 ]; then
   step "host tests under AddressSanitizer + UndefinedBehaviorSanitizer"
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DVRDUINO_SANITIZE=ON >/dev/null
   cmake --build build-asan -j"$jobs"
-  ctest --test-dir build-asan --output-on-failure -j"$jobs"
+  # The firmware checks build with the ARM toolchain and arduino-builder, not with the sanitizers:
+  # they ran in the step above.
+  ctest --test-dir build-asan --output-on-failure -j"$jobs" -E '^firmware_'
 fi
 
 step "fuzzing (libFuzzer, 5 s per target; the long run: scripts/fuzz.sh --minutes N)"
