@@ -8,6 +8,8 @@
 import { readSync } from 'node:fs';
 
 const READ_BYTES = 65536;
+/** The most one chunk (and so one bridge message) holds: a flood is handed over in parts of this. */
+export const MAX_CHUNK_BYTES = 4 * READ_BYTES;
 const RETRY = new Set(['EAGAIN', 'EWOULDBLOCK', 'EINTR']);
 
 /**
@@ -49,7 +51,8 @@ export function startReading(port, { onChunk, onEnd }) {
       }
       if (n === 0) { reason = 'end of file'; break; }
       text += buffer.latin1Slice(0, n);
-      if (n < READ_BYTES || text.length >= 4 * READ_BYTES) break; // drained (or a flood: let others run)
+      // Drained, or a flood: hand over what was read and let others run.
+      if (n < READ_BYTES || text.length + READ_BYTES > MAX_CHUNK_BYTES) break;
     }
     if (text.length > 0) onChunk(text);
     if (reason !== null) end(reason);

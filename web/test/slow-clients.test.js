@@ -12,6 +12,7 @@ import { startPtyPair } from './helpers/pty-pair.js';
 import { FakeBoard } from './helpers/fake-board.js';
 import { startServer } from './helpers/server-process.js';
 import { connectClient, parseBridgeStatus } from './helpers/ws-client.js';
+import { MAX_CHUNK_BYTES } from '../lib/serial-reader.js';
 
 let dir;
 before(() => { dir = mkdtempSync(path.join(os.tmpdir(), 'vrduino-slow-test-')); });
@@ -19,6 +20,8 @@ after(() => rmSync(dir, { recursive: true, force: true }));
 
 const status = (pred) => (m) => { const s = parseBridgeStatus(m); return s !== null && pred(s); };
 const BACKLOG_LIMIT = 64 * 1024; // ws-hub.js maxBufferedBytes
+// One message holds the lines of one serial read, at most MAX_CHUNK_BYTES: the backlog check lets
+// one more message in while the backlog is below the limit.
 const NEVER_READING = 12;
 
 test(`${NEVER_READING} never-reading clients: backlog capped, lines skipped and counted, clients dropped; the reading client loses none`, async () => {
@@ -55,7 +58,7 @@ test(`${NEVER_READING} never-reading clients: backlog capped, lines skipped and 
     assert.equal(s.slow_disconnects, NEVER_READING);
     assert.equal(s.clients, 1);
     assert.ok(s.skipped > 0, 'lines were skipped for the stalled clients');
-    assert.ok(s.max_backlog <= BACKLOG_LIMIT + 1024, `largest send backlog ${s.max_backlog} bytes ≤ ${BACKLOG_LIMIT} + one message`);
+    assert.ok(s.max_backlog <= BACKLOG_LIMIT + MAX_CHUNK_BYTES, `largest send backlog ${s.max_backlog} bytes ≤ ${BACKLOG_LIMIT} + one message (≤ ${MAX_CHUNK_BYTES})`);
     assert.match(server.stderr, /disconnecting page .*: it has not read its lines for 2 s \(--slow-client-s\); \d+ lines skipped for it/);
     process.stderr.write(`# slow clients: bridge RSS ${rssStartKb} kB → ${rssEndKb} kB with ${NEVER_READING} never-reading clients and `
       + `${(total * 120 / 1e6).toFixed(1)} MB of lines each; largest backlog ${s.max_backlog} B; skipped ${s.skipped}\n`);

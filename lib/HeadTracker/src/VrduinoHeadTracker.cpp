@@ -22,6 +22,9 @@ const Scalar kLongStepS = 0.005f;      // time steps this long or longer: q is n
 // (beyond the MPU-9250's ±2000 °/s), 573 °/s at 250 Hz; ten of them grow the squared length by at
 // most 1.2 %, inside the range of the per-block Newton step.
 const Scalar kLargeHalfAngleRad = 0.02f;
+// Long steps with a half angle this large on some axis (a turn of more than 57° per step) are absurd
+// input; the third-order series, meant for small angles, would overflow for them.
+const Scalar kSeriesLimitHalfAngleRad = 0.5f;
 }  // namespace
 
 HeadTracker::HeadTracker(const HeadTrackerSettings& settings)
@@ -79,14 +82,16 @@ void HeadTracker::integrateGyro(const Scalar g[3], Scalar dt) {
   // time steps) are normalised at once.
   const Scalar w = q_.q[0], x = q_.q[1], y = q_.q[2], z = q_.q[3];
   const Scalar h[3] = {hx, hy, hz};
-  const bool large = headtracker::anyAtOrBeyond(h, kLargeHalfAngleRad);
-  if (large || headtracker::floatBits(dt) < headtracker::floatBits(kLongStepS)) {  // dt ≥ 0 here
+  const bool shortStep = headtracker::floatBits(dt) < headtracker::floatBits(kLongStepS);  // dt ≥ 0 here
+  // A short step this large (beyond the gyro's range at 1 kHz, or absurd input) would take the
+  // length out of the per-block Newton step's range, or overflow within a block; a long one beyond
+  // the third-order series' range is absurd input: both take the first-order step, normalised at once.
+  const bool large = headtracker::anyAtOrBeyond(h, shortStep ? kLargeHalfAngleRad : kSeriesLimitHalfAngleRad);
+  if (shortStep || large) {
     q_.q[0] = w - x * hx - y * hy - z * hz;
     q_.q[1] = x + w * hx + y * hz - z * hy;
     q_.q[2] = y + w * hy - x * hz + z * hx;
     q_.q[3] = z + w * hz + x * hy - y * hx;
-    // A step this large (beyond the gyro's range at 1 kHz, or absurd input) would take the length
-    // out of the per-block Newton step's range, or overflow within a block: normalised at once.
     if (large) q_.normalize();
     return;
   }

@@ -44,20 +44,50 @@ export class FakeBoard {
     }
   }
 
-  // Written straight to the port's non-blocking descriptor; what does not fit while the host is not
-  // reading is dropped (counted in droppedBytes), as a USB device's output is. Not through
-  // port.write(): serialport 13's poller watches one event kind at a time, so a write waiting for
-  // room and the read waiting for commands can leave the write waiting for ever.
+  // Written straight to the port's non-blocking descriptor, not through port.write(): serialport
+  // 13's poller watches one event kind at a time, so a write waiting for room and the read waiting
+  // for commands can leave the write waiting for ever. What does not fit while the host is not
+  // reading waits here and is retried on a timer, in order, up to maxPendingBytes (a USB device's
+  // buffer is small, but the tests send bursts of megabytes and count every line); beyond that it
+  // is dropped and counted in droppedBytes.
   writeRaw(text) {
     if (!this.port || !this.port.isOpen || !this.port.port) return;
     const bytes = Buffer.from(text, 'latin1');
-    let done = 0;
-    try {
-      while (done < bytes.length) done += writeSync(this.port.port.fd, bytes, done, bytes.length - done);
-    } catch (e) {
-      if (e.code !== 'EAGAIN' && e.code !== 'EWOULDBLOCK' && e.code !== 'EIO') throw e;
+    this.pending ??= [];
+    this.pendingBytes ??= 0;
+    this.droppedBytes ??= 0;
+    if (this.pendingBytes + bytes.length > (this.maxPendingBytes ?? 16 * 1024 * 1024)) {
+      this.droppedBytes += bytes.length;
+      return;
     }
-    this.droppedBytes = (this.droppedBytes ?? 0) + bytes.length - done;
+    this.pending.push(bytes);
+    this.pendingBytes += bytes.length;
+    this.drain();
+  }
+
+  drain() {
+    while (this.pending.length > 0) {
+      if (!this.port || !this.port.isOpen || !this.port.port) {
+        this.droppedBytes += this.pendingBytes;
+        this.pending = [];
+        this.pendingBytes = 0;
+        return;
+      }
+      const head = this.pending[0];
+      let done = 0;
+      try {
+        done = writeSync(this.port.port.fd, head, 0, head.length);
+      } catch (e) {
+        if (e.code !== 'EAGAIN' && e.code !== 'EWOULDBLOCK' && e.code !== 'EIO') throw e;
+      }
+      this.pendingBytes -= done;
+      if (done < head.length) {
+        this.pending[0] = head.subarray(done);
+        if (!this.retry) this.retry = setTimeout(() => { this.retry = null; this.drain(); }, 1);
+        return;
+      }
+      this.pending.shift();
+    }
   }
 
   /** Head tracker orientation at time s: a yaw swing (±yawAmplitude, period 10 s) and a small nod. */
@@ -130,6 +160,8 @@ export class FakeBoard {
 
   async stop() {
     clearInterval(this.timer);
+    clearTimeout(this.retry);
+    this.retry = null;
     if (this.port && this.port.isOpen) await new Promise((r) => this.port.close(() => r()));
   }
 }
