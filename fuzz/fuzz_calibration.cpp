@@ -11,19 +11,7 @@
 #include "VrduinoCalibrationStore.h"
 #include "VrduinoCrc16.h"
 #include "FuzzCheck.h"
-
-namespace {
-
-class RamStorage : public ByteStorage {
- public:
-  explicit RamStorage(size_t n) : bytes(n, 0xFF) {}
-  size_t size() const override { return bytes.size(); }
-  uint8_t read(size_t a) const override { return bytes.at(a); }
-  void write(size_t a, uint8_t v) override { bytes.at(a) = v; }
-  std::vector<uint8_t> bytes;
-};
-
-}  // namespace
+#include "support/RamStorage.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size < 1) return 0;

@@ -81,7 +81,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     }
   };
   FakeSerial serial;
-  RamEeprom eeprom;
+  RamStorage eeprom;
   VrduinoApp app(imu, clock, serial, eeprom, settings);
   app.setup();
   checkOutput(serial);

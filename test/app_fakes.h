@@ -15,6 +15,7 @@
 #include "VrduinoByteStream.h"
 #include "VrduinoClock.h"
 #include "VrduinoImuDevice.h"
+#include "support/RamStorage.h"
 
 class FakeSerial : public ByteStream {
  public:
@@ -50,19 +51,6 @@ class FakeSerial : public ByteStream {
   size_t written = 0;
   size_t writtenAtFlush = 0;
   int flushes = 0;
-};
-
-class RamEeprom : public ByteStorage {
- public:
-  explicit RamEeprom(size_t n = 2048) : bytes(n, 0xFF) {}
-  size_t size() const override { return bytes.size(); }
-  uint8_t read(size_t a) const override { return bytes.at(a); }
-  void write(size_t a, uint8_t v) override {
-    bytes.at(a) = v;
-    ++writes;
-  }
-  std::vector<uint8_t> bytes;
-  int writes = 0;
 };
 
 // Time only moves when the test says so.

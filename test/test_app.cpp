@@ -46,7 +46,7 @@ struct Rig {
   ManualClock clock;
   FakeImuDevice imu;
   FakeSerial serial;
-  RamEeprom eeprom;
+  RamStorage eeprom;
   VrduinoSettings settings;
   std::unique_ptr<VrduinoApp> app;
 };
@@ -194,14 +194,14 @@ TEST(App, CalibrationOfAStuckGyroAxisIsRejectedWithAMessage) {
 TEST(App, CorruptedEepromRecordsAreNotUsed) {
   struct Case {
     const char* name;
-    std::function<void(RamEeprom&)> damage;
+    std::function<void(RamStorage&)> damage;
     const char* message;
   };
   const std::vector<Case> cases = {
-      {"bad checksum", [](RamEeprom& e) { e.bytes[20] ^= 0x10; }, "checksum mismatch"},
-      {"wrong version", [](RamEeprom& e) { e.bytes[2] = 7; }, "record of another format version"},
-      {"blank", [](RamEeprom& e) { std::fill(e.bytes.begin(), e.bytes.end(), 0xFF); }, "EEPROM blank"},
-      {"zeros", [](RamEeprom& e) { std::fill(e.bytes.begin(), e.bytes.end(), 0x00); }, "no calibration record"},
+      {"bad checksum", [](RamStorage& e) { e.bytes[20] ^= 0x10; }, "checksum mismatch"},
+      {"wrong version", [](RamStorage& e) { e.bytes[2] = 7; }, "record of another format version"},
+      {"blank", [](RamStorage& e) { std::fill(e.bytes.begin(), e.bytes.end(), 0xFF); }, "EEPROM blank"},
+      {"zeros", [](RamStorage& e) { std::fill(e.bytes.begin(), e.bytes.end(), 0x00); }, "no calibration record"},
   };
   for (const Case& c : cases) {
     Rig rig;
@@ -603,7 +603,7 @@ TEST(App, SimulatedImuReplaysTheBuiltInRecordingAtFullRate) {
   SimulatedImu sim(clock);
   ImuSourceDevice device(sim);
   FakeSerial serial;
-  RamEeprom eeprom;
+  RamStorage eeprom;
   VrduinoSettings s = withMode(StreamMode::Qc);
   s.simulateImu = true;
   VrduinoApp app(device, clock, serial, eeprom, s);
@@ -656,7 +656,7 @@ TEST(App, FlatModeLinesGiveTheSerialPlotterThreeSeries) {
   }
   {
     Rig rig(flat);  // an EEPROM too small to store the calibration, and a corrupted one
-    rig.eeprom = RamEeprom(16);
+    rig.eeprom = RamStorage(16);
     session(rig, nullptr);
     Rig damaged(flat);
     ASSERT_TRUE(saveCalibration(damaged.eeprom, storedValues()));

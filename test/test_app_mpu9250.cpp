@@ -59,7 +59,7 @@ struct ChipRig {
   Mpu9250 driver;
   Mpu9250Device device;
   FakeSerial serial;
-  RamEeprom eeprom;
+  RamStorage eeprom;
   VrduinoSettings settings;
   std::unique_ptr<VrduinoApp> app;
 };

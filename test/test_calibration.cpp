@@ -11,22 +11,9 @@
 #include "VrduinoCalibrationStore.h"
 #include "VrduinoCrc16.h"
 #include "VrduinoRestCalibration.h"
+#include "support/RamStorage.h"
 
 namespace {
-
-// RAM standing in for the Teensy's EEPROM: erased cells read 0xFF; counts writes.
-class RamStorage : public ByteStorage {
- public:
-  explicit RamStorage(size_t n) : bytes(n, 0xFF) {}
-  size_t size() const override { return bytes.size(); }
-  uint8_t read(size_t a) const override { return bytes.at(a); }
-  void write(size_t a, uint8_t v) override {
-    bytes.at(a) = v;
-    ++writes;
-  }
-  std::vector<uint8_t> bytes;
-  int writes = 0;
-};
 
 CalibrationValues sampleValues() {
   CalibrationValues v;

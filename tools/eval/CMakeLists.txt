@@ -1,7 +1,7 @@
 # build/vrduino-eval: scores filters on recordings with truth (BROAD metric), table / JSON / HTML.
 find_package(Threads REQUIRED)
 # vr_eval: the evaluation, resampling and cross-validation (also linked by test/test_cross_validation).
-add_library(vr_eval STATIC Evaluation.cpp Resample.cpp CrossValidation.cpp CrossValidationReport.cpp)
+add_library(vr_eval STATIC Evaluation.cpp Resample.cpp CrossValidation.cpp CrossValidationReport.cpp ParallelFor.cpp)
 target_include_directories(vr_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vr_eval PUBLIC vr_filters vr_metric vr_recording Threads::Threads)
 vrduino_warnings(vr_eval)

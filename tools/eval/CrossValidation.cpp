@@ -3,12 +3,12 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <exception>
 #include <limits>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
+
+#include "ParallelFor.h"
 
 namespace vreval {
 
@@ -92,42 +92,23 @@ CvTable runGrid(std::size_t trialCount, const TrialLoader& load, const vrfilters
     resolved.push_back(vrfilters::resolveOptions(filter, v));
   }
   const vrfilters::OptionValues fixed = vrfilters::resolveOptions(filter, base);
-  std::atomic<std::size_t> next(0), done(0);
-  std::atomic<bool> failed(false);
-  std::exception_ptr error;
-  std::mutex mutex;
+  std::atomic<std::size_t> done(0);
+  std::mutex mutex;  // progress lines
   const auto start = std::chrono::steady_clock::now();
-  auto worker = [&]() {
-    for (;;) {
-      const std::size_t i = next.fetch_add(1);
-      if (i >= trialCount || failed.load()) return;
-      try {
-        const vrrec::Recording rec = load(i);
-        table.trials[i] = rec.name();
-        table.fixed[i] = score(filter, fixed, rec);
-        for (std::size_t p = 0; p < resolved.size(); ++p) table.scores[i][p] = score(filter, resolved[p], rec);
-        const std::size_t finished = done.fetch_add(1) + 1;
-        if (progress) {
-          std::lock_guard<std::mutex> lock(mutex);
-          const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-          std::fprintf(progress, "[cv %zu/%zu] %s: %zu grid points + defaults scored (%.1f s so far)\n", finished,
-                       trialCount, table.trials[i].c_str(), resolved.size(), s);
-          std::fflush(progress);
-        }
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!error) error = std::current_exception();
-        failed.store(true);
-        return;
-      }
+  parallelFor(trialCount, threads, [&](std::size_t i) {
+    const vrrec::Recording rec = load(i);
+    table.trials[i] = rec.name();
+    table.fixed[i] = score(filter, fixed, rec);
+    for (std::size_t p = 0; p < resolved.size(); ++p) table.scores[i][p] = score(filter, resolved[p], rec);
+    const std::size_t finished = done.fetch_add(1) + 1;
+    if (progress) {
+      std::lock_guard<std::mutex> lock(mutex);
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::fprintf(progress, "[cv %zu/%zu] %s: %zu grid points + defaults scored (%.1f s so far)\n", finished,
+                   trialCount, table.trials[i].c_str(), resolved.size(), s);
+      std::fflush(progress);
     }
-  };
-  if (threads < 1) threads = 1;
-  std::vector<std::thread> pool;
-  for (int k = 1; k < threads && static_cast<std::size_t>(k) < trialCount; ++k) pool.emplace_back(worker);
-  worker();
-  for (std::thread& th : pool) th.join();
-  if (error) std::rethrow_exception(error);
+  });
   return table;
 }
 

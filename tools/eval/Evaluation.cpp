@@ -1,13 +1,11 @@
 #include "Evaluation.h"
 
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <mutex>
-#include <thread>
 
+#include "ParallelFor.h"
 #include "Resample.h"
 
 namespace vreval {
@@ -86,30 +84,10 @@ Evaluation evaluate(const std::vector<std::string>& files, const std::vector<Fil
   Evaluation ev;
   ev.runs = runs;
   ev.trials.resize(files.size());
-  std::atomic<std::size_t> next(0);
-  std::atomic<bool> failed(false);
-  std::exception_ptr error;
-  std::mutex mutex;
-  auto worker = [&]() {
-    for (;;) {
-      const std::size_t i = next.fetch_add(1);
-      if (i >= files.size() || failed.load()) return;
-      try {
-        ev.trials[i] = evaluateTrial(files[i], runs, keepSeries, progress, mutex, i, files.size(), resampleHz);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!error) error = std::current_exception();
-        failed.store(true);
-        return;
-      }
-    }
-  };
-  if (threads < 1) threads = 1;
-  std::vector<std::thread> pool;
-  for (int k = 1; k < threads && static_cast<std::size_t>(k) < files.size(); ++k) pool.emplace_back(worker);
-  worker();
-  for (std::thread& th : pool) th.join();
-  if (error) std::rethrow_exception(error);
+  std::mutex mutex;  // progress lines
+  parallelFor(files.size(), threads, [&](std::size_t i) {
+    ev.trials[i] = evaluateTrial(files[i], runs, keepSeries, progress, mutex, i, files.size(), resampleHz);
+  });
   for (std::size_t f = 0; f < runs.size(); ++f) {
     std::vector<vrmetric::TrialScore> scores;
     for (const TrialEvaluation& trial : ev.trials) scores.push_back(trial.results[f].score);
