@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "Evaluation.h"
 #include "ParallelFor.h"
 
 namespace vreval {
@@ -59,19 +60,7 @@ namespace {
 
 vrmetric::TrialScore score(const vrfilters::FilterInfo& filter, const vrfilters::OptionValues& values,
                            const vrrec::Recording& rec) {
-  const std::size_t n = rec.samples.size();
-  const std::vector<Quaternion> est = vrfilters::runFilter(filter, values, rec);
-  std::vector<double> t(n);
-  std::vector<vrmetric::Quatd> q(n), truth(n);
-  std::vector<bool> scored(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const vrrec::RecordingSample& s = rec.samples[i];
-    t[i] = s.t;
-    truth[i] = vrmetric::Quatd{s.truth[0], s.truth[1], s.truth[2], s.truth[3]};
-    scored[i] = s.scored;
-    q[i] = vrmetric::Quatd{est[i].q[0], est[i].q[1], est[i].q[2], est[i].q[3]};
-  }
-  return vrmetric::scoreTrial(t, q, truth, scored).score;
+  return scoreEstimates(rec, vrfilters::runFilter(filter, values, rec)).score;
 }
 
 }  // namespace

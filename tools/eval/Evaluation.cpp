@@ -40,28 +40,13 @@ TrialEvaluation evaluateTrial(const std::string& path, const std::vector<FilterR
   trial.name = rec.name();
   trial.path = path;
   if (keepSeries) trial.motion = motionOf(rec);
-  const std::size_t n = rec.samples.size();
-  std::vector<double> t(n);
-  std::vector<vrmetric::Quatd> truth(n);
-  std::vector<bool> scored(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const vrrec::RecordingSample& s = rec.samples[i];
-    t[i] = s.t;
-    truth[i] = vrmetric::Quatd{s.truth[0], s.truth[1], s.truth[2], s.truth[3]};
-    scored[i] = s.scored;
-  }
   for (const FilterRun& run : runs) {
     if (progress) {
       std::lock_guard<std::mutex> lock(progressMutex);
       std::fprintf(progress, "[trial %zu/%zu] %s: %s\n", index + 1, count, trial.name.c_str(), run.label.c_str());
       std::fflush(progress);
     }
-    const std::vector<Quaternion> estimates = vrfilters::runFilter(*run.info, run.values, rec);
-    std::vector<vrmetric::Quatd> q(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      q[i] = vrmetric::Quatd{estimates[i].q[0], estimates[i].q[1], estimates[i].q[2], estimates[i].q[3]};
-    }
-    vrmetric::TrialResult r = vrmetric::scoreTrial(t, q, truth, scored);
+    vrmetric::TrialResult r = scoreEstimates(rec, vrfilters::runFilter(*run.info, run.values, rec));
     if (!keepSeries) r.series = vrmetric::ErrorSeries();
     trial.results.push_back(std::move(r));
   }
@@ -70,6 +55,21 @@ TrialEvaluation evaluateTrial(const std::string& path, const std::vector<FilterR
 }
 
 }  // namespace
+
+vrmetric::TrialResult scoreEstimates(const vrrec::Recording& rec, const std::vector<Quaternion>& estimates) {
+  const std::size_t n = rec.samples.size();
+  std::vector<double> t(n);
+  std::vector<vrmetric::Quatd> q(n), truth(n);
+  std::vector<bool> scored(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const vrrec::RecordingSample& s = rec.samples[i];
+    t[i] = s.t;
+    truth[i] = vrmetric::Quatd{s.truth[0], s.truth[1], s.truth[2], s.truth[3]};
+    scored[i] = s.scored;
+    q[i] = vrmetric::Quatd{estimates[i].q[0], estimates[i].q[1], estimates[i].q[2], estimates[i].q[3]};
+  }
+  return vrmetric::scoreTrial(t, q, truth, scored);
+}
 
 vrrec::Recording loadTrial(const std::string& path, double resampleHz) {
   vrrec::Recording rec = vrrec::readRecording(path);

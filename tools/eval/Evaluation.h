@@ -52,6 +52,9 @@ Evaluation evaluate(const std::vector<std::string>& files, const std::vector<Fil
 // resampleHz > 0. Throws vrrec::RecordingError.
 vrrec::Recording loadTrial(const std::string& path, double resampleHz);
 
+// Scores a filter's estimates (one per sample of rec) against rec's truth with the BROAD metric.
+vrmetric::TrialResult scoreEstimates(const vrrec::Recording& rec, const std::vector<Quaternion>& estimates);
+
 }  // namespace vreval
 
 #endif
