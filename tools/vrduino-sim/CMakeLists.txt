@@ -13,18 +13,22 @@ configure_file(${sim_wrapper}.in ${sim_wrapper} COPYONLY)
 set_source_files_properties(${sim_wrapper} PROPERTIES OBJECT_DEPENDS ${sim_sketch_ino_path})
 file(GLOB_RECURSE sim_sketch_sources CONFIGURE_DEPENDS ${sim_sketch_dir}/src/*.cpp)
 
-# The sketch's code as the board sees it: Teensyduino's macros for a Teensy 3.2 (but not
-# __MK20DX256__, which would select target-only code) and VRDUINO_VIRTUAL_BOARD.
-add_library(vrduino_sketch_host OBJECT ${sim_wrapper} ${sim_sketch_sources})
-target_include_directories(vrduino_sketch_host PRIVATE ${sim_sketch_dir})
-target_compile_definitions(vrduino_sketch_host PRIVATE ARDUINO=10819 TEENSYDUINO=158 ARDUINO_TEENSY32
-                           F_CPU=72000000 VRDUINO_VIRTUAL_BOARD=1)
-target_link_libraries(vrduino_sketch_host PRIVATE vr_host_arduino ${VRDUINO_LIBRARIES})
-vrduino_warnings(vrduino_sketch_host)
+# A virtual board: the sketch's code (its generated wrapper and src/) as the board sees it —
+# Teensyduino's macros for a Teensy 3.2 (but not __MK20DX256__, which would select target-only code)
+# and VRDUINO_VIRTUAL_BOARD — linked with the simulator's main program.
+function(vrduino_add_virtual_board name wrapper)
+  add_library(${name}_sketch OBJECT ${wrapper} ${sim_sketch_sources})
+  target_include_directories(${name}_sketch PRIVATE ${sim_sketch_dir})
+  target_compile_definitions(${name}_sketch PRIVATE ARDUINO=10819 TEENSYDUINO=158 ARDUINO_TEENSY32
+                             F_CPU=72000000 VRDUINO_VIRTUAL_BOARD=1)
+  target_link_libraries(${name}_sketch PRIVATE vr_host_arduino ${VRDUINO_LIBRARIES})
+  vrduino_warnings(${name}_sketch)
+  add_executable(${name} main.cpp Options.cpp StdioPort.cpp PtyPort.cpp $<TARGET_OBJECTS:${name}_sketch>)
+  target_link_libraries(${name} PRIVATE vr_host_arduino vr_sim vr_recording ${VRDUINO_LIBRARIES})
+  vrduino_warnings(${name})
+endfunction()
 
-add_executable(vrduino-sim main.cpp Options.cpp StdioPort.cpp PtyPort.cpp $<TARGET_OBJECTS:vrduino_sketch_host>)
-target_link_libraries(vrduino-sim PRIVATE vr_host_arduino vr_sim vr_recording ${VRDUINO_LIBRARIES})
-vrduino_warnings(vrduino-sim)
+vrduino_add_virtual_board(vrduino-sim ${sim_wrapper})
 
 # build/vrduino-sim-flat: the same virtual board with the sketch as a user sets it up for the
 # handout's Serial Plotter check: streamMode FLAT at start-up and the on-board self-tests on (the
@@ -48,15 +52,7 @@ set(sim_flat_wrapper ${CMAKE_CURRENT_BINARY_DIR}/flat/${sim_sketch_name}.ino.cpp
 file(WRITE ${sim_flat_wrapper}.in "// Generated: the FLAT-start copy of the sketch compiled as C++.\n#include <Arduino.h>\n#line 1 \"${sim_flat_ino_path}\"\n#include \"${sim_flat_ino_path}\"\n")
 configure_file(${sim_flat_wrapper}.in ${sim_flat_wrapper} COPYONLY)
 set_source_files_properties(${sim_flat_wrapper} PROPERTIES OBJECT_DEPENDS ${sim_flat_ino_path})
-add_library(vrduino_sketch_host_flat OBJECT ${sim_flat_wrapper} ${sim_sketch_sources})
-target_include_directories(vrduino_sketch_host_flat PRIVATE ${sim_sketch_dir})
-target_compile_definitions(vrduino_sketch_host_flat PRIVATE ARDUINO=10819 TEENSYDUINO=158 ARDUINO_TEENSY32
-                           F_CPU=72000000 VRDUINO_VIRTUAL_BOARD=1)
-target_link_libraries(vrduino_sketch_host_flat PRIVATE vr_host_arduino ${VRDUINO_LIBRARIES})
-vrduino_warnings(vrduino_sketch_host_flat)
-add_executable(vrduino-sim-flat main.cpp Options.cpp StdioPort.cpp PtyPort.cpp $<TARGET_OBJECTS:vrduino_sketch_host_flat>)
-target_link_libraries(vrduino-sim-flat PRIVATE vr_host_arduino vr_sim vr_recording ${VRDUINO_LIBRARIES})
-vrduino_warnings(vrduino-sim-flat)
+vrduino_add_virtual_board(vrduino-sim-flat ${sim_flat_wrapper})
 
 # ctest vrduino_sim_stream: the simulator end to end over stdio (--fast) and a pty; see the file.
 add_executable(sim_stream_check test/sim_stream_check.cpp)
