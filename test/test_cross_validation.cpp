@@ -139,6 +139,31 @@ TEST(CrossValidation, AdaptiveComponentRuleNeedsABetterMeanAndNoTrialWorseByMore
   EXPECT_FALSE(c.passes);
 }
 
+// The 9D objective counts the heading drift (1 min x mean |drift|), the 6D one does not: the same
+// table chooses differently, the drift weight comes from the declared grid, and a fold keeps it.
+TEST(CrossValidation, NineDObjectiveCountsTheDriftSixDDoesNot) {
+  EXPECT_EQ(vreval::recommendedGrid().driftWeightMin, 0.0);
+  EXPECT_EQ(vreval::recommended9dGrid().driftWeightMin, 1.0);
+  vreval::CvTable t;
+  t.trials = {"a", "b", "c"};
+  t.points = {{{"x", 0.0}}, {{"x", 1.0}}};
+  // Point 0: 0.2° less total error; point 1: 0.5 °/min less drift (of either sign).
+  auto s = [](double total, double drift) {
+    vrmetric::TrialScore r = sc(1.0, total);
+    r.headingDriftDegPerMin = drift;
+    return r;
+  };
+  t.scores = {{s(1.0, 1.0), s(1.2, 0.5)}, {s(1.0, -1.0), s(1.2, -0.5)}, {s(1.0, 1.0), s(1.2, 0.5)}};
+  const std::vector<bool> all(3, true);
+  EXPECT_EQ(vreval::selectPoint(t, all, {}), 0u);
+  t.driftWeightMin = 1.0;  // objective + |drift| · 1 min: 3.0 against 2.7
+  EXPECT_EQ(vreval::selectPoint(t, all, {}), 1u);
+  EXPECT_DOUBLE_EQ(vreval::objective(vrmetric::summarize({s(1.2, -0.5)}), 1.0), 2.7);
+  const vreval::CvTable fold = vreval::withoutTrial(t, 0);
+  EXPECT_EQ(fold.driftWeightMin, 1.0);
+  EXPECT_EQ(vreval::leaveOneTrialOut(t)[0].point, 1u);
+}
+
 // An axis given with --grid is adaptive when a declared grid says so (not by a list of its own).
 TEST(CrossValidation, AdaptiveOptionsComeFromTheDeclaredGrids) {
   for (const vreval::Grid& g : {vreval::recommendedGrid(), vreval::recommended9dGrid()})

@@ -49,6 +49,10 @@ Grid recommended9dGrid() {
   // constant), a factor 2 each way: shorter follows the field's local deviations, longer lets the
   // gyro drift show.
   g.axes.push_back(GridAxis{"tau_mag_s", {5.0, 10.0, 20.0}, false, 0.0});
+  // The 9D mode is there to hold north, so its objective counts the drift: + 1 min · |drift|
+  // (issue 13's three figures; decided in the round after the first 9D validation, see
+  // docs/head-tracker.md, "9D").
+  g.driftWeightMin = 1.0;
   // The data-adaptive parts, each on or off: the gyro bias learnt from the heading corrections (at
   // 4 · tau_mag_s for the default, the critically damped loop).
   g.axes.push_back(GridAxis{"tau_mag_gyr_bias_s", {0.0, 40.0}, true, 0.0});
@@ -131,7 +135,9 @@ CvTable runGrid(std::size_t trialCount, const TrialLoader& load, const vrfilters
   return table;
 }
 
-double objective(const vrmetric::Summary& s) { return s.inclinationDeg + s.totalDeg; }
+double objective(const vrmetric::Summary& s, double driftWeightMin) {
+  return s.inclinationDeg + s.totalDeg + driftWeightMin * s.headingDriftDegPerMin;
+}
 
 std::size_t selectPoint(const CvTable& table, const std::vector<bool>& useTrial, const std::vector<bool>& allowedPoint) {
   std::size_t best = table.points.size();
@@ -141,7 +147,7 @@ std::size_t selectPoint(const CvTable& table, const std::vector<bool>& useTrial,
     std::vector<vrmetric::TrialScore> s;
     for (std::size_t t = 0; t < table.trials.size(); ++t)
       if (useTrial[t]) s.push_back(table.scores[t][p]);
-    const double j = objective(vrmetric::summarize(s));
+    const double j = objective(vrmetric::summarize(s), table.driftWeightMin);
     if (j < bestJ) {  // NaN never wins
       bestJ = j;
       best = p;
@@ -186,7 +192,7 @@ ComponentCheck checkComponent(const CvTable& table, const GridAxis& axis, const 
   c.off = leaveOneTrialOut(table, off);
   c.onMean = vrmetric::summarize(scoresOf(c.on));
   c.offMean = vrmetric::summarize(scoresOf(c.off));
-  c.improvesMean = objective(c.onMean) < objective(c.offMean);
+  c.improvesMean = objective(c.onMean, table.driftWeightMin) < objective(c.offMean, table.driftWeightMin);
   for (std::size_t k = 0; k < c.on.size(); ++k) {
     const double ri = c.on[k].score.inclinationDeg / c.off[k].score.inclinationDeg;
     const double rt = c.on[k].score.totalDeg / c.off[k].score.totalDeg;
@@ -217,7 +223,9 @@ RuleOutcome applyComponentRule(const CvTable& table, const Grid& grid) {
       const ComponentCheck& c = round.back();
       // Of the failing ones, the one whose "off" costs least (lowest cross-validated objective
       // with it off) goes first: a refinement of another component goes before that component.
-      if (!c.passes && (worst == open.size() || objective(c.offMean) < objective(round[worst].offMean))) worst = i;
+      if (!c.passes && (worst == open.size() || objective(c.offMean, table.driftWeightMin) <
+                                                       objective(round[worst].offMean, table.driftWeightMin)))
+        worst = i;
     }
     r.rounds.push_back(round);
     if (worst == open.size()) break;  // all pass
@@ -233,6 +241,7 @@ RuleOutcome applyComponentRule(const CvTable& table, const Grid& grid) {
 CvTable withoutTrial(const CvTable& table, std::size_t k) {
   CvTable t;
   t.points = table.points;
+  t.driftWeightMin = table.driftWeightMin;
   for (std::size_t i = 0; i < table.trials.size(); ++i) {
     if (i == k) continue;
     t.trials.push_back(table.trials[i]);

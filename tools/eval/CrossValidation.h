@@ -5,8 +5,10 @@
 // and trial k is scored with it: a figure for k that nothing about k was used to choose. The
 // selection is only arithmetic over the table, so a grid of P points costs P runs per trial.
 //
-// Objective (declared, one number): mean inclination + mean total error over the training trials,
-// in degrees (mean of per-trial RMS, as the BROAD summary); ties go to the earlier grid point.
+// Objective (declared with the grid, one number in degrees): mean inclination + mean total error
+// over the training trials (mean of per-trial RMS, as the BROAD summary), plus, for a filter that
+// can hold its heading (9D), the mean |heading drift| times driftWeightMin: the heading the drift
+// turns in that many minutes. Ties go to the earlier grid point.
 #ifndef VRDUINO_TOOLS_CROSS_VALIDATION_H
 #define VRDUINO_TOOLS_CROSS_VALIDATION_H
 
@@ -33,6 +35,9 @@ struct GridAxis {
 
 struct Grid {
   std::vector<GridAxis> axes;
+  // The objective's drift term in minutes (0: inclination + total only). 6D: 0, because no 6D
+  // filter can observe the heading it drifts in; 9D: 1 (the mode exists to hold north).
+  double driftWeightMin = 0.0;
   // Every combination, the last axis varying fastest; each point holds only the grid's options.
   std::vector<vrfilters::OptionValues> points() const;
 };
@@ -60,6 +65,7 @@ struct CvTable {
   std::vector<vrfilters::OptionValues> points;             // grid settings
   std::vector<std::vector<vrmetric::TrialScore>> scores;   // [trial][point]
   std::vector<vrmetric::TrialScore> fixed;                 // [trial]: the fixed (default) settings
+  double driftWeightMin = 0.0;                             // the grid's objective (Grid::driftWeightMin)
 };
 
 // Reads trial i (called once per trial, from worker threads).
@@ -71,9 +77,10 @@ using TrialLoader = std::function<vrrec::Recording(std::size_t index)>;
 CvTable runGrid(std::size_t trialCount, const TrialLoader& load, const vrfilters::FilterInfo& filter,
                 const vrfilters::OptionValues& base, const std::vector<vrfilters::OptionValues>& points, int threads,
                 std::FILE* progress);
+// (The table's driftWeightMin is 0; a caller with a grid sets it to the grid's.)
 
-// The objective of a summary (lower is better).
-double objective(const vrmetric::Summary& s);
+// The objective of a summary (lower is better), degrees: inclination + total + driftWeightMin · |drift|.
+double objective(const vrmetric::Summary& s, double driftWeightMin);
 
 // The allowed grid point with the lowest objective over the trials marked in use.
 std::size_t selectPoint(const CvTable& table, const std::vector<bool>& useTrial, const std::vector<bool>& allowedPoint);

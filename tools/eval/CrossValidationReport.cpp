@@ -57,8 +57,9 @@ void writeCrossValidationReport(std::ostream& out, const std::string& filterName
     out << "}";
   }
   out << ")\n";
-  out << "each trial is scored with the grid point that minimises mean inclination + mean total (deg) over the other "
-      << (n - 1) << " trials\n\n";
+  out << "each trial is scored with the grid point that minimises mean inclination + mean total (deg)";
+  if (table.driftWeightMin > 0.0) out << " + " << num(table.driftWeightMin, 1) << " min x mean |drift| (deg/min)";
+  out << " over the other " << (n - 1) << " trials\n\n";
 
   if (printTable) {
     out << "table: every grid point on every trial (inclination ° / total ° / drift °/min)\n";

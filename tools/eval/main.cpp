@@ -47,12 +47,14 @@ const char* const kUsage =
     "Cross-validation (one filter, default recommended; recommended-9d has its own grid):\n"
     "  --cross-validate  leave one trial out: every point of a small grid of settings is run once on every\n"
     "                    trial; each trial is then scored with the point that has the lowest mean\n"
-    "                    inclination + mean total error on the OTHER trials. Prints per trial these\n"
+    "                    inclination + mean total error on the OTHER trials (recommended-9d: + 1 min x\n"
+    "                    mean |heading drift|, the mode is there to hold north). Prints per trial these\n"
     "                    cross-validated figures next to the fixed defaults' (filter options given on the\n"
     "                    command line change the defaults and the base of every point), their means, the\n"
     "                    rule check of each data-adaptive component and the point chosen on all trials.\n"
     "                    The headline is nested: in each fold the rule also runs on the other trials only\n"
-    "  --grid OPT=V,...  replace the declared grid (below) by these axes (repeat for more axes)\n"
+    "  --grid OPT=V,...  replace the declared grid's axes (below) by these (repeat for more axes); the\n"
+    "                    filter's objective stays\n"
     "  --cv-table        also print the figures of every grid point on every trial\n"
     "\n"
     "Exit status: 0 on success, 1 for a bad recording (the message names file, line and column),\n"
@@ -136,12 +138,11 @@ int crossValidation(const std::vector<std::string>& specs, const vrfilters::Opti
     for (const vrfilters::FilterOption& o : info->options) has = has || o.name == n;
     if (!has) throw UsageError("--" + n + " is not a setting of filter " + name);
   }
-  vreval::Grid grid;
+  // The filter's declared grid; --grid replaces its axes, not its objective.
+  vreval::Grid grid = vreval::declaredGrid(name);
   if (!axes.empty()) {
     grid.axes = axes;
-  } else if (!vreval::declaredGrid(name).axes.empty()) {
-    grid = vreval::declaredGrid(name);
-  } else {
+  } else if (grid.axes.empty()) {
     throw UsageError("--cross-validate: filter " + name + " has no declared grid; give one with --grid OPTION=V1,V2,...");
   }
   for (vreval::GridAxis& a : grid.axes) {
@@ -166,9 +167,10 @@ int crossValidation(const std::vector<std::string>& specs, const vrfilters::Opti
   if (!quiet)
     std::fprintf(stderr, "cross-validation: %zu trials x %zu grid points (+ defaults) of %s on %d threads\n",
                  files.size(), points.size(), name.c_str(), threads);
-  const vreval::CvTable table = vreval::runGrid(
+  vreval::CvTable table = vreval::runGrid(
       files.size(), [&](std::size_t i) { return vreval::loadTrial(files[i], resampleHz); }, *info, global, points,
       threads, quiet ? nullptr : stderr);
+  table.driftWeightMin = grid.driftWeightMin;
   vreval::writeCrossValidationReport(std::cout, name, grid, table, printTable);
   std::cout.flush();
   return std::cout ? 0 : 1;
