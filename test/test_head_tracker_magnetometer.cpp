@@ -154,11 +154,12 @@ HeadTrackerSettings withBiasLearning() {
   return s;
 }
 
-// 9D without the disturbance rejection: every sample used.
+// 9D without the disturbance rejection: every sample used, at any rate.
 HeadTrackerSettings trusting() {
   HeadTrackerSettings s = nineD();
   s.magnetic.normToleranceFraction = 100.0f;
   s.magnetic.dipToleranceDeg = 90.0f;
+  s.magnetic.maxCorrectionRateDps = 0.0f;
   return s;
 }
 
@@ -204,7 +205,7 @@ TEST(HeadTrackerMagnetometer, SetsTheHeadingToNorthAtTheStart) {
 }
 
 TEST(HeadTrackerMagnetometer, RemovesTheHeadingDriftOfAWarmingGyr) {
-  // With the bias learning (the defaults' heading correction alone lags by drift rate · 20 s).
+  // With the bias learning (the heading correction alone lags by drift rate · tauHeadingS).
   const Scenario sc = warmingUp();
   const Trace six = run(sc, HeadTrackerSettings());
   const HeadTrackerSettings settings = withBiasLearning();
@@ -304,6 +305,40 @@ TEST(HeadTrackerMagnetometer, IgnoresAMagnetCarriedTowardsTheBoard) {
   // Without the rejection the same run follows the magnet.
   const Trace naive = run(sc, trusting());
   EXPECT_GT(maxHeadingErrorDeg(naive, 5.0, sc.durationS), 10.0);
+}
+
+// The heading at time t: the error at the sample closest to t (deg, signed).
+double headingErrorAtDeg(const Trace& r, double t) {
+  const std::size_t i = static_cast<std::size_t>(t * kRateHz);
+  return headingErrorDeg(r.estimate[i], r.truth[i]);
+}
+
+TEST(HeadTrackerMagnetometer, NothingTurnsTheHeadingFasterThanTheRateLimit) {
+  // From 20 s to 100 s the field's horizontal part is turned by 15° with the same norm and dip
+  // (steel bending the field, or a magnet whose field is across the Earth's): nothing the
+  // disturbance tests can see. Then the field is back.
+  Scenario sc = wobbling();
+  sc.durationS = 180.0;
+  sc.worldField = [](double t) { return t >= 20.0 && t < 100.0 ? earthField(50.0, 60.0, 15.0) : earthField(50.0, 60.0); };
+  const HeadTrackerSettings settings = nineD();
+  const double rate = static_cast<double>(settings.magnetic.maxCorrectionRateDps);
+  ASSERT_GT(rate, 0.0);
+  const Trace limited = run(sc, settings);
+  HeadTrackerSettings unlimited = settings;
+  unlimited.magnetic.maxCorrectionRateDps = 0.0f;
+  const Trace free = run(sc, unlimited);
+  // Without the limit the heading follows within a few time constants (5 s): 10° after 10 s.
+  EXPECT_GT(std::fabs(headingErrorAtDeg(free, 30.0)), 10.0);
+  // With it, at most rate · 10 s = 3° (plus the error it had, below 1°).
+  const double before = std::fabs(headingErrorAtDeg(limited, 20.0));
+  EXPECT_LT(before, 1.0);
+  EXPECT_LT(maxHeadingErrorDeg(limited, 20.0, 30.0), before + rate * 10.0 + 0.3);
+  // A field that stays is followed in the end (the limit slows the magnetometer, it does not stop it) ...
+  EXPECT_GT(std::fabs(headingErrorAtDeg(limited, 99.0)), 14.0);
+  // ... and the honest error when the true field is back is removed, no faster than the limit and
+  // completely: 15° at 0.3 °/s is 50 s.
+  EXPECT_GT(std::fabs(headingErrorAtDeg(limited, 110.0)), 15.0 - rate * 10.0 - 1.0);
+  EXPECT_LT(maxHeadingErrorDeg(limited, 100.0 + 15.0 / rate + 10.0, sc.durationS), 1.0);
 }
 
 TEST(HeadTrackerMagnetometer, AcceptsANewSteadyFieldOnlyAfterTheRuleWithoutAJump) {

@@ -53,6 +53,7 @@ using MagField = FieldOf<MagneticHeadingSettings>;
 
 const MagField kMagFields[] = {
     {"tau_mag_s", "s", "9D: time constant of the heading correction from the magnetometer", &MagneticHeadingSettings::tauHeadingS, 0.01, 1e5},
+    {"mag_max_rate_dps", "deg/s", "9D: fastest the magnetometer may turn the heading; larger corrections are cut to it (0: no limit)", &MagneticHeadingSettings::maxCorrectionRateDps, 0.0, 1000.0},
     {"tau_mag_gyr_bias_s", "s", "9D: time constant of the gyro bias learnt from the heading corrections (0: off)", &MagneticHeadingSettings::tauGyrBiasS, 0.0, 1e6},
     {"mag_gyr_bias_clip_dps", "deg/s", "9D: largest bias per axis learnt from the heading corrections", &MagneticHeadingSettings::gyrBiasClipDps, 0.0, 100.0},
     {"mag_norm_tolerance", "1", "9D: a sample is used only while |norm - reference| <= this fraction of the reference", &MagneticHeadingSettings::normToleranceFraction, 0.0, 10.0},

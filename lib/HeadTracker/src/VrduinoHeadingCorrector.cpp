@@ -18,6 +18,8 @@ HeadingCorrector::HeadingCorrector(const MagneticHeadingSettings& s) : detector_
   // Per sample the bias moves by (T/tauGyrBiasS) times the correction rate gain·e/T: gain·e/tau.
   biasGain_ = s.tauGyrBiasS > 0.0f ? 1.0f / s.tauGyrBiasS : 0.0f;
   biasClipRadPerS_ = s.gyrBiasClipDps * vrmath::kRadPerDeg;
+  // The largest turn per sample (rad) the rate limit allows; 0: none (no correction reaches 4 rad).
+  maxTurnRad_ = s.maxCorrectionRateDps > 0.0f ? s.maxCorrectionRateDps * vrmath::kRadPerDeg * period_ : 4.0f;
   state_.lastErrorRad = 0.0f;
   set3(state_.biasRadPerS, 0.0f, 0.0f, 0.0f);
 }
@@ -83,7 +85,8 @@ bool HeadingCorrector::update(const Quaternion& q, const Scalar m[3], bool atRes
   // A monotonic stand-in for the angle a in (−π, π]: sin a up to 90°, then 2 − |sin a| (with its sign).
   const Scalar e = ca >= 0.0f ? sa : (sa >= 0.0f ? 2.0f - sa : -2.0f - sa);
   state_.lastErrorRad = e;
-  const Scalar weighted = gain_ * e;
+  Scalar weighted = gain_ * e;
+  weighted = weighted > maxTurnRad_ ? maxTurnRad_ : (weighted < -maxTurnRad_ ? -maxTurnRad_ : weighted);
   if (biasGain_ != 0.0f && !atRest) {
     // The bias that would have made this correction necessary, seen along the vertical.
     const Scalar k = -weighted * biasGain_;

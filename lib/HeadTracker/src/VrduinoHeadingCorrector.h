@@ -11,6 +11,9 @@
 // reference) and when a new field is accepted; at the start the first steady field sets the
 // heading at once ("instant north": the reference direction is world −z).
 //
+// No correction turns the heading faster than maxCorrectionRateDps (a limit on how fast anything
+// that passes the disturbance tests can turn the view).
+//
 // The corrections also teach a gyro bias
 // (tauGyrBiasS, sensor axes, only its component along the vertical is seen at any time): the bias
 // b turns the heading at the rate up·b (up: the world vertical in sensor axes), which is taken off
@@ -70,7 +73,7 @@ class HeadingCorrector {
  private:
   MagneticDisturbanceDetector detector_;
   bool enabled_;
-  Scalar gain_, period_, biasGain_, biasClipRadPerS_;
+  Scalar gain_, period_, biasGain_, biasClipRadPerS_, maxTurnRad_;
   State state_;
 };
 

@@ -18,9 +18,23 @@ struct MagneticHeadingSettings {
   // direction with it. Long enough to average the field's noise and the heading error that a tilt
   // error makes (the vertical field, tan(dip) ≈ 2.5 times larger, leaks into the horizontal), short
   // enough that a gyro heading drift of a few °/min stays below a degree (drift · tau).
-  // Default 20 s: chosen by vrduino-eval --cross-validate over {5, 10, 20} s (VQF's 10 s and a factor
-  // 2 each way), in every fold (docs/head-tracker.md, "9D").
-  Scalar tauHeadingS = 20.0f;
+  // Default 5 s: chosen by vrduino-eval --cross-validate over {5, 10, 20} s (VQF's 10 s and a
+  // factor 2 each way) in every fold, with the 9D objective that counts the drift and the rate
+  // limit below (docs/head-tracker.md, "9D").
+  Scalar tauHeadingS = 5.0f;
+  // Fastest the magnetometer may turn the heading (deg/s; 0: no limit): a correction larger than
+  // this rate allows is cut to it (a robust, Huber-like correction). Why: a magnet whose field at
+  // the board is mostly horizontal and across the Earth's turns the measured field by tens of
+  // degrees while norm and dip stay within their tolerances (at 17° of deflection the norm changes
+  // by 5 %, the dip by 4°), and every such sample pulls the heading; with the limit it moves the
+  // view by at most this rate times the time it passes the tests. An honest heading error (after a
+  // long disturbance) is still removed, linearly instead of exponentially. 0.3 °/s: the fastest of
+  // 0.5, 0.4 and 0.3 that keeps the synthetic magnet brought to 5 cm below 2° of heading error at
+  // every time constant of the grid (test_head_tracker_magnetometer), and 1.8 times the fastest
+  // heading drift a 6D tracker shows on BROAD (10.2 °/min = 0.17 °/s, trial 08), so the
+  // magnetometer still outruns the gyro. At tauHeadingS 5 s it leaves errors below 1.5° untouched.
+  // Not a blind value: limits on the error were tried on BROAD first (docs/head-tracker.md, "9D").
+  Scalar maxCorrectionRateDps = 0.3f;
   // Time constant of the gyro bias learnt from the heading corrections (s; 0: off): the part of the
   // gyro bias that turns the heading (its component along the vertical, in sensor axes) is learnt
   // from the corrections while the field is good and keeps compensating the heading while the field
