@@ -99,6 +99,7 @@ TEST(App9d, HoldsNorthWhileAMagnetComesAndGoes) {
   EXPECT_LT(worstBefore, 2.0);
   EXPECT_LT(worstDuring, 2.0) << "through the disturbance";
   EXPECT_LT(worstAfter, 2.0);
+  EXPECT_TRUE(board.app->hasMagCalibration()) << "the magnet passing by is no misfit of the calibration";
 }
 
 namespace {
@@ -214,4 +215,31 @@ TEST(App9d, CalibrationDisturbedByAMagnetIsRefused) {
   EXPECT_FALSE(hasLineStartingWith(r.lines, "# magcal: accepted"));
   EXPECT_FALSE(r.calibrated);
   EXPECT_FALSE(r.inEeprom);
+}
+
+// A calibration that does not fit: made when the board's iron was different (another board's, or
+// before a strong magnet was fixed to it: 25 µT along x and 15 µT along z more now). The app
+// notices while the head turns about, says so and puts the calibration aside (the heading runs on
+// the gyro); the EEPROM keeps it.
+TEST(App9d, CalibrationThatNoLongerFitsTheBoardIsPutAside) {
+  const MagnetometerModelSettings before;
+  MagnetometerModelSettings now = before;
+  now.hardIronUt[0] += 25.0;
+  now.hardIronUt[2] -= 15.0;
+  Board9d board(now);
+  const size_t address = board.settings.eepromAddress + kMagCalibrationRecordOffset;
+  ASSERT_TRUE(saveMagCalibration(board.eeprom, exactCalibration(before), address));
+  board.start();
+  ASSERT_TRUE(board.app->hasMagCalibration());
+  double putAsideS = -1.0;
+  board.run(300.0, [&](double t) {
+    if (putAsideS < 0.0 && !board.app->hasMagCalibration()) putAsideS = t;
+  });
+  const std::vector<std::string> lines = board.serial.takeLines();
+  // Not at once: it needs the directions the head turns through (here after 210 s of the script).
+  EXPECT_GT(putAsideS, 20.0) << "never noticed (-1) or too early";
+  EXPECT_TRUE(hasLineStartingWith(lines, "# WARNING: magcal: the calibration does not fit this board any more (the field reads "));
+  EXPECT_FALSE(board.app->hasMagCalibration());
+  MagCalibration stored;
+  EXPECT_EQ(loadMagCalibration(board.eeprom, stored, address, nullptr), CalibrationLoad::Loaded);
 }

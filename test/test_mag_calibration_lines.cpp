@@ -49,7 +49,7 @@ MagCalibrator finished(bool planar) {
 
 TEST(MagCalibrationLines, AreTheSharedExamples) {
   const std::map<std::string, std::string> g = golden();
-  ASSERT_EQ(g.size(), 7u) << "test/data/magcal-lines.txt not read";
+  ASSERT_EQ(g.size(), 8u) << "test/data/magcal-lines.txt not read";
   char buf[protocol::kMaxLineChars];
   ASSERT_GT(magcal::formatStart(buf, sizeof buf, 20.0f), 0u);
   EXPECT_EQ(buf, g.at("START"));
@@ -67,6 +67,16 @@ TEST(MagCalibrationLines, AreTheSharedExamples) {
   ASSERT_EQ(flat.verdict().fault, MagCalibrationCheck::PoorCoverage);
   ASSERT_GT(magcal::formatResult(buf, sizeof buf, flat, false), 0u);
   EXPECT_EQ(buf, g.at("REFUSED_PLANAR"));
+  // The calibration in use found not to fit: 60 µT facing +x, 40 µT facing +y, in both sets.
+  MagFitMonitor monitor;
+  bool found = false;
+  for (int i = 0; i < 2000 && !found; ++i) {
+    const Scalar alongX[3] = {60.0f, 0.0f, 0.0f}, alongY[3] = {0.0f, 40.0f, 0.0f};
+    found = monitor.add(i % 1000 < 500 ? alongX : alongY);
+  }
+  ASSERT_TRUE(found);
+  ASSERT_GT(magcal::formatMisfit(buf, sizeof buf, monitor), 0u);
+  EXPECT_EQ(buf, g.at("MISFIT"));
   // The accepted line's numbers depend on the fit; its form is this one (test_app_magnetometer.cpp
   // makes real ones).
   const std::regex accepted(

@@ -190,6 +190,8 @@ export function parseMagCalibration(text) {
   if (m) return { phase: 'accepted', stored: !m[1], detail: m[2] };
   m = /^WARNING: magcal: refused, (.*)$/.exec(text);
   if (m) return { phase: 'refused', detail: m[1] };
+  m = /^WARNING: magcal: the calibration does not fit this board any more \((.*)$/.exec(text);
+  if (m) return { phase: 'misfit', detail: `(${m[1]}` };
   return null;
 }
 

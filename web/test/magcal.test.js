@@ -21,7 +21,7 @@ const examples = Object.fromEntries(readFileSync(path.join(REPO, 'test', 'data',
   .map((l) => [l.slice(0, l.indexOf('|')), l.slice(l.indexOf('|') + 1)]));
 
 test('magcal lines parse to their phases and figures', () => {
-  assert.equal(Object.keys(examples).length, 7);
+  assert.equal(Object.keys(examples).length, 8);
   const start = parseLine(examples.START);
   assert.equal(start.kind, 'MESSAGE');
   assert.deepEqual(start.magcal, { phase: 'start', seconds: 20 });
@@ -45,6 +45,9 @@ test('magcal lines parse to their phases and figures', () => {
     assert.equal(m.phase, 'refused');
     assert.match(m.detail, /send m to try again$/);
   }
+  const misfit = parseLine(examples.MISFIT).magcal;
+  assert.equal(misfit.phase, 'misfit');
+  assert.match(misfit.detail, /^\(the field reads 60\.0 uT one way, 40\.0 uT another: 40\.0 %, limit 20 %\); .*send m to calibrate the board as it is now$/);
   // Other messages and malformed progress are not calibration messages.
   for (const text of ['mode: 2 THREED', 'calibrating: hold the board still (1000 samples)',
     'magcal: 3.0 s left, coverage 50 % (30 of 24 directions)', 'magcal: 3.0 s left', 'magcal:']) {
@@ -80,7 +83,7 @@ const until = (page, fn, arg, what, ms = 20000) => waitInPage(page, fn, arg, wha
   describe: async () => `panel ${JSON.stringify(await page.evaluate(() => window.vrduinoVisualizer?.magcal()).catch(() => null))}`,
 });
 
-test('visualizer: the m button starts it, the panel shows time, coverage and the verdict', async () => {
+test('visualizer: the m button starts it, the panel shows time, coverage and the verdict, and a misfit', async () => {
   const page = await browser.newPage();
   await page.goto(`${server.base}/visualizer.html`);
   await until(page, () => window.vrduinoVisualizer?.twins().QC.updates > 5, null, 'the page is live');
@@ -118,6 +121,16 @@ test('visualizer: the m button starts it, the panel shows time, coverage and the
     return m.state?.phase === 'refused' && m;
   }, null, 'refusal shown');
   assert.match(refused.text, /refused: too few orientations seen \(coverage 0 %, limit 75 %\)/);
+  assert.ok(await page.evaluate(() => document.getElementById('magcal').classList.contains('bad')));
+
+  // Later, without m: the board finds that the calibration in use no longer fits.
+  board.writeRaw(`${examples.MISFIT}\n`);
+  const misfit = await until(page, () => {
+    const m = window.vrduinoVisualizer.magcal();
+    return m.state?.phase === 'misfit' && m;
+  }, null, 'misfit shown');
+  assert.equal(misfit.hidden, false);
+  assert.match(misfit.text, /^Magnetometer calibration does not fit this board any more \(the field reads 60\.0 uT one way/);
   assert.ok(await page.evaluate(() => document.getElementById('magcal').classList.contains('bad')));
   assert.deepEqual(page.errors, []);
   await page.close();

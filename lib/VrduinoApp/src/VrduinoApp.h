@@ -32,6 +32,7 @@
 #include "VrduinoImuDevice.h"
 #include "VrduinoMagCalibration.h"
 #include "VrduinoMagCalibrator.h"
+#include "VrduinoMagFitMonitor.h"
 #include "VrduinoOrientationSelfTestRunner.h"
 #include "VrduinoOrientationTracker.h"
 #include "VrduinoRestCalibration.h"
@@ -66,8 +67,9 @@ class VrduinoApp {
   uint32_t selfTestTotal() const { return testTotal_; }
   const VrduinoSettings& settings() const { return settings_; }
   // The magnetometer (VrduinoAppMagnetometer.cpp): the guided calibration ('m'), the calibration in
-  // use (hasMagCalibration()), and the latest fresh reading with it applied, µT (what the 9D
-  // tracker gets); magSamplesCalibrated() counts those readings.
+  // use (hasMagCalibration(); in 9D it is put aside with a warning when it no longer fits the
+  // board, MagFitMonitor), and the latest fresh reading with it applied, µT (what the 9D tracker
+  // gets); magSamplesCalibrated() counts those readings.
   bool magCalibrating() const { return magSession_.running(); }
   bool hasMagCalibration() const { return haveMagCal_; }
   const MagCalibration& magCalibration() const { return magCal_; }
@@ -132,6 +134,7 @@ class VrduinoApp {
   MagCalibrator magSession_;
   MagCalibration magCal_;
   bool haveMagCal_ = false;
+  MagFitMonitor magFit_;  // whether magCal_ still fits the board (9D only)
   Scalar magCalibrated_[3] = {0.0f, 0.0f, 0.0f};
   uint32_t magSamplesCalibrated_ = 0;
 

@@ -15,6 +15,7 @@ void VrduinoApp::loadMagCalibration() {
   if (result == CalibrationLoad::Loaded) {
     magCal_ = stored;
     haveMagCal_ = true;
+    magFit_.clear();
   }
   if (!settings_.magnetometer9D) return;  // 6D: the magnetometer is nobody's business
   if (result == CalibrationLoad::Loaded) send(magcal::formatLoaded(line_, sizeof line_, stored));
@@ -40,6 +41,14 @@ void VrduinoApp::magnetometerSample(const ImuSample& raw, uint32_t t) {
   }
   if (!raw.magFresh || !haveMagCal_) return;
   magCal_.apply(raw.mag, magCalibrated_);
+  // A calibration that no longer fits the board (a magnet or speaker fixed to it since) would
+  // pull the heading by tens of degrees: put aside, the heading runs on the gyro. Not while a new
+  // calibration is being made (that one replaces it).
+  if (settings_.magnetometer9D && !magSession_.running() && magFit_.add(magCalibrated_)) {
+    haveMagCal_ = false;
+    send(magcal::formatMisfit(line_, sizeof line_, magFit_));
+    return;
+  }
   ++magSamplesCalibrated_;
   // The 9D heading (lib/HeadTracker, docs/head-tracker.md "9D"): the calibrated reading, right
   // after head_.update() of the same sample (a no-op when settings_.magnetometer9D is false).
@@ -51,6 +60,7 @@ void VrduinoApp::finishMagCalibration() {
   if (magSession_.state() == MagCalibrator::Accepted) {
     magCal_ = magSession_.result();
     haveMagCal_ = true;
+    magFit_.clear();
     stored = saveMagCalibration(storage_, magCal_, magRecordAddress(settings_));
   }
   send(magcal::formatResult(line_, sizeof line_, magSession_, stored));

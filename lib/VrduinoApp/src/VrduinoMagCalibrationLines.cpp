@@ -135,4 +135,21 @@ size_t formatRefusedRecord(char* buf, size_t cap, const MagCalibrationCheck& why
   return w.finishLine();
 }
 
+size_t formatMisfit(char* buf, size_t cap, const MagFitMonitor& m) {
+  LineWriter w(buf, cap);
+  const Scalar high = m.highMicroTesla(), low = m.lowMicroTesla();
+  const Scalar mean = 0.5f * (high + low);
+  w.text("# WARNING: magcal: the calibration does not fit this board any more (the field reads ");
+  number(w, high, 1);
+  w.text(" uT one way, ");
+  number(w, low, 1);
+  w.text(" uT another: ");
+  percent(w, mean > 0.0f ? (high - low) / mean : 0.0f, 1);
+  w.text(", limit ");
+  percent(w, m.settings().maxDifference, 0);
+  w.text("); a magnet on the board since? Not used now, heading from the gyro alone; send m to calibrate "
+         "the board as it is now");
+  return w.finishLine();
+}
+
 }  // namespace magcal

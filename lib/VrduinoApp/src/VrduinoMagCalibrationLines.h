@@ -16,6 +16,7 @@
 #include "VrduinoMagCalibration.h"
 #include "VrduinoMagCalibrationCheck.h"
 #include "VrduinoMagCalibrator.h"
+#include "VrduinoMagFitMonitor.h"
 
 namespace magcal {
 
@@ -27,6 +28,8 @@ size_t formatResult(char* buf, size_t cap, const MagCalibrator& session, bool st
 size_t formatLoaded(char* buf, size_t cap, const MagCalibration& cal);
 size_t formatNotLoaded(char* buf, size_t cap, const char* reason);
 size_t formatRefusedRecord(char* buf, size_t cap, const MagCalibrationCheck& why);
+// In use: the calibration no longer fits the board (monitor.misfit()), so it is put aside.
+size_t formatMisfit(char* buf, size_t cap, const MagFitMonitor& monitor);
 
 }  // namespace magcal
 

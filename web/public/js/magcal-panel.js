@@ -1,7 +1,8 @@
 // The magnetometer calibration's progress on the visualizer: a panel over the view that follows
 // the board's `# magcal:` messages (parsed by shared/protocol.js parseMagCalibration): seconds left
 // and direction coverage as bars while the user turns the board, then the verdict (accepted with
-// its figures, or refused with the board's reason and advice). Hidden until a calibration starts.
+// its figures, or refused with the board's reason and advice), and the board's warning when the
+// calibration in use stops fitting the board. Hidden until one of these arrives.
 
 const RESULT_SHOWN_MS = 30000;
 
@@ -44,6 +45,12 @@ export class MagCalPanel {
         this.element.classList.add('bad');
         this.text.textContent = `Magnetometer calibration refused: ${magcal.detail}`;
         this.setBars(1, null);
+        this.hideLater();
+        break;
+      case 'misfit':
+        this.element.classList.add('bad');
+        this.text.textContent = `Magnetometer calibration does not fit this board any more ${magcal.detail}`;
+        this.setBars(0, 0);
         this.hideLater();
         break;
       default:
