@@ -4,7 +4,7 @@
 #   fuzz_protocol     the sketch's command bytes (VrduinoApp, lib/SerialProtocol)
 #   fuzz_recording    the recording CSV reader (host/recording)
 #   fuzz_calibration  the EEPROM calibration record (lib/Calibration)
-#   fuzz_trackers     OrientationTracker and HeadTracker updates on extreme floats and time steps
+#   fuzz_trackers     OrientationTracker and HeadTracker (6D, 9D) updates and the magnetometer fit check on extreme floats
 cmake_minimum_required(VERSION 3.20)  # as the top-level CMakeLists.txt
 project(vrduino_fuzz LANGUAGES CXX)
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

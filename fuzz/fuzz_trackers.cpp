@@ -1,13 +1,16 @@
 // libFuzzer target: the trackers' update functions (OrientationTracker's course filters and the
-// recommended HeadTracker) on samples made from the input: raw float bits (NaN, infinity,
-// denormals, 3.4e38) or values from a table of extremes, time steps from 0 µs to a whole uint32_t
-// wrap, and resets. After every sample every output must be finite and every quaternion a unit
-// rotation: the estimate may be wrong for absurd input, but never garbage.
+// recommended HeadTracker, 6D and 9D) on samples made from the input: raw float bits (NaN,
+// infinity, denormals, 3.4e38) or values from a table of extremes, time steps from 0 µs to a whole
+// uint32_t wrap, magnetometer fields of the same kind (or a steady 50 µT one), and resets. After
+// every sample every output must be finite and every quaternion a unit rotation: the estimate may
+// be wrong for absurd input, but never garbage. The magnetometer calibration's fit check
+// (MagFitMonitor) gets the same fields: a misfit it reports has finite figures, stronger ≥ weaker.
 #include <cstdint>
 #include <cstring>
 
 #include "FuzzCheck.h"
 #include "VrduinoHeadTracker.h"
+#include "VrduinoMagFitMonitor.h"
 #include "VrduinoOrientationTracker.h"
 #include "ScriptedImu.h"
 #include "SimClock.h"
@@ -87,10 +90,19 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   SimClock clock(startUs);
   OrientationTracker tracker(imu, clock, alpha);
   HeadTracker head;
+  HeadTrackerSettings nine;
+  nine.magnetic.enabled = 1.0f;
+  if (setup & 0x40) nine.magnetic.maxCorrectionRateDps = 0.0f;  // also without the rate limit
+  HeadTracker head9(nine);
+  MagFitMonitorSettings fitSettings;
+  fitSettings.minSecondsPerBin = 0.05f;  // 5 readings: the comparison is reached within the input
+  fitSettings.windowS = 0.2f;
+  MagFitMonitor fit(fitSettings);
   if (setup & 0x80) {
     Scalar bias[3] = {nextValue(r), nextValue(r), nextValue(r)};
     tracker.setImuBias(bias);  // non-finite is refused
     head.setGyrBias(bias);
+    head9.setGyrBias(bias);
   }
   for (int step = 0; step < 400 && r.n > 0; ++step) {
     ImuSample s{};
@@ -102,11 +114,30 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     // HeadTracker gets the same sample with a time step of its own (any float, also negative).
     const Scalar dt = (step % 3 == 0) ? nextValue(r) : tracker.getDeltaT();
     head.update(s.gyr, s.acc, dt);
+    head9.update(s.gyr, s.acc, dt);
     checkOutputs(tracker, head);
+    checkOutputs(tracker, head9);
+    uint8_t magMode = 0;
+    if (r.get(&magMode, 1) && magMode % 4 == 0) {
+      // A field: steady (Earth-like, so the 9D heading takes its normal branches) or from the input.
+      Scalar m[3] = {20.0f, -40.0f, 15.0f};
+      if (magMode & 0x10)
+        for (Scalar& c : m) c = nextValue(r);
+      head9.updateMagnetometer(m);
+      checkOutputs(tracker, head9);
+      fit.add(m);
+      if (fit.misfit()) {
+        FUZZ_CHECK(std::isfinite(fit.highMicroTesla()) && std::isfinite(fit.lowMicroTesla()) &&
+                       fit.highMicroTesla() >= fit.lowMicroTesla() && fit.lowMicroTesla() >= 0.0f,
+                   "misfit %g %g", fit.highMicroTesla(), fit.lowMicroTesla());
+      }
+    }
     uint8_t control = 0;
     if (r.get(&control, 1)) {
       if (control == 0xF0) tracker.resetOrientation();
       if (control == 0xF1) head.reset();
+      if (control == 0xF3) head9.reset();
+      if (control == 0xF4) fit.clear();
       if (control == 0xF2) tracker.resetTime();
     }
   }

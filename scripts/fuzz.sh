@@ -3,7 +3,7 @@
 #   fuzz_protocol     the sketch's command bytes (VrduinoApp, lib/SerialProtocol)
 #   fuzz_recording    the recording CSV reader (host/recording)
 #   fuzz_calibration  the EEPROM calibration record (lib/Calibration)
-#   fuzz_trackers     OrientationTracker / HeadTracker updates on extreme floats and time steps
+#   fuzz_trackers     OrientationTracker / HeadTracker (6D, 9D) updates and the magnetometer fit check on extreme floats
 # Each target first runs every input of its checked-in corpus fuzz/corpus/<target>/ (the regression
 # part), then mutates for the given time. New inputs go to build-fuzz/corpus/<target>/, findings
 # (crash-*, timeout-*, oom-*) to build-fuzz/findings/<target>/; fix the bug, then copy the finding
