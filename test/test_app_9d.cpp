@@ -99,6 +99,10 @@ TEST(App9d, HoldsNorthWhileAMagnetComesAndGoes) {
   EXPECT_LT(worstBefore, 2.0);
   EXPECT_LT(worstDuring, 2.0) << "through the disturbance";
   EXPECT_LT(worstAfter, 2.0);
+  // Four more minutes of turning about: the fit check compares directions, and the magnet that
+  // passed is no misfit of the (right) calibration.
+  board.run(240.0, [](double) {});
+  EXPECT_GE(board.app->magFitMonitor().binsCompared(), 2);
   EXPECT_TRUE(board.app->hasMagCalibration()) << "the magnet passing by is no misfit of the calibration";
 }
 
@@ -232,14 +236,48 @@ TEST(App9d, CalibrationThatNoLongerFitsTheBoardIsPutAside) {
   board.start();
   ASSERT_TRUE(board.app->hasMagCalibration());
   double putAsideS = -1.0;
+  uint32_t calibratedAtPutAside = 0;
   board.run(300.0, [&](double t) {
-    if (putAsideS < 0.0 && !board.app->hasMagCalibration()) putAsideS = t;
+    if (putAsideS < 0.0 && !board.app->hasMagCalibration()) {
+      putAsideS = t;
+      calibratedAtPutAside = board.app->magSamplesCalibrated();
+    }
   });
   const std::vector<std::string> lines = board.serial.takeLines();
-  // Not at once: it needs the directions the head turns through (here after 210 s of the script).
+  // Not at once: it needs the directions the head turns through.
   EXPECT_GT(putAsideS, 20.0) << "never noticed (-1) or too early";
-  EXPECT_TRUE(hasLineStartingWith(lines, "# WARNING: magcal: the calibration does not fit this board any more (the field reads "));
+  std::size_t warnings = 0;
+  for (const std::string& l : lines)
+    warnings += l.rfind("# WARNING: magcal: the calibration does not fit this board any more (the field reads ", 0) == 0;
+  EXPECT_EQ(warnings, 1u);
+  // Put aside: no calibrated reading goes to the heading any more.
   EXPECT_FALSE(board.app->hasMagCalibration());
+  EXPECT_GT(calibratedAtPutAside, 1000u);
+  EXPECT_EQ(board.app->magSamplesCalibrated(), calibratedAtPutAside);
   MagCalibration stored;
   EXPECT_EQ(loadMagCalibration(board.eeprom, stored, address, nullptr), CalibrationLoad::Loaded);
+}
+
+// A right calibration, and the board carried to a place where the field is much weaker (a steel
+// structure: 20 µT up added in the world, |field| 50 → 34 µT) after the fit check has filled its
+// bins: the 9D heading accepts the new field, the check starts again, and it is no misfit.
+TEST(App9d, ANewPlaceIsNoMisfit) {
+  MagnetometerModelSettings mag;
+  SteelDesk desk;
+  desk.startS = 200.0;
+  desk.rampS = 5.0;
+  desk.offsetUt[0] = 0.0;
+  desk.offsetUt[1] = 20.0;
+  desk.offsetUt[2] = 0.0;
+  desk.verticalGain = 0.0;
+  mag.environment.desks.push_back(desk);
+  Board9d board(mag);
+  ASSERT_TRUE(saveMagCalibration(board.eeprom, exactCalibration(mag),
+                                 board.settings.eepromAddress + kMagCalibrationRecordOffset));
+  board.start();
+  board.run(200.0, [](double) {});
+  EXPECT_GE(board.app->magFitMonitor().binsCompared(), 2) << "the bins are full before the move";
+  board.run(300.0, [](double) {});
+  EXPECT_GE(board.app->headTracker().magneticHeading().detector().acceptedNewFields(), 1u);
+  EXPECT_TRUE(board.app->hasMagCalibration());
 }

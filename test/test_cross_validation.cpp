@@ -45,7 +45,7 @@ vreval::CvTable runTauGrid(const std::vector<vrrec::Recording>& trials) {
   // The adaptive components off, so only the tilt time constant matters.
   const vrfilters::OptionValues base = {{"tau_sensitivity_s", 0.0}, {"tau_bias_motion_s", 0.0}};
   return vreval::runGrid(
-      trials.size(), [&](std::size_t i) { return trials[i]; }, recommended(), base, grid.points(), 2, nullptr);
+      trials.size(), [&](std::size_t i) { return trials[i]; }, recommended(), base, grid, 2, nullptr);
 }
 
 std::size_t bestOn(const vreval::CvTable& t, std::size_t trialIndex) {
@@ -162,6 +162,13 @@ TEST(CrossValidation, NineDObjectiveCountsTheDriftSixDDoesNot) {
   const vreval::CvTable fold = vreval::withoutTrial(t, 0);
   EXPECT_EQ(fold.driftWeightMin, 1.0);
   EXPECT_EQ(vreval::leaveOneTrialOut(t)[0].point, 1u);
+  // runGrid gives the table the grid's weight (one source: the grid).
+  vreval::Grid weighted;
+  weighted.driftWeightMin = 1.0;
+  const std::vector<vrrec::Recording> trials = {trial(true, 1)};
+  const auto load = [&](std::size_t i) { return trials[i]; };
+  EXPECT_EQ(vreval::runGrid(1, load, recommended(), {}, weighted, 1, nullptr).driftWeightMin, 1.0);
+  EXPECT_EQ(vreval::runGrid(1, load, recommended(), {}, vreval::Grid(), 1, nullptr).driftWeightMin, 0.0);
 }
 
 // An axis given with --grid is adaptive when a declared grid says so (not by a list of its own).

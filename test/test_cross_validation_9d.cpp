@@ -63,8 +63,9 @@ TEST(CrossValidation9d, DeclaredGridRunsAndTheHeldOutTrialsHoldNorth) {
   EXPECT_TRUE(hasTau);
   const auto load = [&](std::size_t i) { return trials[i]; };
   const vreval::CvTable nine =
-      vreval::runGrid(trials.size(), load, filter("recommended-9d"), {}, grid.points(), 2, nullptr);
-  const vreval::CvTable six = vreval::runGrid(trials.size(), load, filter("recommended"), {}, {{}}, 2, nullptr);
+      vreval::runGrid(trials.size(), load, filter("recommended-9d"), {}, grid, 2, nullptr);
+  EXPECT_EQ(nine.driftWeightMin, grid.driftWeightMin);  // the 9D objective, with its drift term
+  const vreval::CvTable six = vreval::runGrid(trials.size(), load, filter("recommended"), {}, vreval::Grid(), 2, nullptr);
   const vreval::RuleOutcome rule = vreval::applyComponentRule(nine, grid);
   const std::vector<vreval::CvFold> folds = vreval::leaveOneTrialOut(nine, rule.allowedPoint);
   ASSERT_EQ(folds.size(), 3u);
@@ -87,7 +88,7 @@ TEST(CrossValidation9d, ShortHeadingTimeConstantIsChosenWhenTheGyrDriftsFast) {
   vreval::Grid grid;
   grid.axes.push_back(vreval::GridAxis{"tau_mag_s", {200.0, 2.0}, false, 0.0});
   const vreval::CvTable t = vreval::runGrid(
-      trials.size(), [&](std::size_t i) { return trials[i]; }, filter("recommended-9d"), {}, grid.points(), 2, nullptr);
+      trials.size(), [&](std::size_t i) { return trials[i]; }, filter("recommended-9d"), {}, grid, 2, nullptr);
   for (const vreval::CvFold& f : vreval::leaveOneTrialOut(t)) {
     EXPECT_EQ(f.point, 1u) << t.trials[f.trial];
     EXPECT_LT(f.score.totalDeg, t.scores[f.trial][0].totalDeg) << t.trials[f.trial];

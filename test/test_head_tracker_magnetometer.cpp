@@ -163,6 +163,12 @@ HeadTrackerSettings trusting() {
   return s;
 }
 
+// The heading error at time t: at the sample closest to t (deg, signed).
+double headingErrorAtDeg(const Trace& r, double t) {
+  const std::size_t i = static_cast<std::size_t>(t * kRateHz);
+  return headingErrorDeg(r.estimate[i], r.truth[i]);
+}
+
 // Largest |heading error| over [fromS, toS].
 double maxHeadingErrorDeg(const Trace& r, double fromS, double toS) {
   double worst = 0.0;
@@ -227,8 +233,10 @@ TEST(HeadTrackerMagnetometer, LearnsTheGyrBiasThatTurnsTheHeading) {
   // The board is never at rest after the start, and its start-up calibration is 0.5 °/s off on the
   // axis that stays near vertical (the bias changed after it; errors on the other axes tilt the
   // board, which the magnetometer cannot see apart from heading): 6D drifts; 9D with the bias
-  // learning holds north within 1° once the loop has settled (3·tauGyrBiasS); without it the
-  // heading lags by the bias error times tauHeadingS (0.5 °/s · 10 s = 5°).
+  // learning holds north within 1° once the loop has settled (3·tauGyrBiasS); without it (the
+  // default) the correction, cut at maxCorrectionRateDps (0.3 °/s), cannot keep up with the
+  // 0.5 °/s error: the heading runs away at the difference, 0.2 °/s (6D: 0.5 °/s). That is the
+  // price of the rate limit, and what the bias learning is for (docs/head-tracker.md, "9D").
   Scenario sc = wobbling();
   sc.motion.initialRestS = 0.5;  // shorter than the rest detector needs (1.5 s): the error stays
   sc.calibrated = true;
@@ -242,6 +250,8 @@ TEST(HeadTrackerMagnetometer, LearnsTheGyrBiasThatTurnsTheHeading) {
   const Trace p = run(sc, proportional);
   EXPECT_GT(maxHeadingErrorDeg(six, 100.0, 180.0), 30.0);
   EXPECT_GT(maxHeadingErrorDeg(p, 100.0, 180.0), 3.0);
+  const double runaway = std::fabs(headingErrorAtDeg(p, 180.0) - headingErrorAtDeg(p, 100.0)) / 80.0;
+  EXPECT_NEAR(runaway, 0.5 - static_cast<double>(proportional.magnetic.maxCorrectionRateDps), 0.05) << "deg/s";
   EXPECT_LT(maxHeadingErrorDeg(nine, 130.0, 180.0), 1.0);
 }
 
@@ -300,20 +310,20 @@ TEST(HeadTrackerMagnetometer, IgnoresAMagnetCarriedTowardsTheBoard) {
   // The magnet is seen (disturbed while it is close) ...
   EXPECT_TRUE(nine.disturbed[55000]);
   EXPECT_FALSE(nine.disturbed[35000]);
-  // ... and ignored: the heading error stays below 2° before, through and after it.
-  EXPECT_LT(maxHeadingErrorDeg(nine, 5.0, sc.durationS), 2.0);
+  // ... and ignored: the heading error stays below 2° before, through and after it, at every
+  // heading time constant of the cross-validation's grid (the rate limit was chosen so).
+  for (float tau : {5.0f, 10.0f, 20.0f}) {
+    HeadTrackerSettings s = nineD();
+    s.magnetic.tauHeadingS = tau;
+    EXPECT_LT(maxHeadingErrorDeg(run(sc, s), 5.0, sc.durationS), 2.0) << "tauHeadingS " << tau;
+  }
   // Without the rejection the same run follows the magnet.
   const Trace naive = run(sc, trusting());
   EXPECT_GT(maxHeadingErrorDeg(naive, 5.0, sc.durationS), 10.0);
 }
 
-// The heading at time t: the error at the sample closest to t (deg, signed).
-double headingErrorAtDeg(const Trace& r, double t) {
-  const std::size_t i = static_cast<std::size_t>(t * kRateHz);
-  return headingErrorDeg(r.estimate[i], r.truth[i]);
-}
 
-TEST(HeadTrackerMagnetometer, NothingTurnsTheHeadingFasterThanTheRateLimit) {
+TEST(HeadTrackerMagnetometer, AFieldThatPassesTheTestsTurnsTheHeadingNoFasterThanTheLimit) {
   // From 20 s to 100 s the field's horizontal part is turned by 15° with the same norm and dip
   // (steel bending the field, or a magnet whose field is across the Earth's): nothing the
   // disturbance tests can see. Then the field is back.
@@ -329,14 +339,21 @@ TEST(HeadTrackerMagnetometer, NothingTurnsTheHeadingFasterThanTheRateLimit) {
   const Trace free = run(sc, unlimited);
   // Without the limit the heading follows within a few time constants (5 s): 10° after 10 s.
   EXPECT_GT(std::fabs(headingErrorAtDeg(free, 30.0)), 10.0);
-  // With it, at most rate · 10 s = 3° (plus the error it had, below 1°).
+  // With it, at most rate · t after t = 2.5, 5 and 10 s (plus the error it had, below 1°, and
+  // 0.3° for what the head's moves do to the heading error meanwhile: the error itself moves by up
+  // to 0.9° within a second of this motion, so a finer check of the rate would test the motion).
   const double before = std::fabs(headingErrorAtDeg(limited, 20.0));
   EXPECT_LT(before, 1.0);
-  EXPECT_LT(maxHeadingErrorDeg(limited, 20.0, 30.0), before + rate * 10.0 + 0.3);
+  for (double t : {2.5, 5.0, 10.0})
+    EXPECT_LT(maxHeadingErrorDeg(limited, 20.0, 20.0 + t), before + rate * t + 0.3) << t << " s";
+  // The same with the gyro bias learnt from the corrections (it learns from the cut correction,
+  // slowly: tauGyrBiasS 40 s), over the first 5 s.
+  const Trace learnt = run(sc, withBiasLearning());
+  EXPECT_LT(maxHeadingErrorDeg(learnt, 20.0, 25.0), std::fabs(headingErrorAtDeg(learnt, 20.0)) + rate * 5.0 + 0.3);
   // A field that stays is followed in the end (the limit slows the magnetometer, it does not stop it) ...
   EXPECT_GT(std::fabs(headingErrorAtDeg(limited, 99.0)), 14.0);
   // ... and the honest error when the true field is back is removed, no faster than the limit and
-  // completely: 15° at 0.3 °/s is 50 s.
+  // completely: 15° at 0.3 °/s is 50 s (and a few time constants more for the last degrees).
   EXPECT_GT(std::fabs(headingErrorAtDeg(limited, 110.0)), 15.0 - rate * 10.0 - 1.0);
   EXPECT_LT(maxHeadingErrorDeg(limited, 100.0 + 15.0 / rate + 10.0, sc.durationS), 1.0);
 }
@@ -383,10 +400,12 @@ TEST(HeadTrackerMagnetometer, DoesNotAcceptAMagnetFixedOnTheTurningBoard) {
   const Trace nine = run(sc, nineD());
   EXPECT_EQ(nine.accepted.back(), 0u);
   EXPECT_TRUE(nine.disturbed[45000]);
-  // Not asserted: the heading error. In the orientations where the magnet's field is perpendicular
-  // to the Earth's, norm and dip hardly change and those samples pass, pulling the heading (here by
-  // up to 17°, as much as trusting every sample). Only a calibration with the magnet on (or online
-  // hard-iron tracking, not done) removes that; docs/head-tracker.md, "9D", says so.
+  // In the orientations where the magnet's field is perpendicular to the Earth's, norm and dip
+  // hardly change and those samples pass, pulling the heading: at no more than the rate limit, here
+  // by up to 6.4° (trusting every sample: 25°). Only a calibration with the magnet on removes that
+  // (docs/head-tracker.md, "9D"; the app's fit check notices a gross misfit).
+  EXPECT_LT(maxHeadingErrorDeg(nine, 40.0, sc.durationS), 8.0);
+  EXPECT_GT(maxHeadingErrorDeg(run(sc, trusting()), 40.0, sc.durationS), 20.0);
 }
 
 TEST(HeadTrackerMagnetometer, BadInputIsIgnored) {

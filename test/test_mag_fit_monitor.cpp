@@ -76,44 +76,54 @@ TEST(MagFitMonitor, AnOffsetTheCalibrationDoesNotRemoveIsFound) {
   EXPECT_EQ(m.highMicroTesla(), 0.0f);
 }
 
-TEST(MagFitMonitor, AMagnetNearForAWhileIsNotAMisfit) {
-  // The right calibration; for 8 s a magnet adds 20 µT (40 %) to whatever the board reads, once
-  // early and once late: each time inside one of the 10 s windows, so in one set only.
-  for (int startS : {12, 151}) {
-    SCOPED_TRACE(startS);
-    MagFitMonitor m;
-    Readings r;
-    for (int i = 0; i < 30000; ++i) {
-      Scalar v[3];
-      r.next(v);
-      if (i >= startS * 100 && i < (startS + 8) * 100)
-        for (Scalar& c : v) c *= static_cast<Scalar>(1.0 + 20.0 / 50.0);
-      ASSERT_FALSE(m.add(v)) << i;
-    }
-  }
-  // The construction can fail: the same magnet for a whole minute is in both sets.
+// The board faces +y and −y in turn (2.5 s each, the field 50 µT), and a disturbance that depends
+// on the way it faces, like a misfit (+40 % while it faces +y: a magnet near it on that side), lasts
+// until untilS. Returns the reading that shows a misfit, or -1 after 60 s.
+int firstMisfitWithDisturbanceUntil(double untilS) {
   MagFitMonitor m;
-  Readings r;
-  bool found = false;
-  for (int i = 0; i < 30000 && !found; ++i) {
-    Scalar v[3];
-    r.next(v);
-    if (i >= 1200 && i < 7200 && v[1] > 0.0f)  // the magnet pulls when the board faces +y
-      for (Scalar& c : v) c *= static_cast<Scalar>(1.0 + 20.0 / 50.0);
-    found = m.add(v);
+  SeededRandom rng(5);
+  for (int i = 0; i < 6000; ++i) {
+    const bool facingPlusY = (i / 250) % 2 == 0;
+    const double t = i * 0.01;
+    const double norm = 50.0 * (facingPlusY && t < untilS ? 1.4 : 1.0);
+    // Along ±(0.1, 1, 0.1): each way stays inside one direction bin.
+    const double sign = facingPlusY ? 1.0 : -1.0, k = norm / std::sqrt(1.02);
+    const Scalar v[3] = {static_cast<Scalar>(sign * 0.1 * k + rng.uniform(-0.3, 0.3)),
+                         static_cast<Scalar>(sign * k + rng.uniform(-0.3, 0.3)),
+                         static_cast<Scalar>(sign * 0.1 * k + rng.uniform(-0.3, 0.3))};
+    if (m.add(v)) return i;
   }
-  EXPECT_TRUE(found);
+  return -1;
+}
+
+TEST(MagFitMonitor, ADisturbanceSeenByOneSetIsNotAMisfitSeenByBothItIs) {
+  // 0..10 s is the first window (one set), 10..20 s the second (the other set).
+  EXPECT_EQ(firstMisfitWithDisturbanceUntil(10.0), -1);
+  // The same disturbance 10 s longer reaches the other set: a misfit as soon as that set has 2 s
+  // of readings facing each way.
+  const int at = firstMisfitWithDisturbanceUntil(20.0);
+  EXPECT_GE(at, 1000);
+  EXPECT_LT(at, 2000);
 }
 
 TEST(MagFitMonitor, IgnoresReadingsThatAreNoField) {
-  MagFitMonitor m;
+  // Bad readings between the good ones change nothing: the misfit comes at the same good reading
+  // as without them.
   const Scalar nan = std::nanf(""), inf = INFINITY;
   const Scalar bad[][3] = {{nan, 0, 0}, {inf, 0, 0}, {0, 0, 0}, {0.1f, 0.1f, 0.1f}, {3e38f, 3e38f, 3e38f}};
-  for (int k = 0; k < 1000; ++k)
-    for (const auto& v : bad) EXPECT_FALSE(m.add(v));
-  EXPECT_FALSE(m.misfit());
-  // Afterwards good readings still count as usual.
-  Readings r;
-  r.leftOverOffsetUt[0] = 10.0;
-  EXPECT_GE(firstMisfit(m, r, 60000), 0);
+  MagFitMonitor clean, mixed;
+  Readings a, b;
+  a.leftOverOffsetUt[0] = b.leftOverOffsetUt[0] = 10.0;
+  int cleanAt = -1, mixedAt = -1;
+  for (int i = 0; i < 60000 && (cleanAt < 0 || mixedAt < 0); ++i) {
+    Scalar v[3];
+    a.next(v);
+    if (clean.add(v) && cleanAt < 0) cleanAt = i;
+    for (const auto& x : bad) EXPECT_FALSE(mixed.add(x));
+    b.next(v);
+    if (mixed.add(v) && mixedAt < 0) mixedAt = i;
+  }
+  ASSERT_GE(cleanAt, 0);
+  EXPECT_EQ(mixedAt, cleanAt);
+  EXPECT_EQ(mixed.highMicroTesla(), clean.highMicroTesla());
 }

@@ -34,7 +34,7 @@ vrduino_eval_test(eval_plot_unwritable 1 "-DARGS=--quiet|--filter|gyro|--plot|/n
                   "-DSTDERR_REGEX=cannot write the HTML report")
 # --cross-validate and --resample on the command line (the selection itself: test/test_cross_validation.cpp).
 vrduino_eval_test(eval_cv_help 0 "-DARGS=--help" "-DSTDOUT_REGEX=--resample HZ.*--cross-validate .*--grid OPT=V")
-vrduino_eval_test(eval_help_9d_grid 0 "-DARGS=--help" "-DSTDOUT_REGEX=grid of recommended-9d [^\n]*\n  tau_mag_s \\{5,10,20\\}.*  recommended-9d\n")
+vrduino_eval_test(eval_help_9d_grid 0 "-DARGS=--help" "-DSTDOUT_REGEX=grid of recommended-9d [^\n]*\n  tau_mag_s \\{5,10,20\\}[^\n]*objective: mean inclination \\+ mean total \\+ 1 min x mean .drift.\n.*  recommended-9d\n")
 vrduino_eval_test(eval_cv_too_few_trials 2 "-DARGS=--cross-validate|${recordings}/turn_tilted.csv" "-DSTDERR_REGEX=needs at least 3 trials")
 vrduino_eval_test(eval_cv_bad_grid 2 "-DARGS=--cross-validate|--grid|tau_acc_s=1,x|${recordings}/turn_tilted.csv" "-DSTDERR_REGEX=--tau_acc_s: 'x' is not a")
 vrduino_eval_test(eval_cv_grid_unknown_option 2 "-DARGS=--cross-validate|--grid|alpha=1,2|${recordings}/turn_tilted.csv" "-DSTDERR_REGEX=has no option 'alpha'")

@@ -45,16 +45,16 @@ Grid recommendedGrid() {
 
 Grid recommended9dGrid() {
   Grid g;
-  // The heading correction's time constant around the default's 10 s (VQF's magnetometer time
-  // constant), a factor 2 each way: shorter follows the field's local deviations, longer lets the
-  // gyro drift show.
+  // The heading correction's time constant around VQF's 10 s (its magnetometer time constant, and
+  // this mode's first default), a factor 2 each way: shorter follows the field's local deviations,
+  // longer lets the gyro drift show.
   g.axes.push_back(GridAxis{"tau_mag_s", {5.0, 10.0, 20.0}, false, 0.0});
   // The 9D mode is there to hold north, so its objective counts the drift: + 1 min · |drift|
   // (issue 13's three figures; decided in the round after the first 9D validation, see
   // docs/head-tracker.md, "9D").
   g.driftWeightMin = 1.0;
   // The data-adaptive parts, each on or off: the gyro bias learnt from the heading corrections (at
-  // 4 · tau_mag_s for the default, the critically damped loop).
+  // 40 s: 4 · tau_mag_s for VQF's 10 s, the critically damped loop; more damped for shorter ones).
   g.axes.push_back(GridAxis{"tau_mag_gyr_bias_s", {0.0, 40.0}, true, 0.0});
   // The one 6D setting looked at again: the learnt gyro scale applied to the heading too. In 6D it
   // failed the rule (two trials worse by 40 %, the heading then turned by a scale error nothing
@@ -100,10 +100,11 @@ vrmetric::TrialScore score(const vrfilters::FilterInfo& filter, const vrfilters:
 }  // namespace
 
 CvTable runGrid(std::size_t trialCount, const TrialLoader& load, const vrfilters::FilterInfo& filter,
-                const vrfilters::OptionValues& base, const std::vector<vrfilters::OptionValues>& points, int threads,
-                std::FILE* progress) {
+                const vrfilters::OptionValues& base, const Grid& grid, int threads, std::FILE* progress) {
+  const std::vector<vrfilters::OptionValues> points = grid.points();
   CvTable table;
   table.points = points;
+  table.driftWeightMin = grid.driftWeightMin;
   table.trials.resize(trialCount);
   table.scores.assign(trialCount, std::vector<vrmetric::TrialScore>(points.size()));
   table.fixed.resize(trialCount);

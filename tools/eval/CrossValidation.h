@@ -65,19 +65,18 @@ struct CvTable {
   std::vector<vrfilters::OptionValues> points;             // grid settings
   std::vector<std::vector<vrmetric::TrialScore>> scores;   // [trial][point]
   std::vector<vrmetric::TrialScore> fixed;                 // [trial]: the fixed (default) settings
-  double driftWeightMin = 0.0;                             // the grid's objective (Grid::driftWeightMin)
+  double driftWeightMin = 0.0;                             // the grid's objective (runGrid copies Grid::driftWeightMin)
 };
 
 // Reads trial i (called once per trial, from worker threads).
 using TrialLoader = std::function<vrrec::Recording(std::size_t index)>;
 
-// Runs filter with base values overridden by each point, and with base alone, on every trial;
-// trials in `threads` parallel threads, progress lines to progress (nullptr: none). Throws what
-// the loader throws, std::invalid_argument for a point outside an option's range.
+// Runs filter with base values overridden by each point of the grid, and with base alone, on
+// every trial; trials in `threads` parallel threads, progress lines to progress (nullptr: none).
+// The table takes the grid's objective (driftWeightMin). An empty grid has one point: base alone.
+// Throws what the loader throws, std::invalid_argument for a point outside an option's range.
 CvTable runGrid(std::size_t trialCount, const TrialLoader& load, const vrfilters::FilterInfo& filter,
-                const vrfilters::OptionValues& base, const std::vector<vrfilters::OptionValues>& points, int threads,
-                std::FILE* progress);
-// (The table's driftWeightMin is 0; a caller with a grid sets it to the grid's.)
+                const vrfilters::OptionValues& base, const Grid& grid, int threads, std::FILE* progress);
 
 // The objective of a summary (lower is better), degrees: inclination + total + driftWeightMin · |drift|.
 double objective(const vrmetric::Summary& s, double driftWeightMin);

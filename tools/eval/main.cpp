@@ -167,10 +167,9 @@ int crossValidation(const std::vector<std::string>& specs, const vrfilters::Opti
   if (!quiet)
     std::fprintf(stderr, "cross-validation: %zu trials x %zu grid points (+ defaults) of %s on %d threads\n",
                  files.size(), points.size(), name.c_str(), threads);
-  vreval::CvTable table = vreval::runGrid(
-      files.size(), [&](std::size_t i) { return vreval::loadTrial(files[i], resampleHz); }, *info, global, points,
+  const vreval::CvTable table = vreval::runGrid(
+      files.size(), [&](std::size_t i) { return vreval::loadTrial(files[i], resampleHz); }, *info, global, grid,
       threads, quiet ? nullptr : stderr);
-  table.driftWeightMin = grid.driftWeightMin;
   vreval::writeCrossValidationReport(std::cout, name, grid, table, printTable);
   std::cout.flush();
   return std::cout ? 0 : 1;
@@ -199,6 +198,8 @@ int run(int argc, char** argv) {
           for (std::size_t v = 0; v < grid.axes[a].values.size(); ++v) std::cout << (v ? "," : "") << grid.axes[a].values[v];
           std::cout << "}";
         }
+        std::cout << "; objective: mean inclination + mean total";
+        if (grid.driftWeightMin > 0.0) std::cout << " + " << grid.driftWeightMin << " min x mean |drift|";
         std::cout << "\n";
       }
       std::cout << "(recommended-9d: its other 6D settings stay at the recommended defaults; the BROAD metric is the same for 6D\n"

@@ -172,8 +172,9 @@ function parseMagInfo(tokens, line) {
 /**
  * The magnetometer calibration's messages (command `m`, docs/protocol.md "Magnetometer
  * calibration"), given the text after `# `: `{phase: 'start', seconds}`, `{phase: 'progress',
- * secondsLeft, coverage (0..1), bins, totalBins}`, `{phase: 'accepted', stored, detail}` or
- * `{phase: 'refused', detail}`; null for any other message.
+ * secondsLeft, coverage (0..1), bins, totalBins}`, `{phase: 'accepted', stored, detail}`,
+ * `{phase: 'refused', detail}` or, when the calibration in use no longer fits the board,
+ * `{phase: 'misfit', detail}` (detail from the opening parenthesis on); null for any other message.
  */
 export function parseMagCalibration(text) {
   if (typeof text !== 'string') return null;

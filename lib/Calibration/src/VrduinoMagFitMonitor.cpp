@@ -5,8 +5,8 @@
 #include "VrduinoFloatBits.h"
 
 namespace {
-// A bin's count is halved (with its sum, so its mean stays) when it reaches this: the mean then
-// leans on the latest minutes, and the count fits 16 bits.
+// A bin's count is halved (with its sum, so its mean stays) when it reaches this, so it fits 16
+// bits even with fading off (fadeS huge).
 const uint16_t kCountCap = 30000;
 
 uint32_t readingsIn(Scalar seconds, Scalar period, uint32_t cap) {
@@ -14,14 +14,11 @@ uint32_t readingsIn(Scalar seconds, Scalar period, uint32_t cap) {
   if (!(n < static_cast<Scalar>(cap))) return cap;
   return n < 1.0f ? 1u : static_cast<uint32_t>(n);
 }
-// The set of window k: the parity of the number of bits set in k (the Thue–Morse sequence 0 1 1 0
-// 1 0 0 1 ...), not k's own parity: a motion that repeats with a period of two windows (a scripted
-// one) would otherwise show the same directions to one set only.
-int setOfWindow(uint32_t k) {
-  int parity = 0;
-  for (; k != 0u; k &= k - 1u) parity ^= 1;
-  return parity;
-}
+// The set of window k: the top bit of k times the golden ratio's fraction of 2^32 (a Weyl
+// sequence), not k's parity: every arithmetic progression of windows falls in both sets about
+// equally, so a motion that repeats with any period of whole windows (a scripted one) still
+// shows each of its directions to both sets.
+int setOfWindow(uint32_t k) { return static_cast<int>((k * 0x9E3779B9u) >> 31); }
 }  // namespace
 
 MagFitMonitor::MagFitMonitor(const MagFitMonitorSettings& s) : settings_(s) {
@@ -29,6 +26,7 @@ MagFitMonitor::MagFitMonitor(const MagFitMonitorSettings& s) : settings_(s) {
   minCount_ = static_cast<uint16_t>(readingsIn(s.minSecondsPerBin, period, kCountCap / 2));
   windowReadings_ = readingsIn(s.windowS, period, 1000000u);
   checkReadings_ = readingsIn(1.0f, period, 1000000u);  // the comparison, once a second
+  fadeReadings_ = readingsIn(s.fadeS, period, 100000000u);
   clear();
 }
 
@@ -41,6 +39,7 @@ void MagFitMonitor::clear() {
   readings_ = 0;
   misfit_ = false;
   high_ = low_ = 0.0f;
+  binsCompared_ = 0;
 }
 
 bool MagFitMonitor::add(const Scalar m[3]) {
@@ -56,6 +55,13 @@ bool MagFitMonitor::add(const Scalar m[3]) {
   sum_[set][b] += sqrtf(n2);
   ++count_[set][b];
   ++readings_;
+  if (readings_ % fadeReadings_ == 0)
+    for (int k = 0; k < 2; ++k)
+      for (int i = 0; i < kDirectionBins; ++i) {
+        sum_[k][i] *= 0.5f;
+        count_[k][i] = static_cast<uint16_t>(count_[k][i] / 2);
+        if (count_[k][i] == 0) sum_[k][i] = 0.0f;
+      }
   if (misfit_ || readings_ % checkReadings_ != 0) return false;
   return check();
 }
@@ -65,6 +71,7 @@ bool MagFitMonitor::check() {
   // weakest by its stronger set, so the difference shows between the same directions in both.
   Scalar high = 0.0f, low = 0.0f;
   bool any = false;
+  binsCompared_ = 0;
   for (int b = 0; b < kDirectionBins; ++b) {
     if (count_[0][b] < minCount_ || count_[1][b] < minCount_) continue;
     const Scalar a = sum_[0][b] / static_cast<Scalar>(count_[0][b]);
@@ -73,6 +80,7 @@ bool MagFitMonitor::check() {
     if (!any || weaker > high) high = weaker;
     if (!any || stronger < low) low = stronger;
     any = true;
+    ++binsCompared_;
   }
   if (!any || !(high - low > settings_.maxDifference * 0.5f * (high + low))) return false;
   misfit_ = true;

@@ -8,10 +8,12 @@
 // |field| per direction of the field in sensor axes (the 24 bins of VrduinoDirectionBins.h) and
 // reports a misfit when two directions differ by more than maxDifference of their mean.
 // A field that is merely different where the board is now (another room) is the same in every
-// direction and is no misfit. A magnet in the room makes the field depend on where the board is
-// and when, not on its direction, so the readings are kept in two sets, alternating every
-// windowS, and the difference must show between the same directions in both: a magnet carried
-// past, or lying near for a while, is in one set only. A bin counts after minSecondsPerBin of
+// direction and is no misfit; the bins fade (halved every fadeS), so after a move the old place
+// leaves them within minutes (and the app starts again when the 9D heading accepts a new field).
+// A magnet in the room makes the field depend on where the board is and when, not on its
+// direction, so the readings are kept in two sets, one chosen at random-like for every windowS,
+// and the difference must show between the same directions in both: a magnet carried past, or
+// lying near for a few seconds, is in one set only. A bin counts after minSecondsPerBin of
 // readings in each set.
 //
 // 2 × 24 sums and counts (288 bytes); per reading a square root and a bin look-up, and every
@@ -30,16 +32,21 @@ struct MagFitMonitorSettings {
   // Readings a bin needs in each set before it is compared, in seconds of readings: long enough
   // that a bin crossed on the way elsewhere does not decide.
   Scalar minSecondsPerBin = 2.0f;
-  // The two sets alternate every windowS (s): longer than a magnet carried past takes, short
-  // enough that a head turning about shows its directions in both within a minute or two.
+  // Each windowS (s) of readings goes to one of the two sets: longer than a magnet carried past
+  // takes, short enough that a head turning about shows its directions in both within minutes.
   Scalar windowS = 10.0f;
+  // Every fadeS (s) of readings every bin's sum and count are halved: the means lean on the last
+  // few minutes, so the field of a place left behind fades from the bins the head no longer
+  // turns through, and a misfit is judged on the board as it is now.
+  Scalar fadeS = 120.0f;
   // Largest difference between the mean |field| of two directions, as a fraction of their mean.
   // 0.2: twice the 9D heading's norm tolerance (10 %, MagneticHeadingSettings): beyond it no
   // reference norm lets the heading's disturbance test accept the field in every direction, and
   // what it still uses pulls the heading by up to atan(offset / horizontal field) (an offset of
   // 10 µT across a horizontal field of 25 µT: 22°). On the 15 BROAD recordings (with their own
-  // calibration, every reading in one set) the largest difference between bins seen for 2 s is
-  // 9 % on undisturbed trials and 19 % with a magnet near or a phone on the sensor.
+  // calibration, every reading in one set; a private check with the library, not a project
+  // command) the largest difference between bins seen for 2 s is 9 % on undisturbed trials and
+  // 19 % with a magnet near or a phone on the sensor, and the monitor never fires.
   Scalar maxDifference = 0.2f;
 };
 
@@ -60,6 +67,8 @@ class MagFitMonitor {
   // value of the set that makes the difference smaller); 0 before.
   Scalar highMicroTesla() const { return high_; }
   Scalar lowMicroTesla() const { return low_; }
+  // How many bins had enough readings in both sets at the latest comparison (0: none compared yet).
+  int binsCompared() const { return binsCompared_; }
   const MagFitMonitorSettings& settings() const { return settings_; }
 
  private:
@@ -67,12 +76,13 @@ class MagFitMonitor {
 
   MagFitMonitorSettings settings_;
   uint16_t minCount_;
-  uint32_t windowReadings_, checkReadings_;
+  uint32_t windowReadings_, checkReadings_, fadeReadings_;
   uint32_t readings_;  // since clear()
   Scalar sum_[2][kDirectionBins];
   uint16_t count_[2][kDirectionBins];
   bool misfit_;
   Scalar high_, low_;
+  int binsCompared_;
 };
 
 #endif

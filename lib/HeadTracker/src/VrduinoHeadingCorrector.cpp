@@ -87,6 +87,8 @@ bool HeadingCorrector::update(const Quaternion& q, const Scalar m[3], bool atRes
   state_.lastErrorRad = e;
   Scalar weighted = gain_ * e;
   weighted = weighted > maxTurnRad_ ? maxTurnRad_ : (weighted < -maxTurnRad_ ? -maxTurnRad_ : weighted);
+  // The bias is learnt from the limited correction too: a gyro bias larger than the limit can then
+  // still be learnt (the loop's integral part), at the limit's pace divided by tauGyrBiasS.
   if (biasGain_ != 0.0f && !atRest) {
     // The bias that would have made this correction necessary, seen along the vertical.
     const Scalar k = -weighted * biasGain_;

@@ -11,8 +11,10 @@
 // reference) and when a new field is accepted; at the start the first steady field sets the
 // heading at once ("instant north": the reference direction is world −z).
 //
-// No correction turns the heading faster than maxCorrectionRateDps (a limit on how fast anything
-// that passes the disturbance tests can turn the view).
+// The correction from each field sample is cut to maxCorrectionRateDps (a limit on how fast
+// anything that passes the disturbance tests can turn the view). Not limited: the start's instant
+// north, and the learnt bias below, which is taken off on top (it learns from the cut correction,
+// so a gyro bias larger than the limit is still learnt).
 //
 // The corrections also teach a gyro bias
 // (tauGyrBiasS, sensor axes, only its component along the vertical is seen at any time): the bias

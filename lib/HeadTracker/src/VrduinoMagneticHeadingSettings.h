@@ -25,14 +25,18 @@ struct MagneticHeadingSettings {
   // Fastest the magnetometer may turn the heading (deg/s; 0: no limit): a correction larger than
   // this rate allows is cut to it (a robust, Huber-like correction). Why: a magnet whose field at
   // the board is mostly horizontal and across the Earth's turns the measured field by tens of
-  // degrees while norm and dip stay within their tolerances (at 17° of deflection the norm changes
-  // by 5 %, the dip by 4°), and every such sample pulls the heading; with the limit it moves the
+  // degrees while norm and dip stay within their tolerances (one that turns the horizontal part by
+  // 17° changes the norm by about 1 % and the dip by about 1° at a dip of 60°), and every such
+  // sample pulls the heading; with the limit it moves the
   // view by at most this rate times the time it passes the tests. An honest heading error (after a
   // long disturbance) is still removed, linearly instead of exponentially. 0.3 °/s: the fastest of
   // 0.5, 0.4 and 0.3 that keeps the synthetic magnet brought to 5 cm below 2° of heading error at
-  // every time constant of the grid (test_head_tracker_magnetometer), and 1.8 times the fastest
+  // every time constant of the grid (IgnoresAMagnetCarriedTowardsTheBoard asserts it for 0.3; the
+  // others were tried by changing this default), and 1.8 times the fastest
   // heading drift a 6D tracker shows on BROAD (10.2 °/min = 0.17 °/s, trial 08), so the
   // magnetometer still outruns the gyro. At tauHeadingS 5 s it leaves errors below 1.5° untouched.
+  // The price: a gyro bias error above the limit is not held (the heading runs away at the
+  // difference) unless tauGyrBiasS learns it; the rest detector re-learns the bias at every rest.
   // Not a blind value: limits on the error were tried on BROAD first (docs/head-tracker.md, "9D").
   Scalar maxCorrectionRateDps = 0.3f;
   // Time constant of the gyro bias learnt from the heading corrections (s; 0: off): the part of the

@@ -61,6 +61,7 @@ class VrduinoApp {
   const CalibrationValues& calibration() const { return tracker_.getCalibration(); }  // the values in use
   const OrientationTracker& tracker() const { return tracker_; }
   Quaternion headOrientation() const;                    // QH
+  const HeadTracker& headTracker() const { return head_; }  // the recommended tracker itself
   uint32_t readsPerSecond() const { return readsPerSecond_; }   // the latest nReads/sec
   uint32_t samplesFiltered() const { return samplesFiltered_; } // since setup()
   uint32_t selfTestPasses() const { return testPassed_; }
@@ -75,6 +76,7 @@ class VrduinoApp {
   const MagCalibration& magCalibration() const { return magCal_; }
   const Scalar* calibratedMag() const { return magCalibrated_; }
   uint32_t magSamplesCalibrated() const { return magSamplesCalibrated_; }
+  const MagFitMonitor& magFitMonitor() const { return magFit_; }
 
  private:
   // Reads the device and keeps a copy of the raw sample (before bias removal) for RAW lines and
@@ -135,6 +137,7 @@ class VrduinoApp {
   MagCalibration magCal_;
   bool haveMagCal_ = false;
   MagFitMonitor magFit_;  // whether magCal_ still fits the board (9D only)
+  unsigned magFieldsAccepted_ = 0;  // new fields the 9D heading had accepted at the last reading
   Scalar magCalibrated_[3] = {0.0f, 0.0f, 0.0f};
   uint32_t magSamplesCalibrated_ = 0;
 

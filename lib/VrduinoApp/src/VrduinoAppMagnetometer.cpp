@@ -53,6 +53,13 @@ void VrduinoApp::magnetometerSample(const ImuSample& raw, uint32_t t) {
   // The 9D heading (lib/HeadTracker, docs/head-tracker.md "9D"): the calibrated reading, right
   // after head_.update() of the same sample (a no-op when settings_.magnetometer9D is false).
   head_.updateMagnetometer(magCalibrated_);
+  // A new field accepted by the 9D heading (the board carried elsewhere): the fit check starts
+  // again there, so the old place's field in the bins is not taken for a misfit.
+  const unsigned accepted = head_.magneticHeading().detector().acceptedNewFields();
+  if (accepted != magFieldsAccepted_) {
+    magFieldsAccepted_ = accepted;
+    magFit_.clear();
+  }
 }
 
 void VrduinoApp::finishMagCalibration() {
