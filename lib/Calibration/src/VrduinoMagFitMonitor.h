@@ -11,7 +11,8 @@
 // direction and is no misfit; the bins fade (halved every fadeS), so after a move the old place
 // leaves them within minutes (and the app starts again when the 9D heading accepts a new field).
 // A magnet in the room makes the field depend on where the board is and when, not on its
-// direction, so the readings are kept in two sets, one chosen at random-like for every windowS,
+// direction, so the readings are kept in two sets (each windowS of readings goes to one of them,
+// chosen by a Weyl sequence),
 // and the difference must show between the same directions in both: a magnet carried past, or
 // lying near for a few seconds, is in one set only. A bin counts after minSecondsPerBin of
 // readings in each set.
