@@ -22,13 +22,24 @@ const char kAxisNames[3] = {'x', 'y', 'z'};
 }  // namespace
 
 namespace {
-// The recommended tracker's settings: its defaults, in 9D when the sketch asks for it. The AK8963
-// gives a field every 10 ms (continuous mode 2, 100 Hz); only calibrated readings reach the tracker.
+// The AK8963 gives a field every 10 ms (continuous mode 2, 100 Hz): the period of everything that
+// works on its readings.
+const Scalar kMagSamplePeriodS = 0.01f;
+
+// The recommended tracker's settings: its defaults, in 9D when the sketch asks for it; only
+// calibrated readings reach the tracker.
 HeadTrackerSettings headTrackerSettings(const VrduinoSettings& s) {
   HeadTrackerSettings h;
   h.magnetic.enabled = s.magnetometer9D ? 1.0f : 0.0f;
-  h.magnetic.samplePeriodS = 0.01f;
+  h.magnetic.samplePeriodS = kMagSamplePeriodS;
   return h;
+}
+
+// The calibration's fit check, at the same period.
+MagFitMonitorSettings magFitSettings() {
+  MagFitMonitorSettings m;
+  m.samplePeriodS = kMagSamplePeriodS;
+  return m;
 }
 }  // namespace
 
@@ -43,6 +54,7 @@ VrduinoApp::VrduinoApp(ImuDevice& imu, Clock& clock, ByteStream& serial, ByteSto
       tee_(imu),
       tracker_(tee_, clock, settings.alphaImuFilter),
       head_(headTrackerSettings(settings)),
+      magFit_(magFitSettings()),
       mode_(settings.streamMode),
       outputPeriodUs_(settings.streamRateHz == 0 ? 0u : kUsPerSecond / settings.streamRateHz) {
   line_[0] = '\0';
