@@ -112,6 +112,24 @@ test('visualizer: twins follow the streamed quaternions, buttons change the mode
   });
   await until(page, () => window.vrduinoVisualizer.connection.mode === 1 && window.vrduinoVisualizer.flatSamples() > 20,
     null, 'FLAT lines plotted');
+  // INFO: the status line shows the board's magnetometer as its MAG line says (the virtual board
+  // has an uncalibrated AK8963, the fake board none).
+  const infoAck = tap.next((m) => m === '# mode: 0 INFO', 20000, 'INFO acknowledged');
+  await page.click('button[data-cmd="0"]');
+  await infoAck;
+  const magStatus = await until(page, () => {
+    const t = document.getElementById('status').textContent;
+    return /magnetometer/.test(t) && t;
+  }, null, 'the magnetometer in the status');
+  const magLines = tap.messages.filter((m) => m.startsWith('MAG: '));
+  assert.ok(magLines.length > 0, 'the board sent MAG lines');
+  const shown = magLines.some((m) => {
+    const [, state, norm, dip] = m.split(' ');
+    return state === 'none' ? magStatus.includes('magnetometer: none')
+      : magStatus.includes(`magnetometer ${state}: ${Number(norm).toFixed(2)} µT, dip ${Number(dip).toFixed(2)}°`);
+  });
+  assert.ok(shown, `status "${magStatus}" shows one of the board's lines ${magLines.slice(-3).join(' | ')}`);
+  if (useSim) assert.match(magStatus, /magnetometer uncalibrated: \d+\.\d\d µT, dip -?\d+\.\d\d°/);
   const threedAck = tap.next((m) => m === '# mode: 2 THREED', 20000, 'THREED acknowledged');
   await page.click('button[data-cmd="2"]');
   await threedAck;

@@ -3,7 +3,8 @@
 // 50 ms when frames stop) the page takes all messages received since the last time; a message holds
 // the lines of one serial read (splitMessage), each is parsed with the shared protocol parser and
 // handed on with its message's arrival time (stamped in the worker). Keeps what
-// the status line shows: connection, board state, sample and line rate, stream mode.
+// the status line shows: connection, board state, sample and line rate, stream mode, and in INFO
+// the board's filter rate and its magnetometer (none, or uncalibrated/calibrated with field and dip).
 // With `?probe=N` in the page URL it also keeps the arrival of the last N timestamped lines
 // (HEAD/RAW: board µs, arrival epoch ms, epoch ms when this thread handled it) for the latency
 // benchmark.
@@ -24,6 +25,7 @@ export class BridgeConnection {
     this.sampleRate = 0;         // samples per second: lines per second of the most frequent kind
     this.kindCounts = new Map();
     this.lastMessage = '';
+    this.magInfo = null;         // INFO's MAG line: {state, norm µT, dip °} (norm/dip absent for none)
     this.linesAtTick = 0;
     this.workerDropped = 0;      // lines the worker dropped because the page did not ask for them
     const probe = Number(new URLSearchParams(location.search).get('probe') ?? 0);
@@ -89,6 +91,7 @@ export class BridgeConnection {
     }
     this.lines += 1;
     if (parsed.kind === 'INFO_RATE') this.boardReadRate = parsed.values[0];
+    if (parsed.kind === 'MAG') this.magInfo = { state: parsed.state, ...parsed.fields };
     this.kindCounts.set(parsed.kind, (this.kindCounts.get(parsed.kind) ?? 0) + 1);
     const mode = modeOfKind(parsed.kind);
     if (mode !== null) this.mode = mode;
@@ -118,9 +121,16 @@ export class BridgeConnection {
     const s = this.bridgeStatus;
     const dropped = Number(s.garbage ?? 0) + Number(s.overlong ?? 0);
     const reads = this.mode === 0 && this.boardReadRate !== undefined ? ` · board filters ${this.boardReadRate} samples/s` : '';
-    return `board: ${this.board} · ${this.sampleRate} samples/s (${this.rate} lines/s) · mode ${mode}${reads}`
+    const mag = this.mode === 0 && this.magInfo ? ` · ${magnetometerText(this.magInfo)}` : '';
+    return `board: ${this.board} · ${this.sampleRate} samples/s (${this.rate} lines/s) · mode ${mode}${reads}${mag}`
       + (dropped > 0 ? ` · dropped ${dropped}` : '') + (this.lastMessage ? ` · “${this.lastMessage}”` : '');
   }
+}
+
+/** INFO's magnetometer for the status line, e.g. `magnetometer calibrated: 49.98 µT, dip 61.38°`. */
+export function magnetometerText(info) {
+  if (info.state === 'none') return 'magnetometer: none (heading from the gyro only)';
+  return `magnetometer ${info.state}: ${info.norm.toFixed(2)} µT, dip ${info.dip.toFixed(2)}°`;
 }
 
 function defaultUrl() {

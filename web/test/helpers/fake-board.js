@@ -137,7 +137,7 @@ export class FakeBoard {
         const rate = this.rateAt(s).map((v) => v.toFixed(2)).join(' ');
         return [`HEAD ${t} ${q.map(f4).join(' ')} ${qc.map(f4).join(' ')} ${rate}`];
       }
-      case 0: return ['nReads/sec: 1000'];
+      case 0: return ['nReads/sec: 1000', 'MAG: none'];
       default: return [];
     }
   }
