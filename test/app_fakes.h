@@ -70,6 +70,8 @@ class FakeImuDevice : public ImuDevice {
   }
   bool failed() const override { return false; }
   const char* errorText() const override { return "fake IMU not found"; }
+  Scalar accRangeMps2() const override { return accRange; }
+  Scalar gyrRangeDps() const override { return gyrRange; }
 
   bool read(ImuSample& s) override {
     if (!started || !present || silent) return false;
@@ -94,6 +96,8 @@ class FakeImuDevice : public ImuDevice {
     for (int i = 0; i < 3; ++i) {
       s.gyr[i] += bias[i] + noiseAmp * nextNoise();
       s.acc[i] += 0.2f * noiseAmp * nextNoise();
+      if (accRange > 0.0f) s.acc[i] = std::fmax(-accRange, std::fmin(accRange, s.acc[i]));
+      if (gyrRange > 0.0f) s.gyr[i] = std::fmax(-gyrRange, std::fmin(gyrRange, s.gyr[i]));
     }
     last = s;
     ++delivered;
@@ -115,6 +119,9 @@ class FakeImuDevice : public ImuDevice {
   double elapsedS = 0.0;
   float bias[3] = {1.5f, -2.25f, 0.75f};
   float noiseAmp = 0.2f;
+  // The ranges the device reports (0: unknown); readings are clipped to them when > 0.
+  float accRange = 0.0f;
+  float gyrRange = 0.0f;
   std::function<void(double, ImuSample&)> motion;
   ImuSample last{};
   uint32_t rng = 12345;

@@ -576,6 +576,43 @@ TEST(App, QhIsTheRecommendedTrackerNotTheCourseFilter) {
   EXPECT_NEAR(std::fabs(qh.q[1]), std::sin(3.14159265f / 4.0f), 0.05f);
 }
 
+namespace {
+// Tilt of the head tracker's estimate, degrees: the angle between the sensor's +y (up at rest) in
+// the world and the world's +y, i.e. the angle of q's swing about a horizontal axis.
+double headTiltDeg(const VrduinoApp& app) {
+  const Quaternion q = app.headOrientation();
+  const double w = q.q[0], x = q.q[1], y = q.q[2], z = q.q[3];
+  return 2.0 * std::atan2(std::sqrt(x * x + z * z), std::sqrt(w * w + y * y)) * 57.29577951;
+}
+}  // namespace
+
+TEST(App, ClippedAccelerometerReadingsDoNotTiltTheHeadTracker) {
+  // A knock of 9 g along x for 50 ms on a board at rest. A ±8 g accelerometer clips it to
+  // 78.45 m/s², which is not far enough from gravity for the magnitude test (100 m/s²): only the
+  // saturation limit, taken from the device's range, keeps these readings out of the tilt.
+  const float rangeMps2 = 8.0f * 9.80665f;
+  double tiltDeg[2];
+  for (int ranged = 0; ranged < 2; ++ranged) {
+    Rig rig;
+    // Clipped either way: by the device that reports its range, or in the motion, by a device that
+    // does not say what its range is.
+    rig.imu.accRange = ranged ? rangeMps2 : 0.0f;
+    rig.imu.motion = [&](double t, ImuSample& s) {
+      if (t >= 3.0 && t < 3.05) s.acc[0] = ranged ? 9.0f * 9.80665f : rangeMps2;
+    };
+    rig.start();
+    if (ranged) EXPECT_NEAR(rig.app->headTracker().settings().accSaturationMps2, 0.995f * 8.0f * 9.80665f, 1e-3f);
+    else EXPECT_EQ(rig.app->headTracker().settings().accSaturationMps2, HeadTrackerSettings().accSaturationMps2);
+    rig.runMs(2900);
+    const double before = headTiltDeg(*rig.app);
+    EXPECT_LT(before, 0.2);
+    rig.runMs(400);
+    tiltDeg[ranged] = headTiltDeg(*rig.app);
+  }
+  EXPECT_GT(tiltDeg[0], 1.0) << "the clipped knock pulls the tilt when the range is unknown";
+  EXPECT_LT(tiltDeg[1], 0.2) << "the device's range keeps the clipped knock out";
+}
+
 TEST(App, SimulatedImuReplaysTheBuiltInRecordingAtFullRate) {
   // simulateImu = true in the sketch: the built-in recording through ImuSourceDevice.
   SimClock clock(1000);

@@ -96,3 +96,13 @@ TEST(AppMpu9250, FiltersRunAtTheChipsFullRate) {
   EXPECT_NEAR(static_cast<double>(rig.app->readsPerSecond()), 1000.0, 2.0);
   EXPECT_TRUE(rig.app->imuReady());
 }
+
+TEST(AppMpu9250, TheHeadTrackerTakesItsSaturationLimitsFromTheDriversRanges) {
+  // The driver's default ranges, ±8 g and ±2000 °/s: readings at 99.5 % of them count as clipped.
+  ChipRig rig;
+  EXPECT_FLOAT_EQ(rig.device.accRangeMps2(), 8.0f * 9.80665f);
+  EXPECT_FLOAT_EQ(rig.device.gyrRangeDps(), 2000.0f);
+  rig.start();
+  EXPECT_NEAR(rig.app->headTracker().settings().accSaturationMps2, 78.06f, 0.01f);
+  EXPECT_NEAR(rig.app->headTracker().settings().gyrSaturationDps, 1990.0f, 0.01f);
+}

@@ -27,7 +27,8 @@ struct HeadTrackerSettings {
   Scalar gravityMps2 = 9.81f;
   Scalar accMagnitudeToleranceMps2 = 100.0f;
   // An accelerometer axis at or beyond this magnitude is saturated: the sample is not used for tilt
-  // (m/s²; the MPU-9250 at ±16 g saturates at 157 m/s²).
+  // (m/s²; the default is for ±16 g, where the MPU-9250 saturates at 157 m/s²). The sketch sets it
+  // from the IMU's configured range (ImuDevice::accRangeMps2; the driver's ±8 g gives 78.06).
   Scalar accSaturationMps2 = 156.0f;
   // A gyro axis at or beyond this magnitude is saturated (deg/s; ±2000 °/s range): the rotation of
   // that sample is unknown, so the tilt is then re-learnt with tauAccRecoveryS for recoveryS.

@@ -15,8 +15,9 @@
 //   nothing. (±1000 °/s would leave little margin over the peaks.)
 // - Accelerometer ±8 g (4096 LSB per g, 0.24 mg steps, far below the ≈3 mg rms noise at 99 Hz).
 //   Head accelerations stay within a few g; the accelerometer only supplies the gravity direction,
-//   so the finer steps of ±8 g over the course's ±16 g help a little and brief shocks above 8 g
-//   are rejected as "not gravity" by the filters anyway.
+//   so the finer steps of ±8 g over the course's ±16 g help a little; readings clipped by a
+//   shock above 8 g are recognised as saturated and left out of the tilt (the app gives the head
+//   tracker this range, Mpu9250Device::accRangeMps2).
 // - Gyro DLPF 184 Hz (group delay 2.9 ms) at a 1 kHz output rate (SMPLRT_DIV = 0): the shortest
 //   delay of the 1 kHz settings, which matters for motion-to-photon latency; 92 Hz would add 1 ms
 //   of delay for √2 less noise, which the integration averages out anyway.

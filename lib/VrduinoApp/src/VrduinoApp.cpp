@@ -26,12 +26,20 @@ namespace {
 // works on its readings.
 const Scalar kMagSamplePeriodS = 0.01f;
 
-// The recommended tracker's settings: its defaults, in 9D when the sketch asks for it; only
-// calibrated readings reach the tracker.
-HeadTrackerSettings headTrackerSettings(const VrduinoSettings& s) {
+// A reading this close to full scale counts as clipped (the MPU-9250's largest reading is
+// 32767/32768 of its range; ±2000 °/s gives 1990 °/s, the tracker's default).
+const Scalar kSaturationFraction = 0.995f;
+
+// The recommended tracker's settings: its defaults, in 9D when the sketch asks for it (only
+// calibrated readings reach the tracker), with the saturation limits of the IMU's configured
+// ranges when it reports them (the MPU-9250 driver at ±8 g clips at 78.45 m/s², where the
+// tracker's default is for ±16 g).
+HeadTrackerSettings headTrackerSettings(const VrduinoSettings& s, const ImuDevice& imu) {
   HeadTrackerSettings h;
   h.magnetic.enabled = s.magnetometer9D ? 1.0f : 0.0f;
   h.magnetic.samplePeriodS = kMagSamplePeriodS;
+  if (imu.accRangeMps2() > 0.0f) h.accSaturationMps2 = kSaturationFraction * imu.accRangeMps2();
+  if (imu.gyrRangeDps() > 0.0f) h.gyrSaturationDps = kSaturationFraction * imu.gyrRangeDps();
   return h;
 }
 
@@ -53,7 +61,7 @@ VrduinoApp::VrduinoApp(ImuDevice& imu, Clock& clock, ByteStream& serial, ByteSto
       selfTest_(selfTest != nullptr ? selfTest : &builtinSelfTest_),
       tee_(imu),
       tracker_(tee_, clock, settings.alphaImuFilter),
-      head_(headTrackerSettings(settings)),
+      head_(headTrackerSettings(settings, imu)),
       magFit_(magFitSettings()),
       mode_(settings.streamMode),
       outputPeriodUs_(settings.streamRateHz == 0 ? 0u : kUsPerSecond / settings.streamRateHz) {

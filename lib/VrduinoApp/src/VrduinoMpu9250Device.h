@@ -31,6 +31,11 @@ class Mpu9250Device : public ImuDevice {
   const char* errorText() const override;
   bool read(ImuSample& s) override;
   const char* notice() override;
+  // The driver's configured ranges (±8 g = 78.45 m/s² and ±2000 °/s by default).
+  Scalar accRangeMps2() const override {
+    return mpu9250::accelRangeG(imu_.settings().accelRange) * mpu9250::kStandardGravity;
+  }
+  Scalar gyrRangeDps() const override { return mpu9250::gyrRangeDps(imu_.settings().gyrRange); }
 
   Mpu9250& driver() { return imu_; }
   // The magnetometer driver (nullptr when none was given) and whether it is delivering samples.

@@ -24,6 +24,11 @@ class ImuDevice : public ImuSource {
   // True while a magnetometer delivers samples (ImuSample::mag / magFresh are meaningful).
   virtual bool magnetometerRunning() const { return false; }
 
+  // Full-scale ranges as configured (a reading at or near them is clipped): accelerometer m/s²
+  // per axis, gyro deg/s per axis; 0 when unknown.
+  virtual Scalar accRangeMps2() const { return 0.0f; }
+  virtual Scalar gyrRangeDps() const { return 0.0f; }
+
  protected:
   ~ImuDevice() = default;
 };
