@@ -205,8 +205,9 @@ void resetWarm(bool nineD) {
     gMag[k][2] = m.q[3];
     runWarm(probe, kMagEvery, false);
   }
-  // The measured tracker: warmed up for 1.5 s (past the start-up ramp and, in 9D, past the start,
-  // where the first steady field sets the heading), then timed.
+  // The measured tracker: warmed up for 1.5 s (in 9D past the start, where the first steady field
+  // sets the heading), then timed. The tilt's start-up ramp lasts tauAccS (2 s); while it lasts a
+  // block costs one float division more (tiltInverseTau), a few instructions per sample.
   HeadTrackerSettings settings;
   settings.magnetic.enabled = nineD ? 1.0f : 0.0f;
   settings.magnetic.samplePeriodS = 0.01f;
