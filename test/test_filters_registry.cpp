@@ -248,4 +248,36 @@ TEST(RecommendedFilter, NineDReadsTheMagnetometerColumnsAndIsThe6DTrackerWithout
   EXPECT_NEAR(w9[1], 0.0f, 1e-3f);   // level as before
 }
 
+TEST(RecommendedFilter, NineDPrefersTheBoardsCalibratedFieldAndTakesNanAsNoSample) {
+  const vrfilters::FilterInfo* six = vrfilters::findFilter("recommended");
+  const vrfilters::FilterInfo* nine = vrfilters::findFilter("recommended-9d");
+  if (six == nullptr || nine == nullptr) GTEST_SKIP() << "lib/HeadTracker not built";
+  // Level and still for 5 s at 200 Hz, as a VRduino records it: mag_*_uT the raw field, whose
+  // horizontal part points along sensor +z (hard iron), magcal_*_uT the calibrated one, along +x.
+  vrrec::Recording rec;
+  rec.hasMag = rec.hasMagCal = true;
+  for (int i = 0; i < 1000; ++i) {
+    vrrec::RecordingSample s;
+    s.t = 0.005 * i;
+    s.acc[1] = 9.81;
+    s.mag[1] = -43.3;
+    s.mag[2] = 25.0;
+    s.magCal[0] = 25.0;
+    s.magCal[1] = -43.3;
+    s.magCal[2] = 0.0;
+    rec.samples.push_back(s);
+  }
+  const float x[3] = {1.0f, 0.0f, 0.0f};
+  float w[3];
+  rotate(vrfilters::runFilter(*nine, {}, rec).back(), x, w);
+  EXPECT_NEAR(w[2], -1.0f, 1e-3f);  // the calibrated field's horizontal part (+x) is north
+  // The board had no calibration in use (nan): no field at all, the 6D tracker.
+  for (auto& s : rec.samples)
+    for (double& v : s.magCal) v = std::nan("");
+  const std::vector<Quaternion> q6 = vrfilters::runFilter(*six, {}, rec);
+  const std::vector<Quaternion> q9 = vrfilters::runFilter(*nine, {}, rec);
+  for (std::size_t i = 0; i < q6.size(); ++i)
+    for (int k = 0; k < 4; ++k) ASSERT_EQ(q6[i].q[k], q9[i].q[k]) << i;
+}
+
 }  // namespace

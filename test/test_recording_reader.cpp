@@ -101,6 +101,22 @@ TEST(RecordingReader, MagnetometerColumnsAreRead) {
   EXPECT_DOUBLE_EQ(r.samples[0].mag[2], 40.0);
 }
 
+TEST(RecordingReader, CalibratedMagnetometerColumnsAreReadAndMayBeNan) {
+  const vrrec::Recording r = vrrec::parseRecording(std::string(kHeader) +
+                                                       ",mag_x_uT,mag_y_uT,mag_z_uT,magcal_x_uT,magcal_y_uT,magcal_z_uT\n"
+                                                       "0,1,2,3,0,9.81,0,15.5,-20,40,nan,nan,nan\n"
+                                                       "0.001,1,2,3,0,9.81,0,15.5,-20,40,10.25,-30,35\n",
+                                                   "magcal.csv");
+  ASSERT_TRUE(r.hasMag && r.hasMagCal);
+  EXPECT_TRUE(std::isnan(r.samples[0].magCal[0]));
+  EXPECT_DOUBLE_EQ(r.samples[1].magCal[0], 10.25);
+  EXPECT_DOUBLE_EQ(r.samples[1].magCal[2], 35.0);
+  EXPECT_DOUBLE_EQ(r.samples[1].mag[0], 15.5);  // the raw field stays apart
+  const vrrec::Recording plain = vrrec::parseRecording(std::string(kHeader) + "\n0,1,2,3,0,9.81,0\n", "plain.csv");
+  EXPECT_FALSE(plain.hasMagCal);
+  EXPECT_TRUE(std::isnan(plain.samples[0].magCal[1]));
+}
+
 TEST(RecordingReader, EqualTimesAreAllowed) {
   const vrrec::Recording r =
       vrrec::parseRecording(std::string(kHeader) + "\n0.5,0,0,0,0,9.81,0\n0.5,0,0,0,0,9.81,0\n", "eq.csv");
@@ -134,6 +150,8 @@ TEST(RecordingReaderErrors, IncompleteOptionalGroups) {
   expectError("truth3.csv", std::string(kHeader) + ",truth_w,truth_x,truth_y\n0,0,0,0,0,9.8,0,1,0,0\n", 1, 1,
               "truth");
   expectError("mag2.csv", std::string(kHeader) + ",mag_x_uT,mag_y_uT\n0,0,0,0,0,9.8,0,1,0\n", 1, 1, "magnetometer");
+  expectError("magcal2.csv", std::string(kHeader) + ",magcal_x_uT,magcal_z_uT\n0,0,0,0,0,9.8,0,1,0\n", 1, 1,
+              "need all of magcal_x_uT, magcal_y_uT, magcal_z_uT");
 }
 
 TEST(RecordingReaderErrors, DuplicateColumn) {
@@ -258,7 +276,7 @@ TEST(RecordingReaderErrors, NoHeaderOrNoSamples) {
 TEST(RecordingWriter, RoundTripsEveryColumn) {
   vrrec::Recording r;
   r.comments = {"source: test; sample rate 285.714286 Hz", "second"};
-  r.hasMag = r.hasTruth = r.hasScored = true;
+  r.hasMag = r.hasMagCal = r.hasTruth = r.hasScored = true;
   for (int i = 0; i < 5; ++i) {
     vrrec::RecordingSample s;
     s.t = 0.0035 * i;
@@ -266,6 +284,7 @@ TEST(RecordingWriter, RoundTripsEveryColumn) {
       s.gyr[k] = -0.0611 * (i + 1) + k;
       s.acc[k] = 9.80665 / (k + 1.7);
       s.mag[k] = 15.8218 * k - i;
+      s.magCal[k] = i == 0 ? std::nan("") : -7.125 * k + i;
     }
     for (int k = 0; k < 4; ++k) s.truth[k] = i == 2 ? std::nan("") : 0.5 + 0.01 * k - 1e-7 * i;  // about unit length
     s.scored = i % 2 == 1;
@@ -275,7 +294,7 @@ TEST(RecordingWriter, RoundTripsEveryColumn) {
   vrrec::writeRecording(out, r);
   const vrrec::Recording back = vrrec::parseRecording(out.str(), "back.csv");
   EXPECT_EQ(back.comments, r.comments);
-  EXPECT_TRUE(back.hasMag && back.hasTruth && back.hasScored);
+  EXPECT_TRUE(back.hasMag && back.hasMagCal && back.hasTruth && back.hasScored);
   ASSERT_EQ(back.samples.size(), r.samples.size());
   for (std::size_t i = 0; i < r.samples.size(); ++i) {
     const vrrec::RecordingSample &a = r.samples[i], &b = back.samples[i];
@@ -284,6 +303,11 @@ TEST(RecordingWriter, RoundTripsEveryColumn) {
       EXPECT_EQ(a.gyr[k], b.gyr[k]);
       EXPECT_EQ(a.acc[k], b.acc[k]);
       EXPECT_EQ(a.mag[k], b.mag[k]);
+      if (std::isnan(a.magCal[k])) {
+        EXPECT_TRUE(std::isnan(b.magCal[k]));
+      } else {
+        EXPECT_EQ(a.magCal[k], b.magCal[k]);
+      }
     }
     for (int k = 0; k < 4; ++k) {
       if (std::isnan(a.truth[k])) {

@@ -75,7 +75,10 @@ class RecommendedFilter : public Filter {
   void start(const vrrec::Recording& recording) override {
     // Without magnetometer columns the 9D tracker gets no field samples and is the 6D tracker, as
     // on a board whose magnetometer is missing (ImuSample::magFresh never true).
-    if (magRateHz_ > 0.0 && recording.hasMag) {
+    // The board's calibrated field when the recording has it (a VRduino recording: mag_*_uT is the
+    // raw field, magcal_*_uT the calibrated one, NaN while the board had no calibration in use).
+    useMagCal_ = recording.hasMagCal;
+    if (magRateHz_ > 0.0 && (recording.hasMag || recording.hasMagCal)) {
       // Every k-th sample's field, k from the recording's mean step; the tracker's magnetometer
       // period is k steps.
       const std::size_t n = recording.samples.size();
@@ -99,7 +102,10 @@ class RecommendedFilter : public Filter {
     tracker_.update(gyr, acc, deltaT);
     if (magEvery_ > 0 && ++sinceMag_ >= magEvery_) {
       sinceMag_ = 0;
-      const Scalar mag[3] = {static_cast<Scalar>(s.mag[0]), static_cast<Scalar>(s.mag[1]), static_cast<Scalar>(s.mag[2])};
+      const double* field = useMagCal_ ? s.magCal : s.mag;
+      // No calibrated field at this sample: no magnetometer sample, as on the board.
+      if (useMagCal_ && !(std::isfinite(field[0]) && std::isfinite(field[1]) && std::isfinite(field[2]))) return;
+      const Scalar mag[3] = {static_cast<Scalar>(field[0]), static_cast<Scalar>(field[1]), static_cast<Scalar>(field[2])};
       tracker_.updateMagnetometer(mag);
     }
   }
@@ -113,6 +119,7 @@ class RecommendedFilter : public Filter {
   double magRateHz_;            // 0: 6D
   std::size_t magEvery_ = 0;    // 9D: the field of every magEvery_-th sample is used
   std::size_t sinceMag_ = 0;
+  bool useMagCal_ = false;      // the field comes from the magcal_*_uT columns
 };
 
 FilterInfo makeInfo(bool nineD) {
@@ -121,16 +128,18 @@ FilterInfo makeInfo(bool nineD) {
   info.description =
       nineD ? "the recommended HeadTracker in its 9D mode (docs/head-tracker.md, \"9D\"): the same tilt, the heading "
               "held by the magnetometer's horizontal field, magnetic disturbances (norm or dip off the learnt "
-              "reference) ignored; reads the mag_*_uT columns (calibrated field; without them it is the 6D tracker)"
+              "reference) ignored; reads the magcal_*_uT columns (the board's calibrated field; nan: no sample) "
+              "when the recording has them, otherwise mag_*_uT, which must then be a calibrated field (BROAD's "
+              "are; a VRduino's are raw); without either it is the 6D tracker"
             : "the project's HeadTracker (lib/HeadTracker, docs/head-tracker.md): level start, tilt from low-pass-filtered "
-              "gravity, gyro bias estimated at rest and in motion; gains are time constants in seconds";
+              "gravity, gyro bias estimated at rest (in motion too with tau_bias_motion_s > 0); gains are time constants in seconds";
   const HeadTrackerSettings defaults;
   for (const SettingField& f : kFields) {
     info.options.push_back(FilterOption{f.name, f.unit, f.description, static_cast<double>(defaults.*(f.field)),
                                         f.minValue, f.maxValue});
   }
   info.options.push_back(FilterOption{"calibration_samples", "samples",
-                                      "if > 0: start with the mean gyro of the first N samples as bias (setGyroBias), "
+                                      "if > 0: start with the mean gyro of the first N samples as bias (HeadTracker::setGyrBias), "
                                       "as a board calibrated at rest would",
                                       0.0, 0.0, 100000.0});
   if (nineD) {

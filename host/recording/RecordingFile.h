@@ -6,9 +6,12 @@
 //   0.000000,-0.061,...
 //
 // Columns are found by header NAME, in any order; unknown columns are ignored.
-// Required: t_s, gyr_{x,y,z}_dps, acc_{x,y,z}_mps2. Optional: mag_{x,y,z}_uT (all three or none),
+// Required: t_s, gyr_{x,y,z}_dps, acc_{x,y,z}_mps2. Optional: mag_{x,y,z}_uT (all three or none;
+// the field as the sensor gives it: BROAD's are calibrated by the IMU's maker, a VRduino's are raw,
+// factory-adjusted, without hard/soft-iron correction), magcal_{x,y,z}_uT (all three or none; the
+// field after the board's own hard/soft-iron calibration, `nan` where it had none in use),
 // truth_{w,x,y,z} (all four or none; unit quaternion sensor → ENU z-up world, `nan` where unknown),
-// scored (0 or 1). `nan` is accepted only in the truth columns; every other value must be finite.
+// scored (0 or 1). `nan` is accepted only in the truth and magcal columns; every other value must be finite.
 // Time must not go backwards (equal times are allowed: a zero step). Every value must fit a float
 // (|v| ≤ 3.4e38: the filters compute in float). A truth quaternion must have length 1 ± 0.1 (a
 // zero one is refused; `nan` marks a dropout). A UTF-8 byte-order mark at the start is skipped
@@ -19,6 +22,7 @@
 #ifndef VRDUINO_HOST_RECORDING_H
 #define VRDUINO_HOST_RECORDING_H
 
+#include <cmath>
 #include <cstddef>
 #include <iosfwd>
 #include <stdexcept>
@@ -35,6 +39,7 @@ struct RecordingSample {
   double gyr[3] = {0.0, 0.0, 0.0};      // deg/s, sensor axes, raw (bias not removed)
   double acc[3] = {0.0, 0.0, 0.0};      // m/s², sensor axes, specific force (+9.81 up at rest)
   double mag[3] = {0.0, 0.0, 0.0};      // µT, sensor axes; 0 when the recording has no mag columns
+  double magCal[3] = {NAN, NAN, NAN};   // µT, the board's calibrated field; NaN when unknown or absent
   double truth[4] = {0.0, 0.0, 0.0, 0.0};  // w,x,y,z sensor → ENU (z-up); NaN when unknown or absent
   bool scored = false;                  // scored by the metric; false when there is no scored column
 };
@@ -43,6 +48,7 @@ struct Recording {
   std::string path;                   // the file it was read from ("" when built in memory)
   std::vector<std::string> comments;  // the '#' lines in order, without the '#' and one leading space
   bool hasMag = false;
+  bool hasMagCal = false;             // magcal_*_uT columns
   bool hasTruth = false;
   bool hasScored = false;
   std::vector<RecordingSample> samples;
@@ -90,16 +96,16 @@ Recording parseRecording(const std::string& text, const std::string& fileName);
 class RecordingWriter {
  public:
   RecordingWriter(std::ostream& out, const std::vector<std::string>& comments, bool hasMag, bool hasTruth,
-                  bool hasScored);
+                  bool hasScored, bool hasMagCal = false);
   void write(const RecordingSample& sample);
 
  private:
   std::ostream& out_;
-  bool hasMag_, hasTruth_, hasScored_;
+  bool hasMag_, hasTruth_, hasScored_, hasMagCal_;
 };
 
 // Writes a whole recording: the comments, a header with the required columns and the optional ones
-// the recording has (hasMag, hasTruth, hasScored), then one row per sample; reads back equal.
+// the recording has (hasMag, hasMagCal, hasTruth, hasScored), then one row per sample; reads back equal.
 void writeRecording(std::ostream& out, const Recording& recording);
 
 // The same into a file; throws RecordingError (line 0) when it cannot be written.

@@ -52,7 +52,7 @@ double Recording::sampleRateHz() const {
 namespace {
 
 // Where each value of a row goes.
-enum class Slot { kIgnored, kTime, kGyr, kAcc, kMag, kTruth, kScored };
+enum class Slot { kIgnored, kTime, kGyr, kAcc, kMag, kTruth, kScored, kMagCal };
 
 struct Column {
   std::string name;
@@ -77,6 +77,7 @@ void classify(Column& c) {
       {"acc_z_mps2", Slot::kAcc, 2},   {"mag_x_uT", Slot::kMag, 0},     {"mag_y_uT", Slot::kMag, 1},
       {"mag_z_uT", Slot::kMag, 2},     {"truth_w", Slot::kTruth, 0},    {"truth_x", Slot::kTruth, 1},
       {"truth_y", Slot::kTruth, 2},    {"truth_z", Slot::kTruth, 3},    {"scored", Slot::kScored, 0},
+      {"magcal_x_uT", Slot::kMagCal, 0}, {"magcal_y_uT", Slot::kMagCal, 1}, {"magcal_z_uT", Slot::kMagCal, 2},
   };
   for (const auto& k : kKnown) {
     if (c.name == k.name) {
@@ -184,10 +185,10 @@ class Parser {
       if (!std::isfinite(v)) {
         if (c.slot == Slot::kTruth && std::isnan(v)) {
           truthUnknown = true;
-        } else {
+        } else if (!(c.slot == Slot::kMagCal && std::isnan(v))) {
           fail(lineNo, fields_[i].column,
                "non-finite value " + quoted(fields_[i]) + " in column " + c.name +
-                   " (only the truth columns may be nan)");
+                   " (only the truth and magcal columns may be nan)");
         }
       } else if (std::fabs(v) > static_cast<double>(FLT_MAX)) {
         // The filters compute in float: this would become infinity there and nan after.
@@ -208,6 +209,7 @@ class Parser {
         case Slot::kGyr: s.gyr[c.axis] = v; break;
         case Slot::kAcc: s.acc[c.axis] = v; break;
         case Slot::kMag: s.mag[c.axis] = v; break;
+        case Slot::kMagCal: s.magCal[c.axis] = v; break;
         case Slot::kTruth:
           s.truth[c.axis] = v;
           if (c.axis == 0) truthColumn = fields_[i].column;
@@ -257,7 +259,7 @@ class Parser {
 
   void readHeader(const std::vector<Field>& fields, std::size_t lineNo, Recording& rec) {
     columns_.clear();
-    int seen[7][4] = {};
+    int seen[8][4] = {};
     for (const Field& f : fields) {
       Column c;
       c.name.assign(f.begin, f.end);
@@ -281,10 +283,15 @@ class Parser {
     const int mag = seen[static_cast<int>(Slot::kMag)][0] + seen[static_cast<int>(Slot::kMag)][1] +
                     seen[static_cast<int>(Slot::kMag)][2];
     if (mag != 0 && mag != 3) fail(lineNo, 1, "incomplete magnetometer columns: need all of mag_x_uT, mag_y_uT, mag_z_uT");
+    const int magCal = seen[static_cast<int>(Slot::kMagCal)][0] + seen[static_cast<int>(Slot::kMagCal)][1] +
+                       seen[static_cast<int>(Slot::kMagCal)][2];
+    if (magCal != 0 && magCal != 3)
+      fail(lineNo, 1, "incomplete calibrated magnetometer columns: need all of magcal_x_uT, magcal_y_uT, magcal_z_uT");
     int truth = 0;
     for (int a = 0; a < 4; ++a) truth += seen[static_cast<int>(Slot::kTruth)][a];
     if (truth != 0 && truth != 4) fail(lineNo, 1, "incomplete truth columns: need all of truth_w, truth_x, truth_y, truth_z");
     rec.hasMag = mag == 3;
+    rec.hasMagCal = magCal == 3;
     rec.hasTruth = truth == 4;
     rec.hasScored = seen[static_cast<int>(Slot::kScored)][0] != 0;
   }

@@ -18,6 +18,7 @@ vrrec::Recording withSamples(const vrrec::Recording& in, double rateHz) {
   vrrec::Recording out;
   out.path = in.path;
   out.hasMag = in.hasMag;
+  out.hasMagCal = in.hasMagCal;
   out.hasTruth = in.hasTruth;
   out.hasScored = in.hasScored;
   // sampleRateHz() reads the first comment: it must name the new rate.
@@ -63,6 +64,7 @@ vrrec::Recording upsample(const vrrec::Recording& in, double rateHz) {
         o.gyr[c] = b.gyr[c];  // held: the rate of the interval (a.t, b.t]
         o.acc[c] = a.acc[c] + f * (b.acc[c] - a.acc[c]);
         o.mag[c] = a.mag[c] + f * (b.mag[c] - a.mag[c]);
+        o.magCal[c] = a.magCal[c] + f * (b.magCal[c] - a.magCal[c]);  // NaN if either is unknown
       }
       const double dot = a.truth[0] * b.truth[0] + a.truth[1] * b.truth[1] + a.truth[2] * b.truth[2] + a.truth[3] * b.truth[3];
       const double sign = dot < 0.0 ? -1.0 : 1.0;

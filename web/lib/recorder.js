@@ -19,12 +19,15 @@
 // few rows before it are left out (said in a comment line); without, the rows are the 6D ones. If
 // the magnetometer stops later, its columns repeat the last field (said once in a comment line);
 // one that starts after a 6D header is not recorded (said once too). A recording that gets no RAW
-// line at all still has the 6D header.
+// line at all still has the 6D header. With the field, the three `magcal_*_uT` columns follow:
+// the field after the board's hard/soft-iron calibration (the RAW line's cx cy cz), `nan` on rows
+// whose line has none (no calibration in use, or put aside), so that vrduino-eval's 9D tracker
+// gets the field the board's tracker got.
 
 import { openSync, writeSync, ftruncateSync, closeSync } from 'node:fs';
 
 export const RECORDING_HEADER = 't_s,gyr_x_dps,gyr_y_dps,gyr_z_dps,acc_x_mps2,acc_y_mps2,acc_z_mps2';
-export const RECORDING_HEADER_MAG = `${RECORDING_HEADER},mag_x_uT,mag_y_uT,mag_z_uT`;
+export const RECORDING_HEADER_MAG = `${RECORDING_HEADER},mag_x_uT,mag_y_uT,mag_z_uT,magcal_x_uT,magcal_y_uT,magcal_z_uT`;
 /** RAW lines without the field the recorder waits for one with it before writing a 6D header (100 ms at 1 kHz). */
 export const MAG_WAIT_LINES = 100;
 
@@ -195,6 +198,7 @@ export class Recorder {
     this.lastT = t;
     const [gx, gy, gz, ax, ay, az, ...magAndCalibrated] = rest;
     const mag = magAndCalibrated.length >= 3 ? magAndCalibrated.slice(0, 3) : null;
+    const calibrated = magAndCalibrated.length >= 6 ? magAndCalibrated.slice(3, 6) : null;
     this.writeHeader(mag !== null);
     let magText = '';
     if (this.hasMag) {
@@ -204,7 +208,7 @@ export class Recorder {
         this.magNoted = true;
         this.add(`# the magnetometer stopped at t_s = ${t.toFixed(6)}; the mag columns repeat its last value\n`, 0);
       }
-      magText = `,${this.lastMag.join(',')}`;
+      magText = `,${this.lastMag.join(',')},${calibrated ? calibrated.join(',') : 'nan,nan,nan'}`;
     } else if (mag && !this.magNoted) {
       this.magNoted = true;
       this.add(`# the magnetometer started at t_s = ${t.toFixed(6)}, after this file's header: its field is not recorded\n`, 0);

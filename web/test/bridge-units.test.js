@@ -2,15 +2,19 @@
 // in sysfs, the recording CSV writer, and the command-line options.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdtempSync, mkdirSync, writeFileSync, symlinkSync, readFileSync, rmSync } from 'node:fs';
+import { execFileSync } from 'node:child_process';
+import { existsSync, mkdtempSync, mkdirSync, writeFileSync, symlinkSync, readFileSync, rmSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
+import { fileURLToPath } from 'node:url';
 import { LineSplitter } from '../lib/line-splitter.js';
 import { findInSysfs } from '../lib/port-finder.js';
 import { Recorder, MAG_WAIT_LINES } from '../lib/recorder.js';
 import { parseOptions, UsageError } from '../lib/options.js';
 import { ThrottledLog } from '../lib/throttled-log.js';
 import { parseLine } from '../shared/protocol.js';
+
+const REPLAY_BIN = process.env.VRDUINO_REPLAY_BIN ?? fileURLToPath(new URL('../../build/vrduino-replay', import.meta.url));
 
 function split(chunks, maxLineBytes) {
   const s = new LineSplitter({ maxLineBytes });
@@ -94,15 +98,21 @@ test('recorder: RAW lines with the magnetometer give the mag_*_uT columns; a mag
     rec.write(parseLine('RAW 3000 1.000 2.000 -3.000 0.1000 9.8100 -0.2000'));
     await rec.close();
     const lines = readFileSync(file, 'utf8').trim().split('\n');
-    assert.equal(lines[1], 't_s,gyr_x_dps,gyr_y_dps,gyr_z_dps,acc_x_mps2,acc_y_mps2,acc_z_mps2,mag_x_uT,mag_y_uT,mag_z_uT');
+    assert.equal(lines[1], 't_s,gyr_x_dps,gyr_y_dps,gyr_z_dps,acc_x_mps2,acc_y_mps2,acc_z_mps2,mag_x_uT,mag_y_uT,mag_z_uT,magcal_x_uT,magcal_y_uT,magcal_z_uT');
     const rows = lines.filter((l) => !l.startsWith('#')).slice(1);
     assert.deepEqual(rows, [
-      '0.000000,1,2,-3,0.1,9.81,-0.2,19.25,-70.36,-11.55',
-      '0.001000,1,2,-3,0.1,9.81,-0.2,19.4,-70.21,-11.4', // the raw field, not the calibrated one
-      '0.002000,1,2,-3,0.1,9.81,-0.2,19.4,-70.21,-11.4',
+      '0.000000,1,2,-3,0.1,9.81,-0.2,19.25,-70.36,-11.55,nan,nan,nan', // no calibration in use
+      '0.001000,1,2,-3,0.1,9.81,-0.2,19.4,-70.21,-11.4,1,2,3', // the raw field, then the calibrated one
+      '0.002000,1,2,-3,0.1,9.81,-0.2,19.4,-70.21,-11.4,nan,nan,nan',
     ]);
     assert.ok(lines.some((l) => /^# the magnetometer stopped at t_s = 0.002000/.test(l)));
     assert.ok(lines.some((l) => /^# the 1 samples before the magnetometer's first one are not in this file/.test(l)));
+    // The project's reader takes the file, nan in the calibrated columns too (the 9D tracker gets
+    // the one calibrated field): vrduino-replay, when it is built.
+    if (existsSync(REPLAY_BIN)) {
+      const out = execFileSync(REPLAY_BIN, ['--filter', 'recommended-9d', file], { encoding: 'utf8' });
+      assert.equal(out.trim().split('\n').length, 1 + rows.length, out);
+    }
 
     const late = path.join(dir, 'late.csv');
     const rec2 = new Recorder(late);
