@@ -53,6 +53,8 @@ file(WRITE ${sim_flat_wrapper}.in "// Generated: the FLAT-start copy of the sket
 configure_file(${sim_flat_wrapper}.in ${sim_flat_wrapper} COPYONLY)
 set_source_files_properties(${sim_flat_wrapper} PROPERTIES OBJECT_DEPENDS ${sim_flat_ino_path})
 vrduino_add_virtual_board(vrduino-sim-flat ${sim_flat_wrapper})
+# Its --help and messages name it and say how it differs (Options.cpp).
+target_compile_definitions(vrduino-sim-flat PRIVATE VRDUINO_SIM_FLAT=1)
 
 # ctest vrduino_sim_stream: the simulator end to end over stdio (--fast) and a pty; see the file.
 add_executable(sim_stream_check test/sim_stream_check.cpp)
@@ -71,5 +73,26 @@ add_test(NAME vrduino_sim_bad_option COMMAND vrduino-sim --speed fast)
 set_tests_properties(vrduino_sim_bad_option PROPERTIES WILL_FAIL TRUE)
 add_test(NAME vrduino_sim_bad_option_message COMMAND vrduino-sim --speed fast)
 set_tests_properties(vrduino_sim_bad_option_message PROPERTIES PASS_REGULAR_EXPRESSION "--speed needs a number")
+# The column names and command keys the help gives are the ones the reader and the sketch use.
+add_test(NAME vrduino_sim_help_names COMMAND vrduino-sim --help)
+set_tests_properties(vrduino_sim_help_names PROPERTIES PASS_REGULAR_EXPRESSION
+  "command bytes[ \n]+0-7, r, b, m, \\?.*--replay FILE\\.csv  replay a recording instead \\(CSV: t_s,gyr_")
+add_test(NAME vrduino_sim_help_names_no_timeS COMMAND vrduino-sim --help)
+set_tests_properties(vrduino_sim_help_names_no_timeS PROPERTIES FAIL_REGULAR_EXPRESSION "timeS")
+# --duration 0 would run until killed: rejected with a message and status 2.
+add_test(NAME vrduino_sim_duration_zero COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-sim> -DEXPECT_RC=2
+                                        "-DARGS=--fast|--duration|0" "-DSTDERR_REGEX=--duration needs simulated seconds > 0"
+                                        -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
+set_tests_properties(vrduino_sim_duration_zero PROPERTIES TIMEOUT 20)
+# vrduino-sim-flat's help names it and says what differs: FLAT at start-up and the self-tests.
+add_test(NAME vrduino_sim_flat_help COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-sim-flat> -DEXPECT_RC=0
+                                    "-DARGS=--help"
+                                    "-DSTDOUT_REGEX=^Usage: vrduino-sim-flat \\[options\\].*starts in FLAT.*test = true.*--duration S"
+                                    -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
+add_test(NAME vrduino_sim_help_not_flat COMMAND vrduino-sim --help)
+set_tests_properties(vrduino_sim_help_not_flat PROPERTIES FAIL_REGULAR_EXPRESSION "vrduino-sim-flat|starts in FLAT")
+add_test(NAME vrduino_sim_flat_bad_option COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-sim-flat> -DEXPECT_RC=2
+                                          "-DARGS=--bogus" "-DSTDERR_REGEX=^vrduino-sim-flat: unknown option '--bogus'"
+                                          -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
 add_test(NAME vrduino_sim_missing_replay COMMAND vrduino-sim --replay ${CMAKE_CURRENT_BINARY_DIR}/no-such-file.csv)
 set_tests_properties(vrduino_sim_missing_replay PROPERTIES PASS_REGULAR_EXPRESSION "no-such-file.csv")

@@ -43,15 +43,32 @@ bool parseList(const std::string& text, std::size_t max, std::vector<double>& ou
 
 }  // namespace
 
+const char* simToolName() {
+#ifdef VRDUINO_SIM_FLAT
+  return "vrduino-sim-flat";
+#else
+  return "vrduino-sim";
+#endif
+}
+
 std::string simUsage() {
-  return R"(Usage: vrduino-sim [options]
+  return std::string("Usage: ") + simToolName() + R"( [options]
 
 The virtual VRduino: the real sketch (vrduino/vrduino.ino, vrduino/src, lib/) compiled for this
 computer against a host implementation of the Arduino/Teensy API. Its MPU-9250 is simulated at
 register level, measuring synthetic head motion (default) or replaying a recording; its USB serial
 port is stdin/stdout or a pseudo-terminal. It speaks docs/protocol.md: send the command bytes
-0-7, r, b, ? and read the lines.
-
+0-7, r, b, m, ? and read the lines.
+)"
+#ifdef VRDUINO_SIM_FLAT
+         R"(
+This is vrduino-sim-flat: the same board with the sketch as set up for the handout's Serial
+Plotter check, two settings of vrduino.ino changed: it starts in FLAT (streamMode 1) instead of
+INFO, and runs the self-tests at start-up (test = true: "# self-test: ..." lines, then
+"total passes: N/M"). Everything else, and every option below, is vrduino-sim's.
+)"
+#endif
+         R"(
 Serial port (one of):
   --stdio            protocol over stdin/stdout: bytes read from stdin are command bytes, the
                      board's output goes to stdout (default). EOF on stdin only stops the input.
@@ -62,7 +79,7 @@ Serial port (one of):
 IMU input:
   --motion NAME      synthetic head motion: full (60 s script: turns, nods, tilts, fast turns,
                      rests; loops), short (25 s script), rest (the board lies still). Default full.
-  --replay FILE.csv  replay a recording instead (CSV: timeS,gyr_*_dps,acc_*_mps2,... as in
+  --replay FILE.csv  replay a recording instead (CSV: t_s,gyr_*_dps,acc_*_mps2,... as in
                      docs/evaluation.md); it loops; samples are held until the next one.
   --seed N           seed of the sensor model's noise and bias walk (default 1).
   --imu STATE        ok (default), mpu9255 (WHO_AM_I 0x73), absent (nothing answers on the bus),
@@ -87,7 +104,7 @@ with 60 deg dip, magnetic north along world -z, the board's hard and soft iron a
 Time:
   --speed X          run X times real time (default 1: samples at the IMU's real rate).
   --fast             as fast as possible (tests).
-  --duration S       stop after S simulated seconds (default: run until interrupted).
+  --duration S       stop after S simulated seconds, S > 0 (default: run until interrupted).
   --start-us N       first value of micros() (default 0; 4290000000 makes the 32-bit counter
                      wrap after about 5 s, as a Teensy's does after 71.6 min).
 
@@ -170,8 +187,8 @@ bool parseSimOptions(int argc, char** argv, SimOptions& o, std::string& error) {
       o.usbFlushUs = static_cast<uint32_t>(us);
     } else if (arg == "--duration") {
       if (!value(v)) return false;
-      if (!parseDouble(v, o.durationS) || o.durationS < 0.0 || o.durationS > 1e9) {
-        error = "--duration needs simulated seconds >= 0, not '" + v + "'";
+      if (!parseDouble(v, o.durationS) || o.durationS <= 0.0 || o.durationS > 1e9) {
+        error = "--duration needs simulated seconds > 0 (leave it out to run until interrupted), not '" + v + "'";
         return false;
       }
     } else if (arg == "--eeprom") {

@@ -38,6 +38,9 @@ struct SimOptions {
 // Parses argv. Returns false with a message for people on bad input.
 bool parseSimOptions(int argc, char** argv, SimOptions& options, std::string& error);
 
+// The program's name: vrduino-sim, or vrduino-sim-flat (built with VRDUINO_SIM_FLAT=1).
+const char* simToolName();
+
 // The --help text.
 std::string simUsage();
 

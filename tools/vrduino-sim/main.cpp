@@ -147,7 +147,7 @@ int main(int argc, char** argv) {
   SimOptions options;
   std::string error;
   if (!parseSimOptions(argc, argv, options, error)) {
-    std::fprintf(stderr, "vrduino-sim: %s\n(see vrduino-sim --help)\n", error.c_str());
+    std::fprintf(stderr, "%s: %s\n(see %s --help)\n", simToolName(), error.c_str(), simToolName());
     return 2;
   }
   if (options.help) {
