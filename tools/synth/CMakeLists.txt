@@ -16,6 +16,15 @@ add_test(NAME synth_bad_option COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrd
 add_test(NAME synth_unknown_option COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-synth> -DEXPECT_RC=2
                                            "-DARGS=--bogus" "-DSTDERR_REGEX=unknown argument '--bogus'"
                                            -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
+# The help names the time column as the reader wants it and as synth writes it (t_s).
+add_test(NAME synth_help_time_column COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-synth> -DEXPECT_RC=0
+                                             "-DARGS=--help" "-DSTDOUT_REGEX=--out FILE\\.csv     write a recording with truth \\(columns t_s, gyr_"
+                                             -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
+# --mag only applies to --out: with --header alone it is refused, not silently ignored.
+add_test(NAME synth_header_mag COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-synth> -DEXPECT_RC=2
+                                       "-DARGS=--header|${synth_out}.unused.h|--mag"
+                                       "-DSTDERR_REGEX=--mag adds columns to the --out recording"
+                                       -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
 add_test(NAME synth_write COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-synth> -DEXPECT_RC=0
                                   "-DARGS=--out|${synth_out}|--duration|12|--rate|200"
                                   "-DSTDOUT_REGEX=wrote 2400 samples \\(12\\.000 s at 200 Hz\\)"

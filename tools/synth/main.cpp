@@ -23,7 +23,7 @@ const char* const kUsage =
     "translation) measured through a model of the MPU-9250 (noise density, bias with random\n"
     "walk, scale error, quantisation, range), reproducible from a seed.\n"
     "\n"
-    "  --out FILE.csv     write a recording with truth (columns timeS, gyr_*_dps, acc_*_mps2,\n"
+    "  --out FILE.csv     write a recording with truth (columns t_s, gyr_*_dps, acc_*_mps2,\n"
     "                     truth_w..truth_z, scored). The truth maps sensor axes to an ENU z-up\n"
     "                     world like the BROAD files: truth = (cos45, sin45, 0, 0) * q_yup.\n"
     "  --header FILE.h    write the sketch's built-in recording (lib/SimulatedImu/src/\n"
@@ -150,6 +150,8 @@ int main(int argc, char** argv) {
     }
   }
   if (outPath.empty() && headerPath.empty()) return usageError("nothing to do: give --out and/or --header");
+  if (withMag && outPath.empty())
+    return usageError("--mag adds columns to the --out recording; the --header recording has no magnetometer");
   if (duration > 0 && rate > 0 && duration * rate > 5e8)
     return usageError("--duration times --rate is too many samples (at most 5e8)");
 
