@@ -9,7 +9,7 @@ import { Recorder, explainWriteError } from './lib/recorder.js';
 import { AccessPolicy } from './lib/access.js';
 import { ThrottledLog } from './lib/throttled-log.js';
 import { SimLauncher } from './lib/sim-launcher.js';
-import { attachTerminal } from './lib/terminal.js';
+import { attachTerminal, keyHint } from './lib/terminal.js';
 import { Bridge } from './lib/bridge.js';
 import { findTeensy } from './lib/port-finder.js';
 
@@ -145,7 +145,7 @@ async function main() {
     onToggleDisplay: () => bridge.toggleDisplay(),
     onStats: () => log(bridge.statsText()),
     onQuit: () => quit(0),
-    onHint: (ch) => log(`key ${JSON.stringify(ch)} does nothing; keys: 0-7 r b ? (board), d s q (bridge)`),
+    onHint: (ch) => log(keyHint(ch)),
   });
   process.on('SIGINT', () => quit(0));
   process.on('SIGTERM', () => quit(0));

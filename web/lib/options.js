@@ -42,8 +42,9 @@ Access and limits (docs/reliability.md):
                        (default 3; one that ran for a minute counts afresh)
   --help               show this help
 
-Keys in this terminal: 0-7 stream mode, r reset, b re-measure bias, ? board help,
-  d toggle printing the lines, s print counters, q or Ctrl-C quit.
+Keys in this terminal: 0-7 stream mode, r reset, b re-measure bias, m magnetometer calibration
+  (turn the board through all orientations for 20 s), ? board help, d toggle printing the lines,
+  s print counters, q or Ctrl-C quit.
 Pages: http://HOST:PORT/ (index), /visualizer.html, /render.html; WebSocket: ws://HOST:PORT/ws`;
 
 function intArg(name, text, min, max) {

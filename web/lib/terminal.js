@@ -4,6 +4,13 @@
 
 import { isCommandByte } from '../shared/protocol.js';
 
+/** The hint printed for a key that does nothing: every key the terminal acts on. */
+export const KEYS_HINT = 'keys: 0-7 r b m ? (board), d s q (bridge)';
+
+export function keyHint(ch) {
+  return `key ${JSON.stringify(ch)} does nothing; ${KEYS_HINT}`;
+}
+
 export function attachTerminal({ input = process.stdin, onCommand, onToggleDisplay, onStats, onQuit, onHint }) {
   if (input.isTTY && typeof input.setRawMode === 'function') input.setRawMode(true);
   input.setEncoding('latin1');
