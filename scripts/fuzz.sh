@@ -13,19 +13,29 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# "whole NAME UNIT VALUE": VALUE as a whole number >= 1 (0 would be libFuzzer's "no time limit"),
+# else a message and status 2.
+whole() {
+  case "$3" in
+    ''|*[!0-9]*|????????*) ;;
+    *) [ "$((10#$3))" -ge 1 ] && return 0 ;;
+  esac
+  echo "fuzz: $1 needs a whole number of $2 from 1 to 9999999, not '$3' (see scripts/fuzz.sh --help)" >&2
+  exit 2
+}
+
 seconds=5
 targets=()
 while [ $# -gt 0 ]; do
   case "$1" in
-    --seconds) seconds=${2:?--seconds needs a number}; shift ;;
-    --minutes) seconds=$(( ${2:?--minutes needs a number} * 60 )); shift ;;
+    --seconds) whole --seconds seconds "${2-}"; seconds=$((10#$2)); shift ;;
+    --minutes) whole --minutes minutes "${2-}"; seconds=$((10#$2 * 60)); shift ;;
     -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
     fuzz_protocol|fuzz_recording|fuzz_calibration|fuzz_trackers) targets+=("$1") ;;
     *) echo "fuzz: unknown option or target '$1' (see scripts/fuzz.sh --help)" >&2; exit 2 ;;
   esac
   shift
 done
-case "$seconds" in ''|*[!0-9]*) echo "fuzz: the time must be a whole number" >&2; exit 2 ;; esac
 [ ${#targets[@]} -gt 0 ] || targets=(fuzz_protocol fuzz_recording fuzz_calibration fuzz_trackers)
 
 cxx=""

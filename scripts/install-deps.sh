@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs what the VRduino toolkit needs on a Debian 12 machine, and nothing that is already there.
-# Usage: scripts/install-deps.sh [host|firmware|web|run|all]   (default: all)
+# Usage: scripts/install-deps.sh [host|firmware|web|fuzz|run|all]   (default: all)
 #   host      compilers, CMake, GoogleTest, Google Benchmark, Eigen, GLM
 #   firmware  the arm-none-eabi cross toolchain, qemu-system-arm (target builds and benchmarks) and
 #             Debian's arduino-builder (the IDE-build check of the sketch)

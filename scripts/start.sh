@@ -15,7 +15,7 @@ for arg in "$@"; do
   case "$arg" in
     --sim) choice=sim ;;
     --board) choice=board ;;
-    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
     *) pass+=("$arg") ;;
   esac
 done

@@ -75,3 +75,37 @@ add_test(NAME cmake_known_depends
          COMMAND ${CMAKE_COMMAND} -DCASE=known -DWORK=${CMAKE_CURRENT_BINARY_DIR}/depends-known
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/UnknownDepends.cmake)
 set_tests_properties(cmake_known_depends PROPERTIES PASS_REGULAR_EXPRESSION "depends: VrduinoInterfaces;Quaternion")
+
+# The scripts' command lines: --help shows the usage and none of the script's code
+# (cmake/ScriptHelp.cmake); the usage names every part install-deps.sh accepts; fuzz.sh refuses
+# a time of 0 (libFuzzer's -max_total_time=0 is "no limit") and times that are not whole numbers
+# with a message and status 2, before it builds or fuzzes anything.
+file(GLOB vrduino_scripts CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scripts/*.sh)
+foreach(script IN LISTS vrduino_scripts)
+  get_filename_component(script_name ${script} NAME_WE)
+  add_test(NAME script_help_${script_name}
+           COMMAND ${CMAKE_COMMAND} -DSCRIPT=${script} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/ScriptHelp.cmake)
+endforeach()
+add_test(NAME script_install_deps_usage_parts COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/install-deps.sh --help)
+set_tests_properties(script_install_deps_usage_parts PROPERTIES PASS_REGULAR_EXPRESSION
+  "Usage: scripts/install-deps\\.sh \\[host\\|firmware\\|web\\|fuzz\\|run\\|all\\]")
+foreach(bad "--seconds|0|zero|seconds[^\n]*'0'" "--minutes|0|zero|minutes[^\n]*'0'"
+            "--minutes|abc|word|minutes[^\n]*'abc'" "--minutes|1.5|fraction|minutes[^\n]*'1\\.5'"
+            "--seconds||missing|seconds[^\n]*''")
+  string(REPLACE "|" ";" parts "${bad}")
+  list(GET parts 0 option)
+  list(GET parts 1 value)
+  list(GET parts 2 label)
+  list(GET parts 3 regex)
+  string(SUBSTRING "${option}" 2 -1 unit)
+  if(value STREQUAL "")
+    set(args "${CMAKE_SOURCE_DIR}/scripts/fuzz.sh|${option}")
+  else()
+    set(args "${CMAKE_SOURCE_DIR}/scripts/fuzz.sh|${option}|${value}")
+  endif()
+  add_test(NAME script_fuzz_${unit}_${label}
+           COMMAND ${CMAKE_COMMAND} -DTOOL=bash "-DARGS=${args}" -DEXPECT_RC=2
+                   "-DSTDERR_REGEX=^fuzz: ${option} needs a whole number of ${regex}"
+                   -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
+  set_tests_properties(script_fuzz_${unit}_${label} PROPERTIES TIMEOUT 60)
+endforeach()
