@@ -4,7 +4,8 @@
 // sandbox with the `self` API it expects — fed whole sessions of the real virtual board
 // (build/vrduino-sim-flat: the sketch with streamMode FLAT and the self-tests on, over a pty, read
 // as a plain terminal so that nothing is lost: serialport's open flushes what came before it):
-// start-up banner, self-tests, calibration, mode switches, r, b, ?, garbage bytes, a missing IMU.
+// start-up banner, self-tests, calibration, mode switches, r, b, ?, m (the magnetometer
+// calibration), garbage bytes, a missing IMU.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { closeSync, constants, existsSync, mkdtempSync, openSync, readdirSync, readFileSync, rmSync, writeSync } from 'node:fs';
@@ -175,6 +176,20 @@ test('Serial Plotter legend: a FLAT session with calibration, mode switches, r, 
   });
   checkSession(second, 'second power-up');
   assert.ok(has(second.lines, '# calibration loaded from EEPROM: '), 'the stored calibration was loaded');
+});
+
+test('Serial Plotter legend: a FLAT session with a magnetometer calibration (m)', { timeout: 120000 }, async () => {
+  // The 20 s session's start, progress lines and verdict (accepted or refused, whichever the
+  // motion gives) pass through the real plotter without adding a series.
+  const s = await session(['--motion', 'full'], async ({ send, waitFor }) => {
+    let at = await waitFor((l) => l.startsWith('# calibration done'), 'start-up calibration');
+    await send('m');
+    at = await waitFor((l) => l.startsWith('# magcal: turn the board'), 'the calibration session', { from: at });
+    await waitFor((l) => /^# (WARNING: )?magcal: (accepted|refused)/.test(l), 'the verdict', { from: at });
+  });
+  const flat = checkSession(s, 'magnetometer calibration');
+  assert.ok(flat.length > 1000, `${flat.length} FLAT points during the session`);
+  assert.ok(s.lines.filter((l) => / s left, coverage /.test(l)).length >= 30, 'progress lines');
 });
 
 test('Serial Plotter legend: a FLAT session with the IMU missing, silent or wrong', { timeout: 240000 }, async () => {
