@@ -1,6 +1,7 @@
 // libFuzzer target: the recording CSV reader (host/recording) on any bytes. A file is either read,
-// and then every documented guarantee holds (finite values within float range outside the truth,
-// truth a unit quaternion or all-NaN, time not going backwards), or refused with a RecordingError
+// and then every documented guarantee holds (finite values within float range outside the truth
+// and magcal columns, truth a unit quaternion or all-NaN, magcal within float range or NaN, time
+// not going backwards), or refused with a RecordingError
 // naming the file. The same bytes through the file reader (readRecording: blocks of 64 KiB, a line
 // limit) and the in-memory parser (parseRecording) must give the same result or the same message.
 #include <unistd.h>
@@ -40,6 +41,10 @@ void checkRecording(const vrrec::Recording& r) {
     for (int i = 0; i < 3; ++i) {
       for (double v : {s.gyr[i], s.acc[i], s.mag[i]})
         FUZZ_CHECK(std::isfinite(v) && std::fabs(v) <= FLT_MAX, "value %g", v);
+      // The calibrated field: a float-range number, or nan (none in use); always nan without its columns.
+      const double c = s.magCal[i];
+      FUZZ_CHECK(std::isnan(c) || (std::isfinite(c) && std::fabs(c) <= FLT_MAX), "magcal %g", c);
+      FUZZ_CHECK(r.hasMagCal || std::isnan(c), "magcal value without magcal columns");
     }
     const bool unknown = std::isnan(s.truth[0]);
     double n2 = 0.0;
