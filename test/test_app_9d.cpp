@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -201,6 +202,39 @@ TEST(App9d, CalibrationOnTheVirtualBoardFindsTheBoardsIron) {
     hi = std::fmax(hi, n);
   }
   EXPECT_LT((hi - lo) / lo, 0.01) << lo << " .. " << hi << " uT";
+}
+
+// In RAW mode, every line from the verdict on carries the field as the new calibration gives it
+// (the calibrated field's norm), not zeros or a stale value until the next 100 Hz sample.
+TEST(App9d, RawLinesCarryTheNewCalibrationFromTheVerdictOn) {
+  MagnetometerModelSettings mag;
+  TumblingBoard source(mag);
+  VirtualBoard board(&source);
+  board.settings.streamMode = protocol::StreamMode::Raw;
+  board.start();
+  // The session ends 20 s after the command, on a 1 kHz sample between two 100 Hz fields.
+  board.run(3.0034, [](double) {});
+  board.serial.send("m");
+  board.run(21.0, [](double) {});
+  const std::vector<std::string> lines = board.serial.takeLines();
+  std::size_t verdict = lines.size();
+  for (std::size_t i = 0; i < lines.size() && verdict == lines.size(); ++i)
+    if (lines[i].compare(0, 18, "# magcal: accepted") == 0) verdict = i;
+  ASSERT_LT(verdict, lines.size()) << "no accepted calibration";
+  ASSERT_TRUE(board.app->hasMagCalibration());
+  const double field = board.app->magCalibration().fieldMicroTesla;
+  int checked = 0;
+  for (std::size_t i = verdict + 1; i < lines.size() && checked < 50; ++i) {
+    if (lines[i].compare(0, 4, "RAW ") != 0) continue;
+    std::istringstream in(lines[i].substr(4));
+    std::vector<double> v;
+    for (double x; in >> x;) v.push_back(x);
+    ASSERT_EQ(v.size(), 13u) << lines[i];
+    const double n = std::sqrt(v[10] * v[10] + v[11] * v[11] + v[12] * v[12]);
+    EXPECT_NEAR(n, field, 0.05 * field) << "line " << checked << " after the verdict: " << lines[i];
+    ++checked;
+  }
+  EXPECT_EQ(checked, 50);
 }
 
 // The same with a magnet brought near in the middle of the session: the fit does not fit, the

@@ -113,7 +113,7 @@ class VrduinoApp {
   void loadMagCalibration();
   void startMagCalibration();
   void magnetometerSample(const ImuSample& raw, uint32_t t);
-  void finishMagCalibration();
+  void finishMagCalibration(const ImuSample& raw);
 
   void send(size_t n);  // writes line_[0..n) when n > 0
   void sendText(const char* text);

@@ -35,7 +35,7 @@ void VrduinoApp::magnetometerSample(const ImuSample& raw, uint32_t t) {
         send(magcal::formatProgress(line_, sizeof line_, magSession_.secondsLeft(), magSession_.binsSeen(),
                                     kDirectionBins));
         break;
-      case MagCalibrator::Finished: finishMagCalibration(); break;
+      case MagCalibrator::Finished: finishMagCalibration(raw); break;
       case MagCalibrator::NoEvent: break;
     }
   }
@@ -62,12 +62,15 @@ void VrduinoApp::magnetometerSample(const ImuSample& raw, uint32_t t) {
   }
 }
 
-void VrduinoApp::finishMagCalibration() {
+void VrduinoApp::finishMagCalibration(const ImuSample& raw) {
   bool stored = false;
   if (magSession_.state() == MagCalibrator::Accepted) {
     magCal_ = magSession_.result();
     haveMagCal_ = true;
     magFit_.clear();
+    // The latest field calibrated at once: RAW and INFO show it from this sample on (the next
+    // fresh one may be up to 10 ms away; until then the previous calibration's or none would show).
+    if (imu_.magnetometerRunning()) magCal_.apply(raw.mag, magCalibrated_);
     stored = saveMagCalibration(storage_, magCal_, magRecordAddress(settings_));
   }
   send(magcal::formatResult(line_, sizeof line_, magSession_, stored));
