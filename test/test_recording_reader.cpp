@@ -152,6 +152,10 @@ TEST(RecordingReaderErrors, IncompleteOptionalGroups) {
   expectError("mag2.csv", std::string(kHeader) + ",mag_x_uT,mag_y_uT\n0,0,0,0,0,9.8,0,1,0\n", 1, 1, "magnetometer");
   expectError("magcal2.csv", std::string(kHeader) + ",magcal_x_uT,magcal_z_uT\n0,0,0,0,0,9.8,0,1,0\n", 1, 1,
               "need all of magcal_x_uT, magcal_y_uT, magcal_z_uT");
+  // A row's calibrated field is all nan (no calibration in use) or all numbers; nan starts at character 19.
+  expectError("magcal_part.csv",
+              std::string(kHeader) + ",magcal_x_uT,magcal_y_uT,magcal_z_uT\n0,0,0,0,0,9.8,0,1,nan,2\n", 2, 19,
+              "partly nan calibrated field");
 }
 
 TEST(RecordingReaderErrors, DuplicateColumn) {

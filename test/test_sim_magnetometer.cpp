@@ -364,20 +364,28 @@ TEST(SimulatedRecording, GeneratedRecordingsCanCarryTheMagnetometerColumns) {
     double expected[3];
     model.measure(m.at(r[i].timeS), expected);
     for (int k = 0; k < 3; ++k) ASSERT_DOUBLE_EQ(r[i].magUt[k], expected[k]) << i;
+    // Beside it the field a perfect calibration gives: the environment's, without the board's iron.
+    model.trueField(m.at(r[i].timeS), expected);
+    for (int k = 0; k < 3; ++k) ASSERT_DOUBLE_EQ(r[i].magCalUt[k], expected[k]) << i;
+    const double n = std::sqrt(r[i].magCalUt[0] * r[i].magCalUt[0] + r[i].magCalUt[1] * r[i].magCalUt[1] +
+                               r[i].magCalUt[2] * r[i].magCalUt[2]);
+    ASSERT_NEAR(n, board.environment.fieldUt, 1e-6) << i;
   }
   // Without a magnetometer: zeros, and no columns in the file.
   EXPECT_EQ(generateRecording(motion, SensorModelSettings(), 100.0, 1.0)[50].magUt[0], 0.0);
   std::ostringstream with, without;
   vrrec::writeRecording(with, toRecording(r, 100.0, "mag test", true));
   vrrec::writeRecording(without, toRecording(r, 100.0, "no mag"));
-  EXPECT_NE(with.str().find("mag_x_uT,mag_y_uT,mag_z_uT"), std::string::npos);
+  EXPECT_NE(with.str().find("mag_x_uT,mag_y_uT,mag_z_uT,magcal_x_uT,magcal_y_uT,magcal_z_uT"), std::string::npos);
   EXPECT_EQ(without.str().find("mag_x_uT"), std::string::npos);
   const vrrec::Recording back = vrrec::parseRecording(with.str(), "mag.csv");
-  ASSERT_TRUE(back.hasMag);
+  ASSERT_TRUE(back.hasMag && back.hasMagCal);
   const std::vector<RecordedSample> again = fromRecording(back);
   ASSERT_EQ(again.size(), r.size());
-  for (size_t i = 0; i < r.size(); i += 97)
+  for (size_t i = 0; i < r.size(); i += 97) {
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(again[i].magUt[k], r[i].magUt[k], 0.0005) << i;
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(again[i].magCalUt[k], r[i].magCalUt[k], 0.0005) << i;
+  }
   EXPECT_EQ(fromRecording(vrrec::parseRecording(without.str(), "no.csv"))[5].magUt[1], 0.0);
 }
 

@@ -2,14 +2,14 @@
 // recordings (docs/evaluation.md):
 //
 //   # first comment line: names the trial and its sample rate
-//   t_s,gyr_x_dps,gyr_y_dps,gyr_z_dps,acc_x_mps2,acc_y_mps2,acc_z_mps2[,mag_*_uT][,truth_w,...][,scored]
+//   t_s,gyr_x_dps,gyr_y_dps,gyr_z_dps,acc_x_mps2,acc_y_mps2,acc_z_mps2[,mag_*_uT][,magcal_*_uT][,truth_w,...][,scored]
 //   0.000000,-0.061,...
 //
 // Columns are found by header NAME, in any order; unknown columns are ignored.
 // Required: t_s, gyr_{x,y,z}_dps, acc_{x,y,z}_mps2. Optional: mag_{x,y,z}_uT (all three or none;
 // the field as the sensor gives it: BROAD's are calibrated by the IMU's maker, a VRduino's are raw,
 // factory-adjusted, without hard/soft-iron correction), magcal_{x,y,z}_uT (all three or none; the
-// field after the board's own hard/soft-iron calibration, `nan` where it had none in use),
+// field after the board's own hard/soft-iron calibration, all three `nan` where it had none in use),
 // truth_{w,x,y,z} (all four or none; unit quaternion sensor → ENU z-up world, `nan` where unknown),
 // scored (0 or 1). `nan` is accepted only in the truth and magcal columns; every other value must be finite.
 // Time must not go backwards (equal times are allowed: a zero step). Every value must fit a float

@@ -174,6 +174,8 @@ class Parser {
     }
     RecordingSample s;
     bool truthUnknown = false;
+    int magCalUnknown = 0;  // magcal fields that are nan: all three or none
+    std::size_t magCalColumn = 1;
     std::size_t truthColumn = 1;
     for (std::size_t i = 0; i < fields_.size(); ++i) {
       const Column& c = columns_[i];
@@ -185,7 +187,10 @@ class Parser {
       if (!std::isfinite(v)) {
         if (c.slot == Slot::kTruth && std::isnan(v)) {
           truthUnknown = true;
-        } else if (!(c.slot == Slot::kMagCal && std::isnan(v))) {
+        } else if (c.slot == Slot::kMagCal && std::isnan(v)) {
+          ++magCalUnknown;
+          magCalColumn = fields_[i].column;
+        } else {
           fail(lineNo, fields_[i].column,
                "non-finite value " + quoted(fields_[i]) + " in column " + c.name +
                    " (only the truth and magcal columns may be nan)");
@@ -222,6 +227,10 @@ class Parser {
           break;
         case Slot::kIgnored: break;
       }
+    }
+    if (magCalUnknown != 0 && magCalUnknown != 3) {
+      fail(lineNo, magCalColumn, "partly nan calibrated field in columns magcal_x_uT..magcal_z_uT (all three nan, "
+                                 "for no calibration in use, or none)");
     }
     if (rec_.hasTruth && !truthUnknown) {
       // A rotation is a unit quaternion; a zero one would be scored as a 90° error. The tolerance

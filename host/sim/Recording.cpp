@@ -39,7 +39,10 @@ std::vector<RecordedSample> generateRecording(const SyntheticMotionSettings& mot
       s.gyrDps[k] = m.gyrDps[k];
       s.accMps2[k] = m.accMps2[k];
     }
-    if (magnetometer != nullptr) mag.measure(truth, s.magUt);
+    if (magnetometer != nullptr) {
+      mag.measure(truth, s.magUt);
+      mag.trueField(truth, s.magCalUt);
+    }
     hostmath::toArray(truth.q, s.truth);
     // Scored after the first initial rest (in a looped motion, the later rests count too).
     s.scored = t >= motion.initialRestS();
@@ -65,6 +68,7 @@ vrrec::Recording toRecording(const std::vector<RecordedSample>& samples, double 
                          " Hz; truth maps sensor axes to an ENU z-up world "
                          "(truth = (cos 45°, sin 45°, 0, 0) ⊗ q_yup)");
   rec.hasMag = withMag;
+  rec.hasMagCal = withMag;
   rec.hasTruth = true;
   rec.hasScored = true;
   rec.samples.reserve(samples.size());
@@ -75,6 +79,7 @@ vrrec::Recording toRecording(const std::vector<RecordedSample>& samples, double 
       r.gyr[k] = roundTo(s.gyrDps[k], 1e5);
       r.acc[k] = roundTo(s.accMps2[k], 1e5);
       r.mag[k] = withMag ? roundTo(s.magUt[k], 1e3) : 0.0;
+      if (withMag) r.magCal[k] = roundTo(s.magCalUt[k], 1e3);
     }
     double q[4];
     truthYupToZup(s.truth, q);
@@ -97,6 +102,7 @@ std::vector<RecordedSample> fromRecording(const vrrec::Recording& recording) {
       s.gyrDps[k] = r.gyr[k];
       s.accMps2[k] = r.acc[k];
       s.magUt[k] = recording.hasMag ? r.mag[k] : 0.0;
+      s.magCalUt[k] = recording.hasMagCal && std::isfinite(r.magCal[k]) ? r.magCal[k] : 0.0;
     }
     if (recording.hasTruth && allFinite(r.truth)) {
       truthZupToYup(r.truth, s.truth);

@@ -25,6 +25,7 @@ struct RecordedSample {
   double gyrDps[3] = {0, 0, 0};   // measured angular rate, sensor axes, deg/s, bias not removed
   double accMps2[3] = {0, 0, 0};  // measured specific force, sensor axes, m/s²
   double magUt[3] = {0, 0, 0};    // measured magnetic field, sensor axes, µT (0 when the recording has none)
+  double magCalUt[3] = {0, 0, 0};  // the same without the board's iron and noise (a perfect calibration), µT
   double truth[4] = {1, 0, 0, 0};  // true orientation sensor→world (y-up), w x y z; NaN = unknown
   bool scored = true;              // part of the scored (movement) phase
 };
@@ -32,7 +33,8 @@ struct RecordedSample {
 // Samples the motion at rateHz for durationS seconds (t = 0, 1/rate, ...) through the sensor
 // model. scored is false during the motion's initial rest. With magnetometer, magUt is the field
 // it measures at each sample (MagnetometerModel: q⁻¹·B_world, hard/soft iron, noise, scripted
-// disturbances; at the recording's rate, not quantised like the AK8963); otherwise 0.
+// disturbances; at the recording's rate, not quantised like the AK8963) and magCalUt the field
+// without the board's iron and noise (the disturbances kept); otherwise 0.
 std::vector<RecordedSample> generateRecording(const SyntheticMotionSettings& motion,
                                               const SensorModelSettings& sensor, double rateHz,
                                               double durationS,
@@ -44,7 +46,8 @@ void truthZupToYup(const double qZup[4], double qYup[4]);
 
 // A recording to write with vrrec::writeRecording / writeRecordingFile: the first comment is
 // "source: <source>; sample rate <rateHz> Hz; truth maps sensor axes to an ENU z-up world ...",
-// columns timeS, gyr, acc, with withMag the mag_*_uT columns (sensor axes, µT), truth (z-up; NaN
+// columns t_s, gyr, acc, with withMag the mag_*_uT columns (sensor axes, µT, as the board measures
+// it) and magcal_*_uT (magCalUt: what a perfect calibration of the board gives), truth (z-up; NaN
 // when any component is unknown), scored.
 // Values are rounded to the precision of the files: t to 1 µs, gyr and acc to 1e-5, mag to 1e-3,
 // truth to 1e-7 (far below the sensor's resolution; short rows: a minute at 1 kHz is about 6 MB).

@@ -17,7 +17,7 @@
 // sends the field from the magnetometer's first sample on, about 10 ms after it starts): with the
 // field, the three `mag_*_uT` columns follow the accelerometer (what host/recording reads) and the
 // few rows before it are left out (said in a comment line); without, the rows are the 6D ones. If
-// the magnetometer stops later, its columns repeat the last field (said once in a comment line);
+// the magnetometer stops later, its mag_*_uT columns repeat the last field (said once in a comment line);
 // one that starts after a 6D header is not recorded (said once too). A recording that gets no RAW
 // line at all still has the 6D header. With the field, the three `magcal_*_uT` columns follow:
 // the field after the board's hard/soft-iron calibration (the RAW line's cx cy cz), `nan` on rows
@@ -206,7 +206,7 @@ export class Recorder {
         this.lastMag = mag;
       } else if (!this.magNoted) {
         this.magNoted = true;
-        this.add(`# the magnetometer stopped at t_s = ${t.toFixed(6)}; the mag columns repeat its last value\n`, 0);
+        this.add(`# the magnetometer stopped at t_s = ${t.toFixed(6)}; the mag_*_uT columns repeat its last value, magcal_*_uT are nan\n`, 0);
       }
       magText = `,${this.lastMag.join(',')},${calibrated ? calibrated.join(',') : 'nan,nan,nan'}`;
     } else if (mag && !this.magNoted) {

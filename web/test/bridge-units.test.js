@@ -105,7 +105,7 @@ test('recorder: RAW lines with the magnetometer give the mag_*_uT columns; a mag
       '0.001000,1,2,-3,0.1,9.81,-0.2,19.4,-70.21,-11.4,1,2,3', // the raw field, then the calibrated one
       '0.002000,1,2,-3,0.1,9.81,-0.2,19.4,-70.21,-11.4,nan,nan,nan',
     ]);
-    assert.ok(lines.some((l) => /^# the magnetometer stopped at t_s = 0.002000/.test(l)));
+    assert.ok(lines.some((l) => /^# the magnetometer stopped at t_s = 0.002000; the mag_\*_uT columns repeat its last value, magcal_\*_uT are nan$/.test(l)));
     assert.ok(lines.some((l) => /^# the 1 samples before the magnetometer's first one are not in this file/.test(l)));
     // The project's reader takes the file, nan in the calibrated columns too (the 9D tracker gets
     // the one calibrated field): vrduino-replay, when it is built.
