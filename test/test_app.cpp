@@ -617,7 +617,7 @@ TEST(App, SimulatedImuReplaysTheBuiltInRecordingAtFullRate) {
   // simulateImu = true in the sketch: the built-in recording through ImuSourceDevice.
   SimClock clock(1000);
   SimulatedImu sim(clock);
-  ImuSourceDevice device(sim);
+  ImuSourceDevice device(sim, sim.accRangeMps2(), sim.gyrRangeDps());  // as the sketch builds it
   FakeSerial serial;
   RamStorage eeprom;
   VrduinoSettings s = withMode(StreamMode::Qc);
@@ -636,6 +636,9 @@ TEST(App, SimulatedImuReplaysTheBuiltInRecordingAtFullRate) {
   EXPECT_EQ(app.readsPerSecond(), 1000u);
   // The recording moves: the estimates are not stuck at the identity.
   EXPECT_LT(std::fabs(app.headOrientation().q[0]), 0.9999f);
+  // The recording's ranges (±8 g, ±2000 °/s at 16.4 LSB per °/s) set the tracker's saturation limits.
+  EXPECT_NEAR(app.headTracker().settings().accSaturationMps2, 0.995f * 8.0f * 9.80665f, 1e-3f);
+  EXPECT_NEAR(app.headTracker().settings().gyrSaturationDps, 0.995f * 32768.0f / 16.4f, 1e-2f);
 }
 
 // Every line the sketch prints while in FLAT mode, whatever happens (start-up with and without a

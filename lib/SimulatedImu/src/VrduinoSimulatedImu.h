@@ -53,6 +53,9 @@ class SimulatedImu : public ImuSource {
   uint32_t skippedCount() const { return skipped_; }   // output periods that passed unread
   uint16_t recordingIndex() const { return index_; }   // stored sample at or before the latest
   const SimulatedImuRecording& recording() const { return recording_; }
+  // Full scale of the recorded ranges (32768 LSB): m/s² (±8 g: 78.45) and deg/s (±2000 °/s: 1998).
+  Scalar accRangeMps2() const { return 32768.0f * accScale_; }
+  Scalar gyrRangeDps() const { return 32768.0f * gyrScale_; }
 
  private:
   void advance(uint32_t periods);

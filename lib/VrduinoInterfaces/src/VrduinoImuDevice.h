@@ -33,17 +33,22 @@ class ImuDevice : public ImuSource {
   ~ImuDevice() = default;
 };
 
-// Any ImuSource as an ImuDevice that is always ready (the simulated IMU, test fakes).
+// Any ImuSource as an ImuDevice that is always ready (the simulated IMU, test fakes), with the
+// source's ranges when given (m/s², deg/s; 0 = unknown).
 class ImuSourceDevice : public ImuDevice {
  public:
-  explicit ImuSourceDevice(ImuSource& source) : source_(source) {}
+  explicit ImuSourceDevice(ImuSource& source, Scalar accRangeMps2 = 0.0f, Scalar gyrRangeDps = 0.0f)
+      : source_(source), accRangeMps2_(accRangeMps2), gyrRangeDps_(gyrRangeDps) {}
   bool begin() override { return true; }
   bool failed() const override { return false; }
   const char* errorText() const override { return "IMU gives no samples"; }
   bool read(ImuSample& s) override { return source_.read(s); }
+  Scalar accRangeMps2() const override { return accRangeMps2_; }
+  Scalar gyrRangeDps() const override { return gyrRangeDps_; }
 
  private:
   ImuSource& source_;
+  Scalar accRangeMps2_, gyrRangeDps_;
 };
 
 #endif
