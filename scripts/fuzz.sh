@@ -8,7 +8,7 @@
 # part), then mutates for the given time. New inputs go to build-fuzz/corpus/<target>/, findings
 # (crash-*, timeout-*, oom-*) to build-fuzz/findings/<target>/; fix the bug, then copy the finding
 # into fuzz/corpus/<target>/ so every later run replays it.
-# Usage: scripts/fuzz.sh [--seconds N | --minutes N] [TARGET...]   (N whole, >= 1; default: 5 seconds each, all targets)
+# Usage: scripts/fuzz.sh [--seconds N | --minutes N] [TARGET...]   (N whole, 1 to 9999999; default: 5 seconds each, all targets)
 #   scripts/test-all.sh runs the short default; the long run is e.g. scripts/fuzz.sh --minutes 10
 set -euo pipefail
 cd "$(dirname "$0")/.."

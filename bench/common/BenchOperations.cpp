@@ -206,8 +206,10 @@ void resetWarm(bool nineD) {
     runWarm(probe, kMagEvery, false);
   }
   // The measured tracker: warmed up for 1.5 s (in 9D past the start, where the first steady field
-  // sets the heading), then timed. The tilt's start-up ramp lasts tauAccS (2 s); while it lasts a
-  // block costs one float division more (tiltInverseTau), a few instructions per sample.
+  // sets the heading), then timed; the target bench counts the difference between N and 2N updates
+  // (bench/target/main.cpp), so the samples that count are the N after the first N. The tilt's
+  // start-up ramp lasts tauAccS (2 s); while it lasts a block costs one float division more
+  // (tiltInverseTau), a few instructions per sample.
   HeadTrackerSettings settings;
   settings.magnetic.enabled = nineD ? 1.0f : 0.0f;
   settings.magnetic.samplePeriodS = 0.01f;

@@ -2,6 +2,11 @@
 # code: no line of the output is a line of the script that is neither a comment, blank, nor inside
 # a here-document (the text a script may print with cat <<'EOF').
 #   cmake -DSCRIPT=path/to/x.sh -P ScriptHelp.cmake
+# A script without a --help case would really run (installs, servers): refuse to call it.
+file(READ ${SCRIPT} script_source)
+if(NOT script_source MATCHES "(\n[ \t]*|;;[ \t]*)(-h\\|--help|--help\\|-h|--help)\\)")
+  message(FATAL_ERROR "${SCRIPT} has no --help case (every script in scripts/ needs one; this test does not run it without)")
+endif()
 execute_process(COMMAND bash ${SCRIPT} --help RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
                 TIMEOUT 20)
 if(NOT rc STREQUAL "0")

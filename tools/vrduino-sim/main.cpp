@@ -64,8 +64,8 @@ class Simulation {
         // up, and say so, since board time then runs slower than the wall clock.
         wallStart_ = std::chrono::steady_clock::now() - std::chrono::microseconds(static_cast<int64_t>(simS * 1e6));
         if (++lagResets_ == 1 || lagResets_ % 100 == 0)
-          std::fprintf(stderr, "vrduino-sim: warning: cannot keep up with real time (%lu times %.2f s behind so far); board time runs slow\n",
-                       static_cast<unsigned long>(lagResets_), kMaxLagS);
+          std::fprintf(stderr, "%s: warning: cannot keep up with real time (%lu times %.2f s behind so far); board time runs slow\n",
+                       simToolName(), static_cast<unsigned long>(lagResets_), kMaxLagS);
       }
       waitUs = static_cast<int64_t>((simS - wallS) * 1e6);
     }
@@ -155,7 +155,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   auto status = [&](const std::string& text) {
-    if (!options.quiet) std::fprintf(stderr, "vrduino-sim: %s\n", text.c_str());
+    if (!options.quiet) std::fprintf(stderr, "%s: %s\n", simToolName(), text.c_str());
   };
 
   // The IMU's input.
@@ -165,7 +165,7 @@ int main(int argc, char** argv) {
     std::vector<RecordedSample> samples;
     bool hasMag = false;
     if (!loadReplay(options.replayPath, samples, hasMag, error)) {
-      std::fprintf(stderr, "vrduino-sim: %s\n", error.c_str());
+      std::fprintf(stderr, "%s: %s\n", simToolName(), error.c_str());
       return 2;
     }
     status("replaying " + options.replayPath + " (" + std::to_string(samples.size()) + " samples, looped)");
@@ -198,7 +198,7 @@ int main(int argc, char** argv) {
   }
 
   if (!options.eepromPath.empty() && !hostarduino::openEepromFile(options.eepromPath, &error)) {
-    std::fprintf(stderr, "vrduino-sim: %s\n", error.c_str());
+    std::fprintf(stderr, "%s: %s\n", simToolName(), error.c_str());
     return 2;
   }
 
@@ -206,7 +206,7 @@ int main(int argc, char** argv) {
   if (options.port == SimOptions::Port::kPty) {
     port = makePtyPort(options.ptyPath, error);
     if (!port) {
-      std::fprintf(stderr, "vrduino-sim: %s\n", error.c_str());
+      std::fprintf(stderr, "%s: %s\n", simToolName(), error.c_str());
       return 1;
     }
     char target[256];
@@ -257,7 +257,7 @@ int main(int argc, char** argv) {
            " not read), serial bytes dropped " +
            std::to_string(port->droppedBytes()));
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "vrduino-sim: failed: %s\n", e.what());
+    std::fprintf(stderr, "%s: failed: %s\n", simToolName(), e.what());
     exitStatus = 1;
   }
   hostarduino::setPumpHook(nullptr);

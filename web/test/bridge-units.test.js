@@ -87,7 +87,7 @@ test('recorder: RAW lines become recording CSV rows; time unwraps and survives a
   }
 });
 
-test('recorder: RAW lines with the magnetometer give the mag_*_uT columns; a magnetometer that stops is told', async () => {
+test('recorder: RAW lines with the magnetometer give the mag_*_uT columns; a magnetometer that stops is told', async (t) => {
   const dir = mkdtempSync(path.join(os.tmpdir(), 'vrduino-rec-'));
   try {
     const file = path.join(dir, 'm.csv');
@@ -112,6 +112,8 @@ test('recorder: RAW lines with the magnetometer give the mag_*_uT columns; a mag
     if (existsSync(REPLAY_BIN)) {
       const out = execFileSync(REPLAY_BIN, ['--filter', 'recommended-9d', file], { encoding: 'utf8' });
       assert.equal(out.trim().split('\n').length, 1 + rows.length, out);
+    } else {
+      t.diagnostic(`${REPLAY_BIN} is not built: the file was not read back by the project's reader`);
     }
 
     const late = path.join(dir, 'late.csv');

@@ -63,6 +63,8 @@ export class BridgeConnection {
     } else if (m.type === 'close') {
       this.open = false;
       this.board = 'unknown';
+      this.magInfo = null;  // the next board may be another one
+      this.boardReadRate = undefined;
     } else if (m.type === 'lines') {
       this.pulling = false;
       this.workerDropped = m.dropped;
@@ -81,7 +83,10 @@ export class BridgeConnection {
     if (parsed.kind === 'MESSAGE') {
       if (parsed.text.startsWith('bridge: ')) {
         for (const m of parsed.text.matchAll(/(\w+)=(\S+)/g)) this.bridgeStatus[m[1]] = m[2];
-        if (this.bridgeStatus.board) this.board = this.bridgeStatus.board;
+        if (this.bridgeStatus.board) {
+          if (this.bridgeStatus.board !== 'connected') { this.magInfo = null; this.boardReadRate = undefined; }
+          this.board = this.bridgeStatus.board;
+        }
       } else {
         this.lastMessage = parsed.text;
         if (parsed.mode) this.mode = parsed.mode.number;
@@ -130,7 +135,8 @@ export class BridgeConnection {
 /** INFO's magnetometer for the status line, e.g. `magnetometer calibrated: 49.98 µT, dip 61.38°`. */
 export function magnetometerText(info) {
   if (info.state === 'none') return 'magnetometer: none (heading from the gyro only)';
-  return `magnetometer ${info.state}: ${info.norm.toFixed(2)} µT, dip ${info.dip.toFixed(2)}°`;
+  const hint = info.state === 'uncalibrated' ? ' (heading from the gyro only; send m to calibrate)' : '';
+  return `magnetometer ${info.state}: ${info.norm.toFixed(2)} µT, dip ${info.dip.toFixed(2)}°${hint}`;
 }
 
 function defaultUrl() {
