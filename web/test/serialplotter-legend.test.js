@@ -8,7 +8,7 @@
 // calibration), garbage bytes, a missing IMU.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { closeSync, constants, existsSync, mkdtempSync, openSync, readdirSync, readFileSync, rmSync, writeSync } from 'node:fs';
+import { closeSync, constants, existsSync, mkdtempSync, openSync, readdirSync, readFileSync, rmSync, writeFileSync, writeSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import tty from 'node:tty';
@@ -178,10 +178,41 @@ test('Serial Plotter legend: a FLAT session with calibration, mode switches, r, 
   assert.ok(has(second.lines, '# calibration loaded from EEPROM: '), 'the stored calibration was loaded');
 });
 
-test('Serial Plotter legend: a FLAT session with a magnetometer calibration (m)', { timeout: 120000 }, async () => {
-  // The 20 s session's start, progress lines and verdict (accepted or refused, whichever the
-  // motion gives) pass through the real plotter without adding a series.
-  const s = await session(['--motion', 'full'], async ({ send, waitFor }) => {
+// A recording of the board lying still for 3 s, then tumbling through every direction (turns about
+// z, x and y at different rates) in a 50 µT field with 60° dip: the magnetometer calibration's
+// input. Only the accelerometer and the field turn; the gyro reads 0 (the calibration looks at the
+// field alone).
+function writeTumbleRecording(file) {
+  const field = [0, -43.30127, -25.0]; // world y-up
+  const turn = (axis, a, [x, y, z]) => {
+    const c = Math.cos(a); const s = Math.sin(a);
+    if (axis === 'x') return [x, c * y - s * z, s * y + c * z];
+    if (axis === 'z') return [c * x - s * y, s * x + c * y, z];
+    return [c * x + s * z, y, -s * x + c * z];
+  };
+  const toSensor = (t, v) => {
+    const u = Math.max(0, t - 3);
+    return turn('y', -0.29 * u, turn('z', -1.9 * u, turn('x', -0.53 * u, v)));
+  };
+  let text = '# source: tumbling board for the magnetometer calibration; sample rate 200 Hz\n'
+    + 't_s,gyr_x_dps,gyr_y_dps,gyr_z_dps,acc_x_mps2,acc_y_mps2,acc_z_mps2,mag_x_uT,mag_y_uT,mag_z_uT\n';
+  for (let i = 0; i < 200 * 40; i++) {
+    const t = i / 200;
+    const a = toSensor(t, [0, 9.81, 0]).map((v) => v.toFixed(4));
+    const m = toSensor(t, field).map((v) => v.toFixed(3));
+    text += `${t.toFixed(6)},0,0,0,${a.join(',')},${m.join(',')}\n`;
+  }
+  writeFileSync(file, text);
+}
+
+test('Serial Plotter legend: a FLAT session with a magnetometer calibration (m)', { timeout: 120000 }, async (t) => {
+  // The 20 s session's start, progress lines and accepted verdict (its field, error, offset and
+  // axes figures) pass through the real plotter without adding a series.
+  const dir = mkdtempSync(path.join(os.tmpdir(), 'vrduino-plotter-mag-'));
+  t.after(() => rmSync(dir, { recursive: true, force: true }));
+  const recording = path.join(dir, 'tumble.csv');
+  writeTumbleRecording(recording);
+  const s = await session(['--replay', recording], async ({ send, waitFor }) => {
     let at = await waitFor((l) => l.startsWith('# calibration done'), 'start-up calibration');
     await send('m');
     at = await waitFor((l) => l.startsWith('# magcal: turn the board'), 'the calibration session', { from: at });
@@ -190,6 +221,7 @@ test('Serial Plotter legend: a FLAT session with a magnetometer calibration (m)'
   const flat = checkSession(s, 'magnetometer calibration');
   assert.ok(flat.length > 1000, `${flat.length} FLAT points during the session`);
   assert.ok(s.lines.filter((l) => / s left, coverage /.test(l)).length >= 30, 'progress lines');
+  assert.ok(has(s.lines, '# magcal: accepted, field '), `accepted: ${s.lines.filter((l) => l.includes('magcal:')).slice(-1)}`);
 });
 
 test('Serial Plotter legend: a FLAT session with the IMU missing, silent or wrong', { timeout: 240000 }, async () => {
