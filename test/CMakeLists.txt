@@ -7,7 +7,7 @@ find_package(glm REQUIRED)
 include(GoogleTest)
 
 #  test                            libraries it uses (besides GoogleTest)
-set(test_app                       VrduinoApp SimulatedImu vr_sim)
+set(test_app                       VrduinoApp SimulatedImu vr_sim vr_math)
 set(test_app_9d                     VrduinoApp vr_sim vr_math Eigen3::Eigen)
 set(test_app_magnetometer          VrduinoApp vr_sim)
 set(test_app_magnetometer_calibration VrduinoApp vr_sim)

@@ -13,6 +13,7 @@
 #include "VrduinoCalibrationStore.h"
 #include "VrduinoSerialProtocol.h"
 #include "VrduinoSimulatedImu.h"
+#include "HostQuaternion.h"
 #include "VrduinoApp.h"
 #include "app_fakes.h"
 #include "support/ScriptedBoard.h"
@@ -577,12 +578,10 @@ TEST(App, QhIsTheRecommendedTrackerNotTheCourseFilter) {
 }
 
 namespace {
-// Tilt of the head tracker's estimate, degrees: the angle between the sensor's +y (up at rest) in
-// the world and the world's +y, i.e. the angle of q's swing about a horizontal axis.
+// Tilt of the head tracker's estimate, degrees (the board lies level: the tilt is the error).
 double headTiltDeg(const VrduinoApp& app) {
   const Quaternion q = app.headOrientation();
-  const double w = q.q[0], x = q.q[1], y = q.q[2], z = q.q[3];
-  return 2.0 * std::atan2(std::sqrt(x * x + z * z), std::sqrt(w * w + y * y)) * 57.29577951;
+  return hostmath::tiltDeg(hostmath::Quatd{q.q[0], q.q[1], q.q[2], q.q[3]});
 }
 }  // namespace
 

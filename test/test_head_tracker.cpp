@@ -36,14 +36,7 @@ double angleDeg(const Quatd& e) { return 2.0 * std::acos(std::min(1.0, std::fabs
 
 // Angle between the estimated and the true up direction seen from the sensor: the tilt error.
 double tiltErrorDeg(const Quaternion& estimate, const Quatd& truth) {
-  const double up[3] = {0, 1, 0};
-  double a[3], b[3];
-  rotate(conjugate(fromTracker(estimate)), up, a);
-  rotate(conjugate(truth), up, b);
-  const double c = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-  const double s = std::sqrt(std::pow(a[1] * b[2] - a[2] * b[1], 2) + std::pow(a[2] * b[0] - a[0] * b[2], 2) +
-                             std::pow(a[0] * b[1] - a[1] * b[0], 2));
-  return std::atan2(s, c) * kDeg;
+  return hostmath::tiltDeg(multiply(hostmath::normalized(fromTracker(estimate)), conjugate(truth)));
 }
 
 // A board moved along a known path: integrates the true orientation from the commanded body

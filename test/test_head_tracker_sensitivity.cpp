@@ -280,13 +280,8 @@ TEST(HeadTrackerSensitivity, DegenerateInputNeverGivesNaN) {
 namespace {
 // Angle between the estimated and the true "up" in sensor axes: the tilt error alone, degrees.
 double tiltOnlyErrorDeg(const Quaternion& estimate, const Quatd& truth) {
-  const double up[3] = {0, 1, 0};
-  double a[3], b[3];
-  rotate(conjugate(Quatd{estimate.q[0], estimate.q[1], estimate.q[2], estimate.q[3]}), up, a);
-  rotate(conjugate(truth), up, b);
-  const double c = (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) /
-                   std::sqrt((a[0] * a[0] + a[1] * a[1] + a[2] * a[2]) * (b[0] * b[0] + b[1] * b[1] + b[2] * b[2]));
-  return std::acos(std::min(1.0, c)) * kDeg;
+  const Quatd e{estimate.q[0], estimate.q[1], estimate.q[2], estimate.q[3]};
+  return hostmath::tiltDeg(multiply(hostmath::normalized(e), conjugate(truth)));
 }
 }  // namespace
 

@@ -106,6 +106,23 @@ TEST(BroadMetric, KnownTiltScoresThatTilt) {
   }
 }
 
+TEST(HostMath, TiltIsTheAngleBetweenTheTurnedUpAndUp) {
+  // y-up: turns about y are no tilt, about a horizontal axis all tilt, whatever comes before or after.
+  EXPECT_NEAR(hostmath::tiltDeg(axisAngle(50.0, 0, 1, 0)), 0.0, 1e-9);
+  EXPECT_NEAR(hostmath::tiltDeg(axisAngle(30.0, 1, 0, 0)), 30.0, 1e-9);
+  EXPECT_NEAR(hostmath::tiltDeg(axisAngle(150.0, 0.6, 0, -0.8)), 150.0, 1e-9);
+  const Quatd q = vrmetric::multiply(axisAngle(70.0, 0, 1, 0), vrmetric::multiply(axisAngle(12.0, 0, 0, 1), axisAngle(-40.0, 0, 1, 0)));
+  EXPECT_NEAR(hostmath::tiltDeg(q), 12.0, 1e-9);
+  // The same as the angle between R(q)·y and y, for any rotation.
+  const Trial tr = tumblingTrial(50);
+  for (const Quatd& t : tr.truth) {
+    const double up[3] = {0, 1, 0};
+    double r[3];
+    hostmath::rotate(t, up, r);
+    EXPECT_NEAR(hostmath::tiltDeg(t), std::acos(std::fmax(-1.0, std::fmin(1.0, r[1]))) * hostmath::kDegPerRad, 1e-6);
+  }
+}
+
 TEST(BroadMetric, RmsOfAVaryingTilt) {
   // Tilt alternating 3° and 4° (about different horizontal axes): RMS = sqrt((9 + 16) / 2).
   const Trial tr = tumblingTrial(400);

@@ -60,6 +60,14 @@ inline void rotate(const Quatd& q, const double v[3], double out[3]) {
 // out = q* ⊗ (0, v) ⊗ q: a world vector in sensor axes. out may alias v.
 inline void rotateInverse(const Quatd& q, const double v[3], double out[3]) { rotate(conjugate(q), v, out); }
 
+// The tilt of a rotation q in the y-up world, degrees: the angle between R(q)·(0, 1, 0) and
+// (0, 1, 0), the angle of q's swing about a horizontal axis. For an error estimate ⊗ truth⁻¹ it is
+// the tilt error (the angle between the true and the estimated up seen from the sensor); the
+// BROAD metric's inclination is the same in its z-up world.
+inline double tiltDeg(const Quatd& q) {
+  return 2.0 * std::atan2(std::sqrt(q.x * q.x + q.z * q.z), std::sqrt(q.w * q.w + q.y * q.y)) * kDegPerRad;
+}
+
 // The w, x, y, z array of the recordings' truth columns and of lib/Quaternion's q[4].
 inline Quatd fromArray(const double q[4]) { return Quatd{q[0], q[1], q[2], q[3]}; }
 inline void toArray(const Quatd& q, double out[4]) {
