@@ -616,7 +616,7 @@ TEST(App, SimulatedImuReplaysTheBuiltInRecordingAtFullRate) {
   // simulateImu = true in the sketch: the built-in recording through ImuSourceDevice.
   SimClock clock(1000);
   SimulatedImu sim(clock);
-  ImuSourceDevice device(sim, sim.accRangeMps2(), sim.gyrRangeDps());  // as the sketch builds it
+  ImuSourceDevice device = simulatedImuDevice(sim);  // as the sketch builds it
   FakeSerial serial;
   RamStorage eeprom;
   VrduinoSettings s = withMode(StreamMode::Qc);

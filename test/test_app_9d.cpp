@@ -221,6 +221,19 @@ TEST(App9d, RawLinesCarryTheNewCalibrationFromTheVerdictOn) {
   for (std::size_t i = 0; i < lines.size() && verdict == lines.size(); ++i)
     if (lines[i].compare(0, 18, "# magcal: accepted") == 0) verdict = i;
   ASSERT_LT(verdict, lines.size()) << "no accepted calibration";
+  // The case this is about: the verdict between two fields, so the RAW line after it holds the
+  // raw field of the line before it (fields 7-9).
+  const auto rawField = [&](std::size_t from, int step) {
+    for (std::size_t i = from; i < lines.size(); i += step)
+      if (lines[i].compare(0, 4, "RAW ") == 0) {
+        std::istringstream in(lines[i].substr(4));
+        std::vector<std::string> f;
+        for (std::string x; in >> x;) f.push_back(x);
+        return f.size() >= 10 ? f[7] + " " + f[8] + " " + f[9] : std::string("?");
+      }
+    return std::string("none");
+  };
+  ASSERT_EQ(rawField(verdict + 1, 1), rawField(verdict - 1, -1)) << "the verdict came with a new field";
   ASSERT_TRUE(board.app->hasMagCalibration());
   const double field = board.app->magCalibration().fieldMicroTesla;
   int checked = 0;

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <vector>
 
@@ -113,13 +114,33 @@ TEST(HostMath, TiltIsTheAngleBetweenTheTurnedUpAndUp) {
   EXPECT_NEAR(hostmath::tiltDeg(axisAngle(150.0, 0.6, 0, -0.8)), 150.0, 1e-9);
   const Quatd q = vrmetric::multiply(axisAngle(70.0, 0, 1, 0), vrmetric::multiply(axisAngle(12.0, 0, 0, 1), axisAngle(-40.0, 0, 1, 0)));
   EXPECT_NEAR(hostmath::tiltDeg(q), 12.0, 1e-9);
-  // The same as the angle between R(q)·y and y, for any rotation.
-  const Trial tr = tumblingTrial(50);
-  for (const Quatd& t : tr.truth) {
-    const double up[3] = {0, 1, 0};
+  EXPECT_NEAR(hostmath::tiltDeg(axisAngle(180.0 - 1e-6, 1, 0, 1)), 180.0 - 1e-6, 1e-9);  // exact near 180°
+  EXPECT_NEAR(hostmath::tiltDeg(axisAngle(180.0, 0, 0, 1)), 180.0, 1e-9);
+  // Rotations spread over all of them (and their negatives, non-unit ones): the angle between
+  // R(q)·y and y; and for an error estimate ⊗ truth⁻¹, the angle between the true and the
+  // estimated up seen from the sensor, which is what the tests use it for.
+  uint32_t state = 12345;
+  const auto uniform = [&state]() {
+    state = state * 1664525u + 1013904223u;
+    return static_cast<double>(state >> 8) / 16777216.0 * 2.0 - 1.0;
+  };
+  const auto angle = [](const double a[3], const double b[3]) {
+    const double c = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    const double x = a[1] * b[2] - a[2] * b[1], y = a[2] * b[0] - a[0] * b[2], z = a[0] * b[1] - a[1] * b[0];
+    return std::atan2(std::sqrt(x * x + y * y + z * z), c) * hostmath::kDegPerRad;
+  };
+  const double up[3] = {0, 1, 0};
+  for (int i = 0; i < 2000; ++i) {
+    const Quatd p = hostmath::normalized(Quatd{uniform(), uniform(), uniform(), uniform()});
+    const Quatd truth = hostmath::normalized(Quatd{uniform(), uniform(), uniform(), uniform()});
     double r[3];
-    hostmath::rotate(t, up, r);
-    EXPECT_NEAR(hostmath::tiltDeg(t), std::acos(std::fmax(-1.0, std::fmin(1.0, r[1]))) * hostmath::kDegPerRad, 1e-6);
+    hostmath::rotate(p, up, r);
+    ASSERT_NEAR(hostmath::tiltDeg(p), angle(r, up), 1e-9) << i;
+    ASSERT_NEAR(hostmath::tiltDeg(Quatd{-2 * p.w, -2 * p.x, -2 * p.y, -2 * p.z}), angle(r, up), 1e-9) << i;
+    double a[3], b[3];
+    hostmath::rotateInverse(p, up, a);
+    hostmath::rotateInverse(truth, up, b);
+    ASSERT_NEAR(hostmath::tiltDeg(vrmetric::multiply(p, hostmath::conjugate(truth))), angle(a, b), 1e-9) << i;
   }
 }
 

@@ -387,6 +387,17 @@ TEST(SimulatedRecording, GeneratedRecordingsCanCarryTheMagnetometerColumns) {
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(again[i].magCalUt[k], r[i].magCalUt[k], 0.0005) << i;
   }
   EXPECT_EQ(fromRecording(vrrec::parseRecording(without.str(), "no.csv"))[5].magUt[1], 0.0);
+  // A recording with the raw field only (BROAD's kind, an older VRduino one): read and written
+  // again, it gets no calibrated columns (no made-up zeros that a 9D filter would take for a field).
+  vrrec::Recording rawOnly = back;
+  rawOnly.hasMagCal = false;
+  std::ostringstream rawText;
+  vrrec::writeRecording(rawText, rawOnly);
+  const std::vector<RecordedSample> read = fromRecording(vrrec::parseRecording(rawText.str(), "raw.csv"));
+  EXPECT_TRUE(std::isnan(read[7].magCalUt[0]));
+  const vrrec::Recording rewritten = toRecording(read, 100.0, "rewritten", true);
+  EXPECT_TRUE(rewritten.hasMag);
+  EXPECT_FALSE(rewritten.hasMagCal);
 }
 
 TEST(SimulatedAk8963, ScriptedDisturbancesReachTheDriverWhileTheBoardMoves) {

@@ -86,7 +86,7 @@ Mpu9250 imuDriver(wireBus, sampleClock);
 Ak8963 magnetometerDriver(wireBus, sampleClock);  // the MPU-9250's AK8963, through its I2C bypass
 Mpu9250Device realImu(imuDriver, &magnetometerDriver);
 SimulatedImu simulatedSource(sampleClock);
-ImuSourceDevice simulatedImu(simulatedSource, simulatedSource.accRangeMps2(), simulatedSource.gyrRangeDps());
+ImuSourceDevice simulatedImu = simulatedImuDevice(simulatedSource);
 SerialByteStream serialStream(Serial);
 EepromStorage eepromStorage;
 

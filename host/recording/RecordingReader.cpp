@@ -229,8 +229,8 @@ class Parser {
       }
     }
     if (magCalUnknown != 0 && magCalUnknown != 3) {
-      fail(lineNo, magCalColumn, "partly nan calibrated field in columns magcal_x_uT..magcal_z_uT (all three nan, "
-                                 "for no calibration in use, or none)");
+      fail(lineNo, magCalColumn, "partly nan calibrated field in columns magcal_x_uT..magcal_z_uT (nan in all "
+                                 "three, for no calibration in use, or in none)");
     }
     if (rec_.hasTruth && !truthUnknown) {
       // A rotation is a unit quaternion; a zero one would be scored as a 90° error. The tolerance

@@ -68,7 +68,13 @@ vrrec::Recording toRecording(const std::vector<RecordedSample>& samples, double 
                          " Hz; truth maps sensor axes to an ENU z-up world "
                          "(truth = (cos 45°, sin 45°, 0, 0) ⊗ q_yup)");
   rec.hasMag = withMag;
-  rec.hasMagCal = withMag;
+  // The calibrated columns only when some sample has a calibrated field (a generated recording
+  // does; one read from a file without magcal columns does not).
+  for (const RecordedSample& s : samples)
+    if (withMag && std::isfinite(s.magCalUt[0])) {
+      rec.hasMagCal = true;
+      break;
+    }
   rec.hasTruth = true;
   rec.hasScored = true;
   rec.samples.reserve(samples.size());
@@ -79,7 +85,7 @@ vrrec::Recording toRecording(const std::vector<RecordedSample>& samples, double 
       r.gyr[k] = roundTo(s.gyrDps[k], 1e5);
       r.acc[k] = roundTo(s.accMps2[k], 1e5);
       r.mag[k] = withMag ? roundTo(s.magUt[k], 1e3) : 0.0;
-      if (withMag) r.magCal[k] = roundTo(s.magCalUt[k], 1e3);
+      if (rec.hasMagCal) r.magCal[k] = roundTo(s.magCalUt[k], 1e3);  // nan stays nan
     }
     double q[4];
     truthYupToZup(s.truth, q);
@@ -102,7 +108,7 @@ std::vector<RecordedSample> fromRecording(const vrrec::Recording& recording) {
       s.gyrDps[k] = r.gyr[k];
       s.accMps2[k] = r.acc[k];
       s.magUt[k] = recording.hasMag ? r.mag[k] : 0.0;
-      s.magCalUt[k] = recording.hasMagCal && std::isfinite(r.magCal[k]) ? r.magCal[k] : 0.0;
+      s.magCalUt[k] = recording.hasMagCal ? r.magCal[k] : std::nan("");
     }
     if (recording.hasTruth && allFinite(r.truth)) {
       truthZupToYup(r.truth, s.truth);

@@ -12,6 +12,8 @@
 #ifndef VRDUINO_SIM_RECORDING_H
 #define VRDUINO_SIM_RECORDING_H
 
+#include <cmath>
+
 #include <string>
 #include <vector>
 
@@ -25,7 +27,9 @@ struct RecordedSample {
   double gyrDps[3] = {0, 0, 0};   // measured angular rate, sensor axes, deg/s, bias not removed
   double accMps2[3] = {0, 0, 0};  // measured specific force, sensor axes, m/s²
   double magUt[3] = {0, 0, 0};    // measured magnetic field, sensor axes, µT (0 when the recording has none)
-  double magCalUt[3] = {0, 0, 0};  // the same without the board's iron and noise (a perfect calibration), µT
+  // The calibrated field, µT: generated, the field without the board's iron and noise (what a
+  // perfect calibration gives); read, the magcal_*_uT columns. NaN when unknown (none in use, no columns).
+  double magCalUt[3] = {NAN, NAN, NAN};
   double truth[4] = {1, 0, 0, 0};  // true orientation sensor→world (y-up), w x y z; NaN = unknown
   bool scored = true;              // part of the scored (movement) phase
 };
@@ -47,8 +51,8 @@ void truthZupToYup(const double qZup[4], double qYup[4]);
 // A recording to write with vrrec::writeRecording / writeRecordingFile: the first comment is
 // "source: <source>; sample rate <rateHz> Hz; truth maps sensor axes to an ENU z-up world ...",
 // columns t_s, gyr, acc, with withMag the mag_*_uT columns (sensor axes, µT, as the board measures
-// it) and magcal_*_uT (magCalUt: what a perfect calibration of the board gives), truth (z-up; NaN
-// when any component is unknown), scored.
+// it) and, when some sample has a calibrated field, magcal_*_uT (magCalUt; nan where unknown),
+// truth (z-up; NaN when any component is unknown), scored.
 // Values are rounded to the precision of the files: t to 1 µs, gyr and acc to 1e-5, mag to 1e-3,
 // truth to 1e-7 (far below the sensor's resolution; short rows: a minute at 1 kHz is about 6 MB).
 vrrec::Recording toRecording(const std::vector<RecordedSample>& samples, double rateHz,
@@ -57,7 +61,8 @@ vrrec::Recording toRecording(const std::vector<RecordedSample>& samples, double 
 // The samples of a recording read with vrrec::readRecording / parseRecording: timeS from the first
 // sample's time, truth changed to the y-up world (NaN when the recording has none or it is
 // unknown), scored true for every sample when the recording has no scored column, magUt from the
-// mag_*_uT columns (0 without them; recording.hasMag says which). The rate is
+// mag_*_uT columns (0 without them; recording.hasMag says which), magCalUt from magcal_*_uT (NaN
+// where unknown or without them). The rate is
 // recording.sampleRateHz().
 std::vector<RecordedSample> fromRecording(const vrrec::Recording& recording);
 

@@ -50,3 +50,17 @@ add_test(NAME synth_eval_ideal_follows_truth COMMAND ${CMAKE_COMMAND} -DTOOL=$<T
                                                      -DJSON_CHECK=ON -DJSON_GYRO_INCLINATION_BELOW=0.5
                                                      -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
 set_tests_properties(synth_eval_ideal_follows_truth PROPERTIES FIXTURES_REQUIRED synth_recording_ideal)
+# --mag: the raw field (the board's iron) and beside it the calibrated one, which recommended-9d
+# reads: over a minute of head motion it holds the heading to below 1° RMS (the 6D tracker: 1.35°).
+set(synth_mag ${CMAKE_CURRENT_BINARY_DIR}/synth_test_mag.csv)
+add_test(NAME synth_write_mag COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-synth> -DEXPECT_RC=0
+                                      "-DARGS=--out|${synth_mag}|--duration|60|--rate|200|--mag"
+                                      -DFILE_CHECK=${synth_mag}
+                                      "-DFILE_REGEX=\nt_s,gyr_x_dps,gyr_y_dps,gyr_z_dps,acc_x_mps2,acc_y_mps2,acc_z_mps2,mag_x_uT,mag_y_uT,mag_z_uT,magcal_x_uT,magcal_y_uT,magcal_z_uT,truth_w"
+                                      -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
+set_tests_properties(synth_write_mag PROPERTIES FIXTURES_SETUP synth_recording_mag)
+add_test(NAME synth_eval_9d_holds_heading COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-eval> -DEXPECT_RC=0
+                                                  "-DARGS=--quiet|--filter|recommended-9d|${synth_mag}"
+                                                  "-DSTDOUT_REGEX=\nrecommended-9d +[0-9.]+ +[0-9.]+ +0\\.[0-9]+ "
+                                                  -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
+set_tests_properties(synth_eval_9d_holds_heading PROPERTIES FIXTURES_REQUIRED synth_recording_mag)

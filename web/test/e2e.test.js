@@ -129,7 +129,11 @@ test('visualizer: twins follow the streamed quaternions, buttons change the mode
       : magStatus.includes(`magnetometer ${state}: ${Number(norm).toFixed(2)} µT, dip ${Number(dip).toFixed(2)}°`);
   });
   assert.ok(shown, `status "${magStatus}" shows one of the board's lines ${magLines.slice(-3).join(' | ')}`);
-  if (useSim) assert.match(magStatus, /magnetometer uncalibrated: \d+\.\d\d µT, dip -?\d+\.\d\d°/);
+  if (useSim) {
+    assert.match(magStatus, /magnetometer uncalibrated: \d+\.\d\d µT, dip -?\d+\.\d\d° \(heading from the gyro only; send m to calibrate\)/);
+  } else {
+    assert.match(magStatus, /magnetometer: none \(heading from the gyro only\)/);
+  }
   const threedAck = tap.next((m) => m === '# mode: 2 THREED', 20000, 'THREED acknowledged');
   await page.click('button[data-cmd="2"]');
   await threedAck;

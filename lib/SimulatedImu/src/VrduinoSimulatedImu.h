@@ -17,6 +17,7 @@
 #include <stdint.h>
 
 #include "VrduinoClock.h"
+#include "VrduinoImuDevice.h"
 #include "VrduinoImuSource.h"
 #include "VrduinoScalar.h"
 
@@ -78,5 +79,11 @@ class SimulatedImu : public ImuSource {
   uint32_t delivered_ = 0;
   uint32_t skipped_ = 0;
 };
+
+// The simulated IMU as the sketch's ImuDevice (simulateImu = true), with the recording's ranges,
+// so that the head tracker's saturation limits are those of the recorded sensor.
+inline ImuSourceDevice simulatedImuDevice(SimulatedImu& imu) {
+  return ImuSourceDevice(imu, imu.accRangeMps2(), imu.gyrRangeDps());
+}
 
 #endif
