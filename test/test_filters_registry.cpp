@@ -248,6 +248,45 @@ TEST(RecommendedFilter, NineDReadsTheMagnetometerColumnsAndIsThe6DTrackerWithout
   EXPECT_NEAR(w9[1], 0.0f, 1e-3f);   // level as before
 }
 
+TEST(RecommendedFilter, NineDSaysWhenItRanAs6D) {
+  const vrfilters::FilterInfo* six = vrfilters::findFilter("recommended");
+  const vrfilters::FilterInfo* nine = vrfilters::findFilter("recommended-9d");
+  if (six == nullptr || nine == nullptr) GTEST_SKIP() << "lib/HeadTracker not built";
+  // Level and still, the field's horizontal part along sensor +x (as in the test above).
+  vrrec::Recording rec;
+  rec.hasMag = true;
+  for (int i = 0; i < 1000; ++i) {
+    vrrec::RecordingSample s;
+    s.t = 0.005 * i;
+    s.acc[1] = 9.81;
+    s.mag[0] = 25.0;
+    s.mag[1] = -43.3;
+    rec.samples.push_back(s);
+  }
+  const std::vector<Quaternion> q6 = vrfilters::runFilter(*six, {}, rec);
+  const auto same = [&](const std::vector<Quaternion>& q) {
+    for (std::size_t i = 0; i < q6.size(); ++i)
+      for (int k = 0; k < 4; ++k)
+        if (q6[i].q[k] != q[i].q[k]) return false;
+    return true;
+  };
+  std::string note = "x";
+  // BROAD's kind: mag_*_uT calibrated by the IMU's maker; used, nothing to say.
+  EXPECT_FALSE(same(vrfilters::runFilter(*nine, {}, rec, &note)));
+  EXPECT_EQ(note, "");
+  // A bridge recording from before the magcal columns: the raw field is not used.
+  rec.comments = {"VRduino recording from /dev/ttyACM0, started 2026-12-01T10:00:00.000Z, RAW stream (1000 Hz nominal)"};
+  EXPECT_TRUE(same(vrfilters::runFilter(*nine, {}, rec, &note)));
+  EXPECT_NE(note.find("raw field"), std::string::npos) << note;
+  // magcal columns that are nan throughout: 6D, and said so.
+  rec.hasMagCal = true;
+  EXPECT_TRUE(same(vrfilters::runFilter(*nine, {}, rec, &note)));
+  EXPECT_NE(note.find("nan throughout"), std::string::npos) << note;
+  // The 6D filter never has a note.
+  vrfilters::runFilter(*six, {}, rec, &note);
+  EXPECT_EQ(note, "");
+}
+
 TEST(RecommendedFilter, NineDPrefersTheBoardsCalibratedFieldAndTakesNanAsNoSample) {
   const vrfilters::FilterInfo* six = vrfilters::findFilter("recommended");
   const vrfilters::FilterInfo* nine = vrfilters::findFilter("recommended-9d");

@@ -75,10 +75,11 @@ std::string describeFilters() {
 }
 
 std::vector<Quaternion> runFilter(const FilterInfo& filter, const OptionValues& given,
-                                  const vrrec::Recording& recording) {
+                                  const vrrec::Recording& recording, std::string* note) {
   const OptionValues values = resolveOptions(filter, given);
   std::unique_ptr<Filter> f = filter.create(values);
   f->start(recording);
+  if (note) *note = f->note();
   std::vector<Quaternion> out;
   out.reserve(recording.samples.size());
   for (std::size_t i = 0; i < recording.samples.size(); ++i) {

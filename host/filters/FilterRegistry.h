@@ -43,6 +43,9 @@ class Filter {
   virtual void update(const vrrec::RecordingSample& sample, Scalar deltaT) = 0;
   // The estimate after the latest sample: sensor → y-up world.
   virtual Quaternion orientation() const = 0;
+  // After start(): one sentence for the user when the recording is used otherwise than they may
+  // expect (e.g. a 9D filter running as 6D for want of a calibrated field); empty when none.
+  virtual std::string note() const { return std::string(); }
 };
 
 struct FilterInfo {
@@ -79,9 +82,10 @@ bool isFilterOption(const std::string& name);
 std::string describeFilters();
 
 // Runs a filter over a whole recording: one estimate per sample. deltaT is the difference of
-// consecutive sample times, column t_s (0 for the first sample). Throws std::invalid_argument as resolveOptions does.
+// consecutive sample times, column t_s (0 for the first sample); with note, the filter's note()
+// (empty when it has none). Throws std::invalid_argument as resolveOptions does.
 std::vector<Quaternion> runFilter(const FilterInfo& filter, const OptionValues& given,
-                                  const vrrec::Recording& recording);
+                                  const vrrec::Recording& recording, std::string* note = nullptr);
 
 }  // namespace vrfilters
 

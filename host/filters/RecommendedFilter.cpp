@@ -23,6 +23,9 @@ struct FieldOf {
 };
 using SettingField = FieldOf<HeadTrackerSettings>;
 
+// How the bridge's recorder (web/lib/recorder.js) begins a recording's first comment.
+const char* const kVrduinoRecording = "VRduino recording from ";
+
 const SettingField kFields[] = {
     {"tau_acc_s", "s", "tilt: time constant of the world-frame gravity low-pass in motion", &HeadTrackerSettings::tauAccS, 0.001, 1000.0},
     {"tau_acc_rest_s", "s", "tilt: the same at rest", &HeadTrackerSettings::tauAccRestS, 0.001, 1000.0},
@@ -78,7 +81,23 @@ class RecommendedFilter : public Filter {
     // The board's calibrated field when the recording has it (a VRduino recording: mag_*_uT is the
     // raw field, magcal_*_uT the calibrated one, NaN while the board had no calibration in use).
     useMagCal_ = recording.hasMagCal;
-    if (magRateHz_ > 0.0 && (recording.hasMag || recording.hasMagCal)) {
+    note_.clear();
+    bool field = recording.hasMag || recording.hasMagCal;
+    if (magRateHz_ > 0.0 && field) {
+      if (useMagCal_) {
+        bool any = false;
+        for (const vrrec::RecordingSample& s : recording.samples) any = any || std::isfinite(s.magCal[0]);
+        if (!any) note_ = "its magcal_*_uT columns are nan throughout (the board had no magnetometer calibration in "
+                          "use): no field reached the tracker, which ran as the 6D one";
+      } else if (!recording.comments.empty() && recording.comments.front().rfind(kVrduinoRecording, 0) == 0) {
+        // A VRduino recording from before the magcal columns: mag_*_uT is the board's raw field,
+        // which would turn the heading by the board's iron; 6D instead.
+        field = false;
+        note_ = "a VRduino recording without magcal_*_uT columns: its mag_*_uT columns are the raw field (no "
+                "hard/soft-iron correction), so the tracker ran as the 6D one; record again for the calibrated field";
+      }
+    }
+    if (magRateHz_ > 0.0 && field) {
       // Every k-th sample's field, k from the recording's mean step; the tracker's magnetometer
       // period is k steps.
       const std::size_t n = recording.samples.size();
@@ -111,6 +130,7 @@ class RecommendedFilter : public Filter {
   }
 
   Quaternion orientation() const override { return tracker_.orientation(); }
+  std::string note() const override { return note_; }
 
  private:
   HeadTrackerSettings settings_;
@@ -120,6 +140,7 @@ class RecommendedFilter : public Filter {
   std::size_t magEvery_ = 0;    // 9D: the field of every magEvery_-th sample is used
   std::size_t sinceMag_ = 0;
   bool useMagCal_ = false;      // the field comes from the magcal_*_uT columns
+  std::string note_;
 };
 
 FilterInfo makeInfo(bool nineD) {

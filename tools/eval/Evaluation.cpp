@@ -46,7 +46,9 @@ TrialEvaluation evaluateTrial(const std::string& path, const std::vector<FilterR
       std::fprintf(progress, "[trial %zu/%zu] %s: %s\n", index + 1, count, trial.name.c_str(), run.label.c_str());
       std::fflush(progress);
     }
-    vrmetric::TrialResult r = scoreEstimates(rec, vrfilters::runFilter(*run.info, run.values, rec));
+    std::string note;
+    vrmetric::TrialResult r = scoreEstimates(rec, vrfilters::runFilter(*run.info, run.values, rec, &note));
+    trial.notes.push_back(note);
     if (!keepSeries) r.series = vrmetric::ErrorSeries();
     trial.results.push_back(std::move(r));
   }

@@ -31,6 +31,7 @@ struct TrialEvaluation {
   std::string path;
   Motion motion;
   std::vector<vrmetric::TrialResult> results;  // one per filter, in the order of the runs
+  std::vector<std::string> notes;              // the filters' notes (Filter::note), "" for none
   double seconds = 0.0;                        // wall time spent on this trial
 };
 

@@ -268,6 +268,12 @@ int run(int argc, char** argv) {
   const std::vector<std::string> files = collectFiles(inputs);
   const vreval::Evaluation ev =
       vreval::evaluate(files, runs, threads, !plotPath.empty(), quiet ? nullptr : stderr, resampleHz);
+  // The filters' notes (a 9D filter that ran as 6D, ...): on stderr, even with --quiet, since they
+  // say what the figures mean.
+  for (const vreval::TrialEvaluation& t : ev.trials)
+    for (std::size_t i = 0; i < t.notes.size() && i < ev.runs.size(); ++i)
+      if (!t.notes[i].empty())
+        std::fprintf(stderr, "vrduino-eval: note: %s, %s: %s\n", t.name.c_str(), ev.runs[i].label.c_str(), t.notes[i].c_str());
   if (json) {
     vreval::writeJsonReport(std::cout, ev);
   } else {

@@ -19,6 +19,11 @@ vrduino_tool_test(replay_9d_options vrduino-replay 0 "-DARGS=--filter|recommende
                   -DSTDOUT_LINES=301)
 vrduino_tool_test(replay_9d_bad_option vrduino-replay 2 "-DARGS=--filter|recommended-9d|--mag_dip_tolerance_deg|200|${recordings}/turn_tilted.csv"
                   "-DSTDERR_REGEX=--mag_dip_tolerance_deg")
+vrduino_tool_test(replay_9d_raw_field_note vrduino-replay 0 "-DARGS=--filter|recommended-9d|${recordings}/vrduino_raw_mag_only.csv"
+                  "-DSTDERR_REGEX=vrduino_raw_mag_only\\.csv: recommended-9d: a VRduino recording without magcal_\\*_uT columns.*ran as the 6D one"
+                  -DSTDOUT_LINES=101)
+vrduino_tool_test(eval_9d_raw_field_note vrduino-eval 0 "-DARGS=--quiet|--filter|recommended-9d|${recordings}/vrduino_raw_mag_only.csv"
+                  "-DSTDERR_REGEX=vrduino-eval: note: vrduino_raw_mag_only, recommended-9d: a VRduino recording without magcal")
 vrduino_tool_test(replay_default_filter vrduino-replay 0 "-DARGS=${recordings}/turn_tilted.csv" -DSTDOUT_LINES=301)
 vrduino_tool_test(replay_missing_file vrduino-replay 1 "-DARGS=${recordings}/no_such_file.csv"
                   "-DSTDERR_REGEX=no_such_file\\.csv: cannot open")

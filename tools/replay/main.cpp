@@ -65,7 +65,9 @@ int run(int argc, char** argv) {
     throw UsageError(e.what());
   }
   const vrrec::Recording rec = vrrec::readRecording(input);
-  const std::vector<Quaternion> q = vrfilters::runFilter(*filter, given, rec);
+  std::string note;
+  const std::vector<Quaternion> q = vrfilters::runFilter(*filter, given, rec, &note);
+  if (!note.empty()) std::fprintf(stderr, "vrduino-replay: %s: %s: %s\n", input.c_str(), filter->name.c_str(), note.c_str());
   std::string out;
   out.reserve(rec.samples.size() * 56 + 16);
   out += "t_s,w,x,y,z\n";
