@@ -16,7 +16,7 @@
 namespace {
 
 const double kPi = 3.14159265358979323846;
-const double kDeg = 180.0 / kPi;
+using hostmath::kDegPerRad;
 const double kGravity = 9.81;
 double D(Scalar v) { return static_cast<double>(v); }
 
@@ -32,7 +32,7 @@ Quatd fromAngleAxisDeg(double angleDeg, double x, double y, double z) {
 }
 Quatd fromTracker(const Quaternion& q) { return {q.q[0], q.q[1], q.q[2], q.q[3]}; }
 
-double angleDeg(const Quatd& e) { return 2.0 * std::acos(std::min(1.0, std::fabs(e.w))) * kDeg; }
+double angleDeg(const Quatd& e) { return 2.0 * std::acos(std::min(1.0, std::fabs(e.w))) * kDegPerRad; }
 
 // Angle between the estimated and the true up direction seen from the sensor: the tilt error.
 double tiltErrorDeg(const Quaternion& estimate, const Quatd& truth) {
@@ -175,7 +175,7 @@ TEST(HeadTracker, LearnsAnInjectedGyrBiasAtRestQuickly) {
   const Quaternion before = tracker.orientation();
   board.rest(tracker, 30.0);
   const Quatd change = multiply(fromTracker(tracker.orientation()), conjugate(fromTracker(before)));
-  EXPECT_LT(2.0 * std::fabs(std::atan2(change.y, change.w)) * kDeg, 0.05);
+  EXPECT_LT(2.0 * std::fabs(std::atan2(change.y, change.w)) * kDegPerRad, 0.05);
 }
 
 // A board lying on a vibrating desk (2 m/s² at 40 Hz, no rotation) with an uncalibrated gyro: the
@@ -381,7 +381,7 @@ TEST(HeadTracker, DegenerateInputNeverGivesNaN) {
   const double up[3] = {0.5, 9.7, -1.0};
   double upWorld[3];
   rotate(fromTracker(tracker.orientation()), up, upWorld);
-  EXPECT_NEAR(std::atan2(std::hypot(upWorld[0], upWorld[2]), upWorld[1]) * kDeg, 0.0, 0.05);
+  EXPECT_NEAR(std::atan2(std::hypot(upWorld[0], upWorld[2]), upWorld[1]) * kDegPerRad, 0.0, 0.05);
 }
 
 TEST(HeadTracker, SetGyrBiasIsUsedAndKeptByReset) {

@@ -14,7 +14,7 @@
 namespace {
 
 const double kPi = 3.14159265358979323846;
-const double kDeg = 180.0 / kPi;
+using hostmath::kDegPerRad;
 
 using hostmath::conjugate;
 using hostmath::multiply;
@@ -24,7 +24,7 @@ using hostmath::rotate;
 // Angle of the rotation between estimate and truth (tilt and heading), degrees.
 double totalErrorDeg(const Quaternion& estimate, const Quatd& truth) {
   const Quatd e = multiply(Quatd{estimate.q[0], estimate.q[1], estimate.q[2], estimate.q[3]}, conjugate(truth));
-  return 2.0 * std::acos(std::min(1.0, std::fabs(e.w))) * kDeg;
+  return 2.0 * std::acos(std::min(1.0, std::fabs(e.w))) * kDegPerRad;
 }
 
 // A board whose gyro has a sensitivity error: it reads (I + E)⁻¹·(true rate) (+ noise), so the
@@ -50,7 +50,7 @@ class Board {
   void step(HeadTracker& tracker, const double rateDps[3]) {
     const double r = std::sqrt(rateDps[0] * rateDps[0] + rateDps[1] * rateDps[1] + rateDps[2] * rateDps[2]);
     if (r > 0) {
-      const double h = 0.5 * r * dt / kDeg, s = std::sin(h) / r;
+      const double h = 0.5 * r * dt / kDegPerRad, s = std::sin(h) / r;
       truth = multiply(truth, Quatd{std::cos(h), rateDps[0] * s, rateDps[1] * s, rateDps[2] * s});
     }
     t += dt;

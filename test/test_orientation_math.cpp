@@ -19,7 +19,7 @@ const float kNaN = std::numeric_limits<float>::quiet_NaN();
 const float kInf = std::numeric_limits<float>::infinity();
 const float kEps = std::numeric_limits<float>::epsilon();
 const float kG = 9.81f;
-const double kDeg = 3.14159265358979323846 / 180.0;
+const double kRadPerDeg = 3.14159265358979323846 / 180.0;
 
 // The accelerometer reading of a board at rest with orientation R (sensor → world).
 void gravityReading(const Eigen::Matrix3d& R, float acc[3]) {
@@ -27,8 +27,8 @@ void gravityReading(const Eigen::Matrix3d& R, float acc[3]) {
   for (int i = 0; i < 3; ++i) acc[i] = static_cast<float>(a(i));
 }
 
-Eigen::Matrix3d rx(double deg) { return Eigen::AngleAxisd(deg * kDeg, Eigen::Vector3d::UnitX()).toRotationMatrix(); }
-Eigen::Matrix3d rz(double deg) { return Eigen::AngleAxisd(deg * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
+Eigen::Matrix3d rx(double deg) { return Eigen::AngleAxisd(deg * kRadPerDeg, Eigen::Vector3d::UnitX()).toRotationMatrix(); }
+Eigen::Matrix3d rz(double deg) { return Eigen::AngleAxisd(deg * kRadPerDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
 
 void expectSame(const Quaternion& a, const Quaternion& b) {
   for (int i = 0; i < 4; ++i) EXPECT_EQ(a.q[i], b.q[i]) << "component " << i;
@@ -75,8 +75,8 @@ TEST(FlatlandRollGyr, BadInputReturnsPrev) {
 TEST(FlatlandRollAcc, RecoversTheRollAngleOverTheWholeCircle) {
   for (double theta = -179.0; theta <= 180.0; theta += 7.0) {
     for (float scale : {0.01f, 1.0f, 3.0f}) {
-      const float acc[3] = {static_cast<float>(double(scale * kG) * std::sin(theta * kDeg)),
-                            static_cast<float>(double(scale * kG) * std::cos(theta * kDeg)), -4.0f};
+      const float acc[3] = {static_cast<float>(double(scale * kG) * std::sin(theta * kRadPerDeg)),
+                            static_cast<float>(double(scale * kG) * std::cos(theta * kRadPerDeg)), -4.0f};
       EXPECT_NEAR(computeFlatlandRollAcc(acc), theta, 1e-4) << "theta " << theta << " scale " << scale;
     }
   }
@@ -226,7 +226,7 @@ TEST(QuaternionGyr, OneStepIsTheBodyFrameRotation) {
     const float dtf = static_cast<float>(dt);
     const Eigen::Quaterniond start(q.q[0], q.q[1], q.q[2], q.q[3]);
     const Eigen::Vector3d omega(gyr[0], gyr[1], gyr[2]);
-    const double angle = omega.norm() * double(dtf) * kDeg;
+    const double angle = omega.norm() * double(dtf) * kRadPerDeg;
     const Eigen::Quaterniond expected = (start * Eigen::Quaterniond(Eigen::AngleAxisd(angle, omega.normalized()))).normalized();
     updateQuaternionGyr(q, gyr, dtf);
     ASSERT_NEAR(q.length(), 1.0f, 4.0f * kEps);

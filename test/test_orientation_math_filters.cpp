@@ -17,10 +17,10 @@ namespace {
 const float kNaN = std::numeric_limits<float>::quiet_NaN();
 const double kEps = std::numeric_limits<float>::epsilon();
 const float kG = 9.81f;
-const double kDeg = 3.14159265358979323846 / 180.0;
+const double kRadPerDeg = 3.14159265358979323846 / 180.0;
 
 Eigen::Quaterniond axisAngle(double deg, const Eigen::Vector3d& axis) {
-  return Eigen::Quaterniond(Eigen::AngleAxisd(deg * kDeg, axis.normalized()));
+  return Eigen::Quaterniond(Eigen::AngleAxisd(deg * kRadPerDeg, axis.normalized()));
 }
 Eigen::Quaterniond toEigen(const Quaternion& q) { return Eigen::Quaterniond(q.q[0], q.q[1], q.q[2], q.q[3]); }
 Quaternion fromEigen(const Eigen::Quaterniond& e) {
@@ -33,14 +33,14 @@ void toFloat3(const Eigen::Vector3d& v, float out[3]) {
 
 // Angle in degrees between two rotations (0 when equal; q and −q are the same rotation).
 double rotationDistanceDeg(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
-  return a.angularDistance(b) / kDeg;
+  return a.angularDistance(b) / kRadPerDeg;
 }
 
 // Tilt error of an estimate: the angle (degrees) between the accelerometer reading rotated into
 // the world by q and the world's up axis. Computed in double from the float estimate.
 double tiltErrorDeg(const Quaternion& q, const float acc[3]) {
   const Eigen::Vector3d a = toEigen(q).normalized() * Eigen::Vector3d(acc[0], acc[1], acc[2]);
-  return std::atan2(std::hypot(a.x(), a.z()), a.y()) / kDeg;
+  return std::atan2(std::hypot(a.x(), a.z()), a.y()) / kRadPerDeg;
 }
 
 // The gravity reading of a board at rest in orientation r (sensor → world).
@@ -85,7 +85,7 @@ TEST(QuaternionGyrIntegration, ConstantRateMatchesClosedForm) {
       updateQuaternionGyr(q, gyr, dt);
       if (n % 100 != 0) continue;
       const Eigen::Quaterniond expected = start * axisAngle(omega.norm() * n * double(dt), omega);
-      ASSERT_LE(rotationDistanceDeg(toEigen(q), expected) * kDeg, n * 8.0 * kEps) << "case " << c << " step " << n;
+      ASSERT_LE(rotationDistanceDeg(toEigen(q), expected) * kRadPerDeg, n * 8.0 * kEps) << "case " << c << " step " << n;
     }
   }
 }
@@ -124,8 +124,8 @@ TEST(FlatlandCompFilter, TracksAConsistentRotationThroughTheSeam) {
   float comp = 0.0f;
   for (int n = 1; n <= 1000; ++n) {  // 10 s = 1200° = 3⅓ turns
     const double truth = double(rate) * double(dt) * n;
-    const float acc[3] = {static_cast<float>(double(kG) * std::sin(truth * kDeg)),
-                          static_cast<float>(double(kG) * std::cos(truth * kDeg)), 0.0f};
+    const float acc[3] = {static_cast<float>(double(kG) * std::sin(truth * kRadPerDeg)),
+                          static_cast<float>(double(kG) * std::cos(truth * kRadPerDeg)), 0.0f};
     comp = computeFlatlandRollComp(comp, gyr, computeFlatlandRollAcc(acc), dt, 0.9f);
     ASSERT_NEAR(comp, truth, 0.01) << "step " << n;
   }
@@ -137,7 +137,7 @@ TEST(FlatlandCompFilter, TracksAConsistentRotationThroughTheSeam) {
 TEST(FlatlandCompFilter, StaysPutUnderYaw) {
   const double roll = 25.0, rate = 90.0;
   float gyr[3], acc[3];
-  const Eigen::Matrix3d rz = Eigen::AngleAxisd(roll * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d rz = Eigen::AngleAxisd(roll * kRadPerDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   toFloat3(rz.transpose() * Eigen::Vector3d(0.0, rate, 0.0), gyr);
   toFloat3(rz.transpose() * Eigen::Vector3d(0.0, double(kG), 0.0), acc);
   float rollGyr = 25.0f, rollComp = 25.0f;
@@ -206,7 +206,7 @@ TEST(QuaternionCompFilter, CorrectionDoesNotChangeHeading) {
     rng.unitQuaternion4(qt);
     const Eigen::Quaterniond truth(qt[0], qt[1], qt[2], qt[3]);
     const double heading = rng.uniform(0.0, 360.0);
-    const Eigen::Vector3d horizontal(std::cos(heading * kDeg), 0.0, std::sin(heading * kDeg));
+    const Eigen::Vector3d horizontal(std::cos(heading * kRadPerDeg), 0.0, std::sin(heading * kRadPerDeg));
     const Eigen::Quaterniond start = axisAngle(rng.uniform(1.0, 60.0), horizontal) * truth;
     float acc[3];
     gravityReading(truth, acc);
@@ -248,7 +248,7 @@ TEST(QuaternionCompFilter, LevelBoardUnderYawEqualsGyrOnly) {
     updateQuaternionGyr(gyro, gyr, 0.01f);
   }
   for (int k = 0; k < 4; ++k) EXPECT_NEAR(comp.q[k], gyro.q[k], 8.0 * kEps);
-  EXPECT_NEAR(toEigen(comp).angularDistance(axisAngle(-300.0, Eigen::Vector3d::UnitY())) / kDeg, 0.0, 1e-3);
+  EXPECT_NEAR(toEigen(comp).angularDistance(axisAngle(-300.0, Eigen::Vector3d::UnitY())) / kRadPerDeg, 0.0, 1e-3);
 }
 
 // A constant body rate with alpha = 1 (no correction) integrates exactly like updateQuaternionGyr.

@@ -22,7 +22,7 @@
 namespace {
 
 const double kPi = 3.14159265358979323846;
-const double kDeg = kPi / 180.0;
+const double kRadPerDeg = kPi / 180.0;
 
 Eigen::Matrix3d rot(double rad, const Eigen::Vector3d& axis) { return Eigen::AngleAxisd(rad, axis).toRotationMatrix(); }
 Eigen::Matrix3d toMatrix(const Quaternion& q) {
@@ -55,8 +55,8 @@ TEST(GyrIntegrationTheory, QuaternionIntegrationMatchesTheComposition) {
   Quaternion q;
   Eigen::Matrix3d composed = Eigen::Matrix3d::Identity();
   for (const auto& w : kOmega) {
-    const float gyrDps[3] = {static_cast<float>(w[0] / kDeg), static_cast<float>(w[1] / kDeg),
-                             static_cast<float>(w[2] / kDeg)};
+    const float gyrDps[3] = {static_cast<float>(w[0] / kRadPerDeg), static_cast<float>(w[1] / kRadPerDeg),
+                             static_cast<float>(w[2] / kRadPerDeg)};
     updateQuaternionGyr(q, gyrDps, static_cast<float>(kDt));
     const Eigen::Vector3d omega(w[0], w[1], w[2]);
     composed = composed * rot(omega.norm() * kDt, omega.normalized());
@@ -77,16 +77,16 @@ TEST(GyrIntegrationTheory, IntegratingTheAnglesSeparatelyDoesNot) {
   Quaternion q;
   for (int t = 0; t < 4; ++t) {
     for (int axis = 0; axis < 3; ++axis) {
-      const float rateOnZ[3] = {0.0f, 0.0f, static_cast<float>(kOmega[t][axis] / kDeg)};
+      const float rateOnZ[3] = {0.0f, 0.0f, static_cast<float>(kOmega[t][axis] / kRadPerDeg)};
       theta[axis] = computeFlatlandRollGyr(theta[axis], rateOnZ, static_cast<float>(kDt));
     }
-    const float gyrDps[3] = {static_cast<float>(kOmega[t][0] / kDeg), static_cast<float>(kOmega[t][1] / kDeg),
-                             static_cast<float>(kOmega[t][2] / kDeg)};
+    const float gyrDps[3] = {static_cast<float>(kOmega[t][0] / kRadPerDeg), static_cast<float>(kOmega[t][1] / kRadPerDeg),
+                             static_cast<float>(kOmega[t][2] / kRadPerDeg)};
     updateQuaternionGyr(q, gyrDps, static_cast<float>(kDt));
 
-    const Eigen::Matrix3d naive = rot(-double(theta[2]) * kDeg, Eigen::Vector3d::UnitZ()) *
-                                  rot(-double(theta[0]) * kDeg, Eigen::Vector3d::UnitX()) *
-                                  rot(-double(theta[1]) * kDeg, Eigen::Vector3d::UnitY());
+    const Eigen::Matrix3d naive = rot(-double(theta[2]) * kRadPerDeg, Eigen::Vector3d::UnitZ()) *
+                                  rot(-double(theta[0]) * kRadPerDeg, Eigen::Vector3d::UnitX()) *
+                                  rot(-double(theta[1]) * kRadPerDeg, Eigen::Vector3d::UnitY());
     const double mismatch = maxAbsDiff(naive, toMatrix(q).transpose());
     if (t < 2) {
       // After one or two steps the angles happen to compose in the order the formula assumes
@@ -101,11 +101,11 @@ TEST(GyrIntegrationTheory, IntegratingTheAnglesSeparatelyDoesNot) {
   EXPECT_NEAR(theta[1], -90.0f, 1e-4f);
   EXPECT_NEAR(theta[2], 0.0f, 1e-4f);
 
-  const Eigen::Matrix3d naive = rot(-double(theta[2]) * kDeg, Eigen::Vector3d::UnitZ()) *
-                                rot(-double(theta[0]) * kDeg, Eigen::Vector3d::UnitX()) *
-                                rot(-double(theta[1]) * kDeg, Eigen::Vector3d::UnitY());
+  const Eigen::Matrix3d naive = rot(-double(theta[2]) * kRadPerDeg, Eigen::Vector3d::UnitZ()) *
+                                rot(-double(theta[0]) * kRadPerDeg, Eigen::Vector3d::UnitX()) *
+                                rot(-double(theta[1]) * kRadPerDeg, Eigen::Vector3d::UnitY());
   // Not the identity (the true answer): it still turns the board by a large angle.
-  const double angle = Eigen::AngleAxisd(naive).angle() / kDeg;
+  const double angle = Eigen::AngleAxisd(naive).angle() / kRadPerDeg;
   EXPECT_GT(angle, 90.0);
   EXPECT_GE(maxAbsDiff(naive, Eigen::Matrix3d::Identity()), 0.9);
 }
@@ -134,15 +134,15 @@ TEST(GyrIntegrationTheory, WorkedNumbersOfDocsTheory) {
   Eigen::Matrix3d composed = Eigen::Matrix3d::Identity();
   for (int t = 0; t < 4; ++t) {
     const Eigen::Vector3d omega(kOmega[t][0], kOmega[t][1], kOmega[t][2]);
-    EXPECT_NEAR(omega.norm() * kDt / kDeg, 90.0, 1e-12) << "step " << t + 1;
+    EXPECT_NEAR(omega.norm() * kDt / kRadPerDeg, 90.0, 1e-12) << "step " << t + 1;
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(omega.normalized()[i], axis[t][i], 1e-15) << "step " << t + 1;
     composed = composed * rot(omega.norm() * kDt, omega.normalized());
     for (int i = 0; i < 3; ++i) {
-      th[i] += kDt * kOmega[t][i] / kDeg;
+      th[i] += kDt * kOmega[t][i] / kRadPerDeg;
       EXPECT_NEAR(th[i], theta[t][i], 1e-12) << "θ(" << t + 1 << ")[" << i << "]";
     }
-    const Eigen::Matrix3d r = rot(-th[2] * kDeg, Eigen::Vector3d::UnitZ()) * rot(-th[0] * kDeg, Eigen::Vector3d::UnitX()) *
-                              rot(-th[1] * kDeg, Eigen::Vector3d::UnitY());
+    const Eigen::Matrix3d r = rot(-th[2] * kRadPerDeg, Eigen::Vector3d::UnitZ()) * rot(-th[0] * kRadPerDeg, Eigen::Vector3d::UnitX()) *
+                              rot(-th[1] * kRadPerDeg, Eigen::Vector3d::UnitY());
     for (int k = 0; k < 9; ++k) {
       EXPECT_NEAR(r(k / 3, k % 3), naive[t][k], 1e-12) << "R(" << t + 1 << ") entry " << k;
       EXPECT_NEAR(composed(k / 3, k % 3), truth[t][k], 1e-12) << "truth " << t + 1 << " entry " << k;
@@ -151,7 +151,7 @@ TEST(GyrIntegrationTheory, WorkedNumbersOfDocsTheory) {
   // R(4) is a turn of 120° about (−1, 1, −1)/√3, not the identity of (ii).
   const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> m4 = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(naive[3]);
   const Eigen::AngleAxisd r4{Eigen::Matrix3d(m4)};
-  EXPECT_NEAR(r4.angle() / kDeg, 120.0, 1e-9);
+  EXPECT_NEAR(r4.angle() / kRadPerDeg, 120.0, 1e-9);
   EXPECT_NEAR(r4.axis().x(), -1.0 / std::sqrt(3.0), 1e-9);
   EXPECT_NEAR(r4.axis().y(), 1.0 / std::sqrt(3.0), 1e-9);
   EXPECT_NEAR(r4.axis().z(), -1.0 / std::sqrt(3.0), 1e-9);
