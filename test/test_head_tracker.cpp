@@ -15,7 +15,6 @@
 
 namespace {
 
-const double kPi = 3.14159265358979323846;
 using hostmath::kDegPerRad;
 const double kGravity = 9.81;
 double D(Scalar v) { return static_cast<double>(v); }

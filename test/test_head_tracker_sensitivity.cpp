@@ -13,7 +13,6 @@
 
 namespace {
 
-const double kPi = 3.14159265358979323846;
 using hostmath::kDegPerRad;
 
 using hostmath::conjugate;
