@@ -36,6 +36,30 @@ vrrec::Recording constantRecording(std::size_t n, const double gyr[3], const dou
   return r;
 }
 
+// 5 s at 200 Hz of a level board at rest whose field's horizontal part points along sensor +x
+// (the mag_*_uT values; hasMag is left false), so a 9D filter turns +x to north, world -z.
+vrrec::Recording levelInFieldAlongX() {
+  vrrec::Recording rec;
+  for (int i = 0; i < 1000; ++i) {
+    vrrec::RecordingSample s;
+    s.t = 0.005 * i;
+    s.acc[1] = 9.81;
+    s.mag[0] = 25.0;
+    s.mag[1] = -43.3;
+    rec.samples.push_back(s);
+  }
+  return rec;
+}
+
+// True when two runs gave bit-identical estimates.
+bool identical(const std::vector<Quaternion>& a, const std::vector<Quaternion>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (int k = 0; k < 4; ++k)
+      if (a[i].q[k] != b[i].q[k]) return false;
+  return true;
+}
+
 TEST(FilterRegistry, ListsTheFiltersWithSaneOptions) {
   ASSERT_NE(vrfilters::findFilter("gyro"), nullptr);
   ASSERT_NE(vrfilters::findFilter("comp"), nullptr);
@@ -222,21 +246,9 @@ TEST(RecommendedFilter, NineDReadsTheMagnetometerColumnsAndIsThe6DTrackerWithout
   const vrfilters::FilterInfo* six = vrfilters::findFilter("recommended");
   const vrfilters::FilterInfo* nine = vrfilters::findFilter("recommended-9d");
   if (six == nullptr || nine == nullptr) GTEST_SKIP() << "lib/HeadTracker not built";
-  // Level and still for 5 s at 200 Hz; the field's horizontal part points along sensor +x, so a 9D
-  // filter turns the world so that +x (its north) is world -z.
-  vrrec::Recording rec;
-  for (int i = 0; i < 1000; ++i) {
-    vrrec::RecordingSample s;
-    s.t = 0.005 * i;
-    s.acc[1] = 9.81;
-    s.mag[0] = 25.0;
-    s.mag[1] = -43.3;
-    rec.samples.push_back(s);
-  }
+  vrrec::Recording rec = levelInFieldAlongX();
   const std::vector<Quaternion> q6 = vrfilters::runFilter(*six, {}, rec);
-  const std::vector<Quaternion> q9NoMag = vrfilters::runFilter(*nine, {}, rec);  // hasMag false
-  for (std::size_t i = 0; i < q6.size(); ++i)
-    for (int k = 0; k < 4; ++k) ASSERT_EQ(q6[i].q[k], q9NoMag[i].q[k]) << i;
+  ASSERT_TRUE(identical(q6, vrfilters::runFilter(*nine, {}, rec)));  // hasMag false: the 6D tracker
   rec.hasMag = true;
   const std::vector<Quaternion> q9 = vrfilters::runFilter(*nine, {}, rec);
   const float x[3] = {1.0f, 0.0f, 0.0f};
@@ -252,24 +264,10 @@ TEST(RecommendedFilter, NineDSaysWhenItRanAs6D) {
   const vrfilters::FilterInfo* six = vrfilters::findFilter("recommended");
   const vrfilters::FilterInfo* nine = vrfilters::findFilter("recommended-9d");
   if (six == nullptr || nine == nullptr) GTEST_SKIP() << "lib/HeadTracker not built";
-  // Level and still, the field's horizontal part along sensor +x (as in the test above).
-  vrrec::Recording rec;
+  vrrec::Recording rec = levelInFieldAlongX();
   rec.hasMag = true;
-  for (int i = 0; i < 1000; ++i) {
-    vrrec::RecordingSample s;
-    s.t = 0.005 * i;
-    s.acc[1] = 9.81;
-    s.mag[0] = 25.0;
-    s.mag[1] = -43.3;
-    rec.samples.push_back(s);
-  }
   const std::vector<Quaternion> q6 = vrfilters::runFilter(*six, {}, rec);
-  const auto same = [&](const std::vector<Quaternion>& q) {
-    for (std::size_t i = 0; i < q6.size(); ++i)
-      for (int k = 0; k < 4; ++k)
-        if (q6[i].q[k] != q[i].q[k]) return false;
-    return true;
-  };
+  const auto same = [&](const std::vector<Quaternion>& q) { return identical(q6, q); };
   std::string note = "x";
   // BROAD's kind: mag_*_uT calibrated by the IMU's maker; used, nothing to say.
   EXPECT_FALSE(same(vrfilters::runFilter(*nine, {}, rec, &note)));
@@ -293,18 +291,12 @@ TEST(RecommendedFilter, NineDPrefersTheBoardsCalibratedFieldAndTakesNanAsNoSampl
   if (six == nullptr || nine == nullptr) GTEST_SKIP() << "lib/HeadTracker not built";
   // Level and still for 5 s at 200 Hz, as a VRduino records it: mag_*_uT the raw field, whose
   // horizontal part points along sensor +z (hard iron), magcal_*_uT the calibrated one, along +x.
-  vrrec::Recording rec;
+  vrrec::Recording rec = levelInFieldAlongX();
   rec.hasMag = rec.hasMagCal = true;
-  for (int i = 0; i < 1000; ++i) {
-    vrrec::RecordingSample s;
-    s.t = 0.005 * i;
-    s.acc[1] = 9.81;
-    s.mag[1] = -43.3;
+  for (vrrec::RecordingSample& s : rec.samples) {
+    for (int k = 0; k < 3; ++k) s.magCal[k] = s.mag[k];  // calibrated: along +x
+    s.mag[0] = 0.0;  // raw: along +z
     s.mag[2] = 25.0;
-    s.magCal[0] = 25.0;
-    s.magCal[1] = -43.3;
-    s.magCal[2] = 0.0;
-    rec.samples.push_back(s);
   }
   const float x[3] = {1.0f, 0.0f, 0.0f};
   float w[3];
@@ -313,10 +305,7 @@ TEST(RecommendedFilter, NineDPrefersTheBoardsCalibratedFieldAndTakesNanAsNoSampl
   // The board had no calibration in use (nan): no field at all, the 6D tracker.
   for (auto& s : rec.samples)
     for (double& v : s.magCal) v = std::nan("");
-  const std::vector<Quaternion> q6 = vrfilters::runFilter(*six, {}, rec);
-  const std::vector<Quaternion> q9 = vrfilters::runFilter(*nine, {}, rec);
-  for (std::size_t i = 0; i < q6.size(); ++i)
-    for (int k = 0; k < 4; ++k) ASSERT_EQ(q6[i].q[k], q9[i].q[k]) << i;
+  ASSERT_TRUE(identical(vrfilters::runFilter(*six, {}, rec), vrfilters::runFilter(*nine, {}, rec)));
 }
 
 }  // namespace
