@@ -63,8 +63,7 @@ export class BridgeConnection {
     } else if (m.type === 'close') {
       this.open = false;
       this.board = 'unknown';
-      this.magInfo = null;  // the next board may be another one
-      this.boardReadRate = undefined;
+      this.forgetBoard();
     } else if (m.type === 'lines') {
       this.pulling = false;
       this.workerDropped = m.dropped;
@@ -84,7 +83,7 @@ export class BridgeConnection {
       if (parsed.text.startsWith('bridge: ')) {
         for (const m of parsed.text.matchAll(/(\w+)=(\S+)/g)) this.bridgeStatus[m[1]] = m[2];
         if (this.bridgeStatus.board) {
-          if (this.bridgeStatus.board !== 'connected') { this.magInfo = null; this.boardReadRate = undefined; }
+          if (this.bridgeStatus.board !== 'connected') this.forgetBoard();
           this.board = this.bridgeStatus.board;
         }
       } else {
@@ -110,6 +109,12 @@ export class BridgeConnection {
       if (p.boardUs.length > p.capacity) { p.boardUs.shift(); p.arrivalMs.shift(); p.handledMs.shift(); }
     }
     this.onLine(parsed, arrivalMs);
+  }
+
+  /** Forgets what INFO said about the board: the next board may be another one. */
+  forgetBoard() {
+    this.magInfo = null;
+    this.boardReadRate = undefined;
   }
 
   /** Sends one protocol command byte to the board (others are not sent). */
