@@ -289,15 +289,18 @@ class Parser {
                             " (a header line must name t_s, gyr_x/y/z_dps and acc_x/y/z_mps2)");
       }
     }
-    const int mag = seen[static_cast<int>(Slot::kMag)][0] + seen[static_cast<int>(Slot::kMag)][1] +
-                    seen[static_cast<int>(Slot::kMag)][2];
+    // How many of a group's columns the header names.
+    const auto named = [&seen](Slot slot, int axes) {
+      int n = 0;
+      for (int a = 0; a < axes; ++a) n += seen[static_cast<int>(slot)][a];
+      return n;
+    };
+    const int mag = named(Slot::kMag, 3);
     if (mag != 0 && mag != 3) fail(lineNo, 1, "incomplete magnetometer columns: need all of mag_x_uT, mag_y_uT, mag_z_uT");
-    const int magCal = seen[static_cast<int>(Slot::kMagCal)][0] + seen[static_cast<int>(Slot::kMagCal)][1] +
-                       seen[static_cast<int>(Slot::kMagCal)][2];
+    const int magCal = named(Slot::kMagCal, 3);
     if (magCal != 0 && magCal != 3)
       fail(lineNo, 1, "incomplete calibrated magnetometer columns: need all of magcal_x_uT, magcal_y_uT, magcal_z_uT");
-    int truth = 0;
-    for (int a = 0; a < 4; ++a) truth += seen[static_cast<int>(Slot::kTruth)][a];
+    const int truth = named(Slot::kTruth, 4);
     if (truth != 0 && truth != 4) fail(lineNo, 1, "incomplete truth columns: need all of truth_w, truth_x, truth_y, truth_z");
     rec.hasMag = mag == 3;
     rec.hasMagCal = magCal == 3;
