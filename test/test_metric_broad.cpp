@@ -144,6 +144,20 @@ TEST(HostMath, TiltIsTheAngleBetweenTheTurnedUpAndUp) {
   }
 }
 
+TEST(HostMath, AngleIsTheRotationAngle) {
+  for (double a : {0.0, 1e-7, 0.5, 30.0, 90.0, 179.0, 180.0 - 1e-6, 180.0}) {
+    const Quatd q = axisAngle(a, 0.36, -0.48, 0.8);
+    EXPECT_NEAR(hostmath::angleDeg(q), a, 1e-9) << a;
+    EXPECT_NEAR(hostmath::angleDeg(Quatd{-3 * q.w, -3 * q.x, -3 * q.y, -3 * q.z}), a, 1e-9) << a;  // −q, not unit
+  }
+  // A turn by 200° is the turn by 160° the other way.
+  EXPECT_NEAR(hostmath::angleDeg(axisAngle(200.0, 1, 0, 0)), 160.0, 1e-9);
+  // For an error estimate ⊗ truth⁻¹: the angle between them, which for a pure tilt is the tilt.
+  const Quatd truth = axisAngle(40.0, 0, 1, 0), estimate = vrmetric::multiply(axisAngle(3.0, 1, 0, 0), truth);
+  EXPECT_NEAR(hostmath::angleDeg(vrmetric::multiply(estimate, hostmath::conjugate(truth))), 3.0, 1e-9);
+  EXPECT_NEAR(hostmath::tiltDeg(vrmetric::multiply(estimate, hostmath::conjugate(truth))), 3.0, 1e-9);
+}
+
 TEST(BroadMetric, RmsOfAVaryingTilt) {
   // Tilt alternating 3° and 4° (about different horizontal axes): RMS = sqrt((9 + 16) / 2).
   const Trial tr = tumblingTrial(400);

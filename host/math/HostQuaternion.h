@@ -68,6 +68,13 @@ inline double tiltDeg(const Quatd& q) {
   return 2.0 * std::atan2(std::sqrt(q.x * q.x + q.z * q.z), std::sqrt(q.w * q.w + q.y * q.y)) * kDegPerRad;
 }
 
+// The angle of the rotation q, degrees, in [0, 180]: 2·atan2(|(x, y, z)|, |w|), so q and −q give the
+// same, q need not be unit, and it stays exact near 0° and 180° (where acos of w loses digits). For
+// an error estimate ⊗ truth⁻¹ it is the total error, tilt and heading together.
+inline double angleDeg(const Quatd& q) {
+  return 2.0 * std::atan2(std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z), std::fabs(q.w)) * kDegPerRad;
+}
+
 // The w, x, y, z array of the recordings' truth columns and of lib/Quaternion's q[4].
 inline Quatd fromArray(const double q[4]) { return Quatd{q[0], q[1], q[2], q[3]}; }
 inline void toArray(const Quatd& q, double out[4]) {

@@ -58,6 +58,7 @@ target_compile_definitions(vrduino-sim-flat PRIVATE VRDUINO_SIM_FLAT=1)
 
 # ctest vrduino_sim_stream: the simulator end to end over stdio (--fast) and a pty; see the file.
 add_executable(sim_stream_check test/sim_stream_check.cpp)
+target_link_libraries(sim_stream_check PRIVATE vr_math)
 vrduino_warnings(sim_stream_check)
 set_target_properties(sim_stream_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 add_test(NAME vrduino_sim_stream

@@ -28,6 +28,8 @@
 #include <string>
 #include <vector>
 
+#include "HostQuaternion.h"
+
 namespace {
 
 int failures = 0;
@@ -193,11 +195,7 @@ bool dataLine(SimProcess& sim, std::string& line) {
   return false;
 }
 
-double quatAngleDeg(const std::vector<double>& q) {
-  const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  const double w = std::fmin(1.0, std::fabs(q[0]) / n);
-  return 2.0 * std::acos(w) * 57.29577951308232;
-}
+double quatAngleDeg(const std::vector<double>& q) { return hostmath::angleDeg(hostmath::Quatd{q[0], q[1], q[2], q[3]}); }
 
 void checkModes(const std::string& exe) {
   std::fprintf(stderr, "-- synthetic motion, --fast: every mode's lines\n");
