@@ -1,6 +1,8 @@
-// HeadTracker on synthetic motion with known truth: level start, convergence with the time
-// constant, turns, gyro bias at rest and in motion, rejection of linear acceleration and taps,
-// sample-rate independence, and degenerate input.
+// HeadTracker on synthetic motion with known truth: level start (also after reset), convergence with
+// the time constant, turns (also fast tumbling and long steps), gyro bias at rest and in motion, the
+// rest threshold, rejection of linear acceleration, taps and accelerometer samples outside the
+// magnitude tolerance, the recovery after a gyro saturation, sample-rate independence, and degenerate
+// input.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -93,6 +95,22 @@ TEST(HeadTracker, StartsLevelFromTheFirstAccelerometerSample) {
   Board board(285.714);
   board.truth = fromAngleAxisDeg(35.0, 1.0, 0.0, 0.4);  // tilted by 35°
   EXPECT_FALSE(tracker.initialised());
+  const double zero[3] = {0, 0, 0};
+  board.step(tracker, zero);
+  EXPECT_TRUE(tracker.initialised());
+  EXPECT_LT(tiltErrorDeg(tracker.orientation(), board.truth), 0.01);
+}
+
+TEST(HeadTracker, ResetStartsAgainLevelFromTheNextAccelerometerSample) {
+  // After reset() the tracker forgets its orientation and, as at power-on, takes the tilt of the
+  // next accelerometer sample at once (not through the 2 s tilt filter from level).
+  HeadTracker tracker;
+  Board board(1000.0);
+  board.rest(tracker, 1.0);
+  EXPECT_TRUE(tracker.initialised());
+  tracker.reset();
+  EXPECT_FALSE(tracker.initialised());
+  board.truth = fromAngleAxisDeg(40.0, 0.3, 0.0, 1.0);  // tilted by 40° while the tracker was reset
   const double zero[3] = {0, 0, 0};
   board.step(tracker, zero);
   EXPECT_TRUE(tracker.initialised());
@@ -296,6 +314,90 @@ TEST(HeadTracker, IgnoresSaturatedAccelerometerSamples) {
   const Scalar strong[3] = {0.5f * s.accSaturationMps2, 9.81f, 0.0f};
   for (int i = 0; i < 2000; ++i) tracker.update(gyr, strong, 0.001f);
   EXPECT_GT(tiltErrorDeg(tracker.orientation(), Quatd()), 1.0);
+}
+
+TEST(HeadTracker, IgnoresAccelerometerSamplesOutsideTheMagnitudeTolerance) {
+  // With a tolerance of 1 m/s² around g (8.81 to 10.81 m/s²), a steady sideways force of 7 m/s² on
+  // top of gravity (|a| = 12.05 m/s²) is not gravity and leaves the tilt alone; 6 m/s² sideways with
+  // a vertical 5 m/s² (|a| = 7.81 m/s²) neither. Inside the tolerance (3 m/s² sideways, |a| =
+  // 10.26 m/s²) the force tilts the estimate towards atan(3/9.81) = 17°, by over 1° in 4 s.
+  HeadTrackerSettings s;
+  s.accMagnitudeToleranceMps2 = 1.0f;
+  HeadTracker tracker(s);
+  const Scalar gyr[3] = {0.0f, 0.0f, 0.0f}, level[3] = {0.0f, 9.81f, 0.0f};
+  for (int i = 0; i < 1000; ++i) tracker.update(gyr, level, 0.001f);
+  const Scalar heavy[3] = {7.0f, 9.81f, 0.0f}, light[3] = {6.0f, 5.0f, 0.0f};
+  for (int i = 0; i < 4000; ++i) tracker.update(gyr, heavy, 0.001f);
+  EXPECT_LT(tiltErrorDeg(tracker.orientation(), Quatd()), 1e-3) << "|a| above g + tol";
+  for (int i = 0; i < 4000; ++i) tracker.update(gyr, light, 0.001f);
+  EXPECT_LT(tiltErrorDeg(tracker.orientation(), Quatd()), 1e-3) << "|a| below g - tol";
+  const Scalar inside[3] = {3.0f, 9.81f, 0.0f};
+  for (int i = 0; i < 4000; ++i) tracker.update(gyr, inside, 0.001f);
+  EXPECT_GT(tiltErrorDeg(tracker.orientation(), Quatd()), 1.0) << "|a| within the tolerance is used";
+}
+
+TEST(HeadTracker, RelearnsTheTiltQuicklyAfterAGyrSaturation) {
+  // 20 ms at 2100 °/s on x and −2100 °/s on z, beyond the gyro's range (both clipped to ±1990 °/s):
+  // about the horizontal axis (1, 0, −1) the tracker turns 56.3° where the board turned 59.4°, a tilt
+  // error of 3.1°. For recoveryS (1 s) the tilt filter then
+  // has the time constant tauAccRecoveryS (0.3 s); its two stages leave (1 + t/τ)·exp(−t/τ) of the
+  // error, 15 % after 1 s (with the normal tauAccS of 2 s it would be 91 %).
+  HeadTrackerSettings s;
+  HeadTracker tracker(s);
+  Board board(1000.0);
+  board.rest(tracker, 2.0 * D(s.tauAccS));  // past the start-up ramp
+  const double spin[3] = {2100.0, 0.0, -2100.0};
+  for (int i = 0; i < 20; ++i) board.step(tracker, spin);
+  const double before = tiltErrorDeg(tracker.orientation(), board.truth);
+  EXPECT_NEAR(before, 3.1, 0.3);
+  board.rest(tracker, D(s.recoveryS));
+  EXPECT_LT(tiltErrorDeg(tracker.orientation(), board.truth), 0.3 * before);
+  // Then the recovery is over and the filter slow again: a 0.4 s push of 3 m/s² sideways (the raw
+  // accelerometer leans by 17°) moves the estimate by 17°·(1 − (1 + t/τ)·exp(−t/τ)) = 0.5° with τ =
+  // 2 s; with the recovery's 0.3 s it would be 6.5°.
+  board.rest(tracker, 1.0);
+  const double zero[3] = {0, 0, 0}, push[3] = {3.0, 0.0, 0.0};
+  const double settled = tiltErrorDeg(tracker.orientation(), board.truth);
+  double worst = 0;
+  for (int i = 0; i < 400; ++i) {
+    board.step(tracker, zero, push);
+    worst = std::max(worst, tiltErrorDeg(tracker.orientation(), board.truth));
+  }
+  EXPECT_LT(worst - settled, 1.0);
+}
+
+TEST(HeadTracker, KeepsTheTiltWhileTumblingFast) {
+  // 300 °/s for 8 s about the horizontal sensor axis (1, 0, 1)/√2: the accelerometer samples of a
+  // 10 ms block were measured up to 2.7° of turn before its end, so their mean lags the end of the
+  // block by 1.35°, which the tilt filter would follow (with the block mean taken as it is, the tilt
+  // error reaches 3.4° here). The tracker turns the mean to the block's end; what is left is second
+  // order, Θ²/12 of g (0.002°).
+  HeadTracker tracker;
+  Board board(1000.0);
+  board.rest(tracker, 2.0);
+  const double spin[3] = {212.13, 0.0, 212.13};
+  double worst = 0;
+  for (int i = 0; i < 8000; ++i) {
+    board.step(tracker, spin);
+    worst = std::max(worst, tiltErrorDeg(tracker.orientation(), board.truth));
+  }
+  EXPECT_LT(worst, 0.3);
+}
+
+// The rest test on the gyro compares the rms deviation of the rate, all three axes together, with
+// restGyrThresholdDps (2 °/s): white noise of 0.8 °/s rms per axis (1.4 °/s together) is rest, 1.6 °/s
+// per axis (2.8 °/s together) is not.
+bool gyrAtRestWithNoise(double gyrNoiseDps) {
+  HeadTracker tracker;
+  Board board(1000.0, 17);
+  board.gyrNoiseDps = gyrNoiseDps;
+  board.rest(tracker, 5.0);
+  return tracker.gyrAtRest() && tracker.atRest();
+}
+
+TEST(HeadTracker, RestMeansGyrNoiseBelowTheThreshold) {
+  EXPECT_TRUE(gyrAtRestWithNoise(0.8));
+  EXPECT_FALSE(gyrAtRestWithNoise(1.6));
 }
 
 // Runs the same motion (turns, a bias, a push) at a given rate; returns the final orientation
@@ -546,4 +648,18 @@ TEST(HeadTracker, LongTimeStepsIntegrateAConstantRateToThirdOrder) {
     for (int i = 0; i < n; ++i) board.step(tracker, spin);
     EXPECT_LT(angleDeg(multiply(fromTracker(tracker.orientation()), conjugate(board.truth))), 0.05) << rateHz << " Hz";
   }
+}
+
+TEST(HeadTracker, LongTimeStepsIntegrateAnObliqueTurnFromATiltedStart) {
+  // The same third-order step for a turn about an axis with parts on all three sensor axes, from a
+  // start tilted by 30° about an axis with x and z parts: every term of the quaternion product
+  // counts. 606 °/s for 2 s at 95 Hz.
+  HeadTracker tracker;
+  Board board(95.0);
+  board.truth = fromAngleAxisDeg(30.0, 1.0, 0.0, 0.5);
+  board.rest(tracker, 3.0);
+  const double spin[3] = {350.0, 350.0, 350.0};
+  const int n = static_cast<int>(std::lround(2.0 / board.dt));
+  for (int i = 0; i < n; ++i) board.step(tracker, spin);
+  EXPECT_LT(angleDeg(multiply(fromTracker(tracker.orientation()), conjugate(board.truth))), 0.05);
 }
