@@ -195,6 +195,61 @@ TEST(HeadTracker, LearnsAnInjectedGyrBiasAtRestQuickly) {
   EXPECT_LT(2.0 * std::fabs(std::atan2(change.y, change.w)) * kDegPerRad, 0.05);
 }
 
+TEST(HeadTracker, AtRestTheGyrBiasIsTheLowPassAtOnceThenTheMeanOverTauBiasRestS) {
+  // When the rest is detected the bias is the rest detector's low-pass of the gyro at once (restTauS,
+  // 0.5 s of samples: 0.5 °/s rms of noise leaves about 0.02 °/s, where one 10 ms block would leave
+  // 0.16 °/s). Then it is the running mean of the rest, its memory growing to tauBiasRestS (10 s): a
+  // step of 0.3 °/s in the rate (the gyro warming) has moved it by 1 − exp(−1 s/10 s) = 10 % one
+  // second later and by 95 % after 3·tauBiasRestS.
+  HeadTrackerSettings s;
+  HeadTracker tracker(s);
+  Board board(1000.0, 19);
+  board.gyrNoiseDps = 0.5;
+  const double bias[3] = {0.6, -0.8, 0.4};
+  for (int i = 0; i < 3; ++i) board.biasDps[i] = bias[i];
+  const double zero[3] = {0, 0, 0};
+  int steps = 0;
+  while (!tracker.gyrAtRest() && steps < 5000) {
+    board.step(tracker, zero);
+    ++steps;
+  }
+  ASSERT_TRUE(tracker.gyrAtRest());
+  Scalar b[3];
+  tracker.gyrBias(b);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(b[i], bias[i], 0.06) << "axis " << i << " at the rest verdict";
+  board.rest(tracker, 30.0);
+  tracker.gyrBias(b);
+  const double before = D(b[1]);
+  board.biasDps[1] += 0.3;
+  board.rest(tracker, 1.0);
+  tracker.gyrBias(b);
+  const double moved = (D(b[1]) - before) / 0.3;
+  EXPECT_GT(moved, 0.05);
+  EXPECT_LT(moved, 0.15) << "the memory is tauBiasRestS, not shorter";
+  board.rest(tracker, 3.0 * D(s.tauBiasRestS) - 1.0);
+  tracker.gyrBias(b);
+  EXPECT_GT((D(b[1]) - before) / 0.3, 0.9);
+}
+
+TEST(HeadTracker, ASetGyrBiasIsReplacedByTheNextRest) {
+  // setGyrBias() (e.g. a bias from the last session) has no rest behind it: if it is wrong, the rest
+  // the board is in replaces it at the next block by the low-pass of the gyro (0.5 °/s rms of noise
+  // leaves about 0.02 °/s in it, 0.16 °/s in the mean of one block), however long the rest had been.
+  HeadTracker tracker;
+  Board board(1000.0, 23);
+  board.gyrNoiseDps = 0.5;
+  const double bias[3] = {0.6, -0.8, 0.4};
+  for (int i = 0; i < 3; ++i) board.biasDps[i] = bias[i];
+  board.rest(tracker, 20.0);
+  ASSERT_TRUE(tracker.gyrAtRest());
+  const Scalar wrong[3] = {-1.0f, 1.0f, 2.0f};
+  tracker.setGyrBias(wrong);
+  board.rest(tracker, 0.01);  // one block
+  Scalar b[3];
+  tracker.gyrBias(b);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(b[i], bias[i], 0.06) << "axis " << i;
+}
+
 // A board lying on a vibrating desk (2 m/s² at 40 Hz, no rotation) with an uncalibrated gyro: the
 // gyro bias is learnt all the same, because the rest test for the bias smooths the accelerometer
 // first; compared raw (restAccSmoothingS = 0, VQF's rule) the vibration hides the rest for good.
