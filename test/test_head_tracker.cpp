@@ -286,6 +286,33 @@ TEST(HeadTracker, LearnsTheGyrBiasOnAVibratingDesk) {
   EXPECT_FALSE(gyrAtRest);
 }
 
+TEST(HeadTracker, TheBiasRestIsNeverLaterThanTheRestAfterATurn) {
+  // gyrAtRest() is atRest() or more (it smooths the accelerometer first, so that vibration does not
+  // hide a rest): after turns of 10° to 90° and at rest in between, whenever the board is at rest the
+  // bias is being learnt. The smoothing starts afresh from the first still block after each turn, so
+  // it does not carry the accelerometer of the old orientation into the new rest.
+  HeadTracker tracker;
+  Board board(1000.0, 29);
+  board.gyrNoiseDps = 0.1;
+  board.accNoiseMps2 = 0.05;
+  board.rest(tracker, 5.0);
+  const double zero[3] = {0, 0, 0};
+  int restSamples = 0, violations = 0;
+  for (double deg : {10.0, 45.0, 90.0, -60.0}) {
+    const double turn[3] = {deg, 0.3 * deg, 0.0};
+    for (int i = 0; i < 1000; ++i) board.step(tracker, turn);
+    for (int i = 0; i < 5000; ++i) {
+      board.step(tracker, zero);
+      if (tracker.atRest()) {
+        ++restSamples;
+        if (!tracker.gyrAtRest()) ++violations;
+      }
+    }
+  }
+  EXPECT_GT(restSamples, 4 * 2000);  // at rest for most of each 5 s rest
+  EXPECT_EQ(violations, 0);
+}
+
 TEST(HeadTracker, LearnsAnInjectedGyrBiasInMotionSlowly) {
   HeadTrackerSettings s;
   s.tauBiasMotionS = 20.0;    // on (off by default since the cross-validation)
