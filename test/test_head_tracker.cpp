@@ -345,6 +345,27 @@ TEST(HeadTracker, LearnsAnInjectedGyrBiasInMotionSlowly) {
   EXPECT_LT(biasError(), 0.1 * initial);
 }
 
+TEST(HeadTracker, TheBiasLearntInMotionStaysWithinTheClip) {
+  // A gyro bias of 8 °/s on x, beyond biasClipDps (5 °/s), learnt in motion: the estimate goes to
+  // the clip and no further (the rest detector refuses a rest beyond it too).
+  HeadTrackerSettings s;
+  s.tauBiasMotionS = 20.0;
+  HeadTracker tracker(s);
+  Board board(285.714, 5);
+  board.biasDps[0] = 8.0;
+  const int n = static_cast<int>(8.0 * D(s.tauBiasMotionS) / board.dt);
+  double largest = 0;
+  for (int i = 0; i < n; ++i) {
+    const double t = board.t;
+    const double rate[3] = {40.0 * std::sin(0.7 * t), 35.0 * std::sin(0.45 * t + 1.0), 30.0 * std::cos(0.3 * t)};
+    board.step(tracker, rate);
+    Scalar b[3];
+    tracker.gyrBias(b);
+    largest = std::max(largest, D(b[0]));
+  }
+  EXPECT_EQ(largest, D(s.biasClipDps));
+}
+
 TEST(HeadTracker, RejectsALinearAccelerationBurst) {
   // A 0.4 s push of 6 m/s² sideways, then the braking; the raw accelerometer leans by 31°.
   HeadTracker tracker;
