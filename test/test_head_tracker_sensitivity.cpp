@@ -1,7 +1,7 @@
 // HeadTracker's online estimation of the gyro's common scale error (GyrSensitivityEstimator) on
-// synthetic motion with a known injected error: it converges to it, removes the heading drift it
-// causes, does not move at rest or wander with little motion, respects its clamp, applies a set
-// matrix, and never produces NaN.
+// synthetic motion with a known injected error: it converges to it (within its time constant, with
+// little overshoot), removes the heading drift it causes, does not move at rest or wander with
+// little motion, respects its clamp, applies a set matrix, and never produces NaN.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -120,6 +120,25 @@ TEST(HeadTrackerSensitivity, ConvergesToAnInjectedScaleError) {
   EXPECT_LT(early, 0.5 * kScale);  // learns with its time constant, not at once
   for (int i = 0; i < 9; ++i)       // then the scale on the diagonal, nothing off it
     EXPECT_NEAR(static_cast<double>(e[i]), kInjected[i], 0.1 * kScale) << "element " << i;
+}
+
+TEST(HeadTrackerSensitivity, ReachesTheScaleErrorWithinItsTimeConstantAndOvershootsLittle) {
+  // Each block steps the estimate by T/τ of the error the tilt corrections show, normalised by the
+  // regressor's power: in head-like tumbling it gets to the injected 1.5 % within one τ. The tilt
+  // filter (τ = 2 s) delays the corrections it learns from, so it overshoots somewhat (about 15 %
+  // here); twice the step, or a wrong regressor, overshoots by a third and more, or is far short.
+  const double tau = 10.0;
+  HeadTracker tracker(withTau(tau));
+  Board board(285.714);
+  board.setError(kInjected);
+  board.rest(tracker, 3.0);
+  board.tumble(tracker, tau);
+  for (int k = 0; k < 5; ++k) {
+    const double fraction = static_cast<double>(tracker.gyrSensitivityError()[4]) / kScale;
+    EXPECT_GT(fraction, 0.8) << "after " << 1.0 + 0.5 * k << " τ";
+    EXPECT_LT(fraction, 1.25) << "after " << 1.0 + 0.5 * k << " τ";
+    board.tumble(tracker, 0.5 * tau);
+  }
 }
 
 TEST(HeadTrackerSensitivity, ConvergesFromAboveAndBelow) {
