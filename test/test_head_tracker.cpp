@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstring>
 #include <functional>
+#include <new>
 #include <vector>
 
 #include "VrduinoHeadTracker.h"
@@ -734,6 +735,26 @@ TEST(HeadTrackerState, SnapshotRestoreAndContinueIsBitIdenticalIn9D) {
   HeadTracker partial(settings);
   partial.setState(without);
   EXPECT_NE(runFrom(partial, rec, snapshotAt), first);
+}
+
+// The constructor sets every part of the state: a tracker built in memory filled with a pattern
+// (0x7F bytes: the float 3.4e38) gives, over the whole recording (rest, motion, a gyro saturation),
+// bit for bit what one built in zeroed memory gives.
+TEST(HeadTrackerState, TheConstructorLeavesNothingUnset) {
+  HeadTrackerSettings settings;
+  settings.tauBiasMotionS = 20.0f;
+  const std::vector<StateSample> rec = stateRecording();
+  std::vector<std::uint32_t> runs[2];
+  for (int pattern = 0; pattern < 2; ++pattern) {
+    alignas(HeadTracker) unsigned char memory[sizeof(HeadTracker)];
+    std::memset(memory, pattern ? 0x7F : 0x00, sizeof memory);
+    HeadTracker* tracker = new (memory) HeadTracker(settings);
+    for (int i = 0; i < 9; ++i) EXPECT_EQ(tracker->gyrSensitivityError()[i], 0.0f) << "element " << i;
+    runs[pattern] = runFrom(*tracker, rec, 0);
+    tracker->~HeadTracker();
+  }
+  ASSERT_FALSE(runs[0].empty());
+  EXPECT_EQ(runs[1], runs[0]);
 }
 
 }  // namespace
