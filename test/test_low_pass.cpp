@@ -15,7 +15,7 @@ namespace {
 double D(Scalar v) { return static_cast<double>(v); }
 
 TEST(LowPassGain, IsOneMinusExpOfMinusDtOverTau) {
-  for (double x : {1e-4, 0.01, 0.1, 0.5, 1.0, 2.0, 10.0}) {
+  for (double x : {1e-4, 0.01, 0.1, 0.5, 1.0, 1.5, 2.0, 10.0}) {
     const Scalar k = lowPassGain(static_cast<Scalar>(x), 1.0f);
     const double exact = 1.0 - std::exp(-x);
     const double relative = x < 0.1 ? 1e-4 : (x <= 0.5 ? 0.007 : (x <= 1.0 ? 0.055 : 0.03));
