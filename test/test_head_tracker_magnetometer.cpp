@@ -2,7 +2,8 @@
 // synthetic motion with known truth from host/sim (SyntheticMotion + the MPU-9250 sensor model), and
 // a magnetic field written here: the Earth's field (50 µT, dip 60°, north = world −z), sensor
 // noise, and scripted disturbances (a dipole magnet carried towards the board, a new place, a
-// magnet fixed on the board). 1 kHz gyro/accelerometer, the field every 10th sample (100 Hz).
+// magnet fixed on the board); for the turn a new field needs, a level board yawed by a set angle.
+// 1 kHz gyro/accelerometer, the field every 10th sample (100 Hz).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -406,6 +407,39 @@ TEST(HeadTrackerMagnetometer, DoesNotAcceptAMagnetFixedOnTheTurningBoard) {
   // (docs/head-tracker.md, "9D"; the app's fit check notices a gross misfit).
   EXPECT_LT(maxHeadingErrorDeg(nine, 40.0, sc.durationS), 8.0);
   EXPECT_GT(maxHeadingErrorDeg(run(sc, trusting()), 40.0, sc.durationS), 20.0);
+}
+
+// A level board at 1 kHz (perfect sensors) that turns about the vertical by yawDeg, at 10 °/s, from
+// 12 s on, in a new field (40 µT, dip 45°) that replaces the Earth's at 10 s; the new fields accepted
+// by 60 s.
+unsigned newFieldsAfterAYaw(double yawDeg) {
+  HeadTracker tracker(nineD());
+  const Scalar acc[3] = {0.0f, 9.81f, 0.0f};
+  double yawRad = 0.0;
+  for (int i = 0; i < 60000; ++i) {
+    const double t = i / kRateHz;
+    const double rateDps = (t >= 12.0 && yawRad * 180.0 / kPi < yawDeg) ? 10.0 : 0.0;
+    yawRad += rateDps * kPi / 180.0 / kRateHz;
+    const Scalar gyr[3] = {0.0f, static_cast<Scalar>(rateDps), 0.0f};
+    tracker.update(gyr, acc, i == 0 ? 0.0f : 0.001f);
+    if (i % kMagEvery == 0) {
+      const Quatd truth{std::cos(0.5 * yawRad), 0.0, std::sin(0.5 * yawRad), 0.0};
+      const Vec m = rotateInverse(truth, t < 10.0 ? earthField(50.0, 60.0) : earthField(40.0, 45.0, 25.0));
+      const Scalar mag[3] = {static_cast<Scalar>(m.x), static_cast<Scalar>(m.y), static_cast<Scalar>(m.z)};
+      tracker.updateMagnetometer(mag);
+    }
+  }
+  return tracker.magneticHeading().detector().acceptedNewFields();
+}
+
+TEST(HeadTrackerMagnetometer, ANewFieldNeedsATurnOfNewFieldMinTurnDeg) {
+  // The turn is measured by the angle the field's direction sweeps in sensor axes: for a yaw ψ and a
+  // dip δ it is acos(sin²δ + cos²δ·cos ψ). With δ = 45°, a yaw of 20° sweeps 14°, less than
+  // newFieldMinTurnDeg (20°): the field could be a magnet on the board and is not accepted; a yaw of
+  // 45° sweeps 31°: accepted (once), after newFieldS (20 s) of steadiness.
+  ASSERT_EQ(nineD().magnetic.newFieldMinTurnDeg, 20.0f);
+  EXPECT_EQ(newFieldsAfterAYaw(20.0), 0u);
+  EXPECT_EQ(newFieldsAfterAYaw(45.0), 1u);
 }
 
 TEST(HeadTrackerMagnetometer, BadInputIsIgnored) {
