@@ -1,12 +1,15 @@
-// HeadTracker on synthetic motion with known truth: level start, convergence with the time
-// constant, turns, gyro bias at rest and in motion, rejection of linear acceleration and taps,
-// sample-rate independence, and degenerate input.
+// HeadTracker on synthetic motion with known truth: level start (also after reset), convergence with
+// the time constant, turns (also fast tumbling and long steps), gyro bias at rest and in motion, the
+// rest threshold, rejection of linear acceleration, taps and accelerometer samples outside the
+// magnitude tolerance, the recovery after a gyro saturation, sample-rate independence, and degenerate
+// input.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <functional>
+#include <new>
 #include <vector>
 
 #include "VrduinoHeadTracker.h"
@@ -99,6 +102,22 @@ TEST(HeadTracker, StartsLevelFromTheFirstAccelerometerSample) {
   EXPECT_LT(tiltErrorDeg(tracker.orientation(), board.truth), 0.01);
 }
 
+TEST(HeadTracker, ResetStartsAgainLevelFromTheNextAccelerometerSample) {
+  // After reset() the tracker forgets its orientation and, as at power-on, takes the tilt of the
+  // next accelerometer sample at once (not through the 2 s tilt filter from level).
+  HeadTracker tracker;
+  Board board(1000.0);
+  board.rest(tracker, 1.0);
+  EXPECT_TRUE(tracker.initialised());
+  tracker.reset();
+  EXPECT_FALSE(tracker.initialised());
+  board.truth = fromAngleAxisDeg(40.0, 0.3, 0.0, 1.0);  // tilted by 40° while the tracker was reset
+  const double zero[3] = {0, 0, 0};
+  board.step(tracker, zero);
+  EXPECT_TRUE(tracker.initialised());
+  EXPECT_LT(tiltErrorDeg(tracker.orientation(), board.truth), 0.01);
+}
+
 TEST(HeadTracker, ConvergesFromAWrongTiltWithItsTimeConstant) {
   // The board is tilted by 20° without the gyro seeing it (as after a wrong start). The tilt
   // error of the two-stage world-frame low-pass decays as e0 (1 + t/τ) exp(−t/τ).
@@ -177,6 +196,61 @@ TEST(HeadTracker, LearnsAnInjectedGyrBiasAtRestQuickly) {
   EXPECT_LT(2.0 * std::fabs(std::atan2(change.y, change.w)) * kDegPerRad, 0.05);
 }
 
+TEST(HeadTracker, AtRestTheGyrBiasIsTheLowPassAtOnceThenTheMeanOverTauBiasRestS) {
+  // When the rest is detected the bias is the rest detector's low-pass of the gyro at once (restTauS,
+  // 0.5 s of samples: 0.5 °/s rms of noise leaves about 0.02 °/s, where one 10 ms block would leave
+  // 0.16 °/s). Then it is the running mean of the rest, its memory growing to tauBiasRestS (10 s): a
+  // step of 0.3 °/s in the rate (the gyro warming) has moved it by 1 − exp(−1 s/10 s) = 10 % one
+  // second later and by 95 % after 3·tauBiasRestS.
+  HeadTrackerSettings s;
+  HeadTracker tracker(s);
+  Board board(1000.0, 19);
+  board.gyrNoiseDps = 0.5;
+  const double bias[3] = {0.6, -0.8, 0.4};
+  for (int i = 0; i < 3; ++i) board.biasDps[i] = bias[i];
+  const double zero[3] = {0, 0, 0};
+  int steps = 0;
+  while (!tracker.gyrAtRest() && steps < 5000) {
+    board.step(tracker, zero);
+    ++steps;
+  }
+  ASSERT_TRUE(tracker.gyrAtRest());
+  Scalar b[3];
+  tracker.gyrBias(b);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(b[i], bias[i], 0.06) << "axis " << i << " at the rest verdict";
+  board.rest(tracker, 30.0);
+  tracker.gyrBias(b);
+  const double before = D(b[1]);
+  board.biasDps[1] += 0.3;
+  board.rest(tracker, 1.0);
+  tracker.gyrBias(b);
+  const double moved = (D(b[1]) - before) / 0.3;
+  EXPECT_GT(moved, 0.05);
+  EXPECT_LT(moved, 0.15) << "the memory is tauBiasRestS, not shorter";
+  board.rest(tracker, 3.0 * D(s.tauBiasRestS) - 1.0);
+  tracker.gyrBias(b);
+  EXPECT_GT((D(b[1]) - before) / 0.3, 0.9);
+}
+
+TEST(HeadTracker, ASetGyrBiasIsReplacedByTheNextRest) {
+  // setGyrBias() (e.g. a bias from the last session) has no rest behind it: if it is wrong, the rest
+  // the board is in replaces it at the next block by the low-pass of the gyro (0.5 °/s rms of noise
+  // leaves about 0.02 °/s in it, 0.16 °/s in the mean of one block), however long the rest had been.
+  HeadTracker tracker;
+  Board board(1000.0, 23);
+  board.gyrNoiseDps = 0.5;
+  const double bias[3] = {0.6, -0.8, 0.4};
+  for (int i = 0; i < 3; ++i) board.biasDps[i] = bias[i];
+  board.rest(tracker, 20.0);
+  ASSERT_TRUE(tracker.gyrAtRest());
+  const Scalar wrong[3] = {-1.0f, 1.0f, 2.0f};
+  tracker.setGyrBias(wrong);
+  board.rest(tracker, 0.01);  // one block
+  Scalar b[3];
+  tracker.gyrBias(b);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(b[i], bias[i], 0.06) << "axis " << i;
+}
+
 // A board lying on a vibrating desk (2 m/s² at 40 Hz, no rotation) with an uncalibrated gyro: the
 // gyro bias is learnt all the same, because the rest test for the bias smooths the accelerometer
 // first; compared raw (restAccSmoothingS = 0, VQF's rule) the vibration hides the rest for good.
@@ -213,6 +287,33 @@ TEST(HeadTracker, LearnsTheGyrBiasOnAVibratingDesk) {
   EXPECT_FALSE(gyrAtRest);
 }
 
+TEST(HeadTracker, TheBiasRestIsNeverLaterThanTheRestAfterATurn) {
+  // gyrAtRest() is atRest() or more (it smooths the accelerometer first, so that vibration does not
+  // hide a rest): after turns of 10° to 90° and at rest in between, whenever the board is at rest the
+  // bias is being learnt. The smoothing starts afresh from the first still block after each turn, so
+  // it does not carry the accelerometer of the old orientation into the new rest.
+  HeadTracker tracker;
+  Board board(1000.0, 29);
+  board.gyrNoiseDps = 0.1;
+  board.accNoiseMps2 = 0.05;
+  board.rest(tracker, 5.0);
+  const double zero[3] = {0, 0, 0};
+  int restSamples = 0, violations = 0;
+  for (double deg : {10.0, 45.0, 90.0, -60.0}) {
+    const double turn[3] = {deg, 0.3 * deg, 0.0};
+    for (int i = 0; i < 1000; ++i) board.step(tracker, turn);
+    for (int i = 0; i < 5000; ++i) {
+      board.step(tracker, zero);
+      if (tracker.atRest()) {
+        ++restSamples;
+        if (!tracker.gyrAtRest()) ++violations;
+      }
+    }
+  }
+  EXPECT_GT(restSamples, 4 * 2000);  // at rest for most of each 5 s rest
+  EXPECT_EQ(violations, 0);
+}
+
 TEST(HeadTracker, LearnsAnInjectedGyrBiasInMotionSlowly) {
   HeadTrackerSettings s;
   s.tauBiasMotionS = 20.0;    // on (off by default since the cross-validation)
@@ -243,6 +344,27 @@ TEST(HeadTracker, LearnsAnInjectedGyrBiasInMotionSlowly) {
   EXPECT_GT(biasError(), 0.6 * initial) << "in motion the bias is learnt slowly";
   move(8.0 * D(s.tauBiasMotionS));
   EXPECT_LT(biasError(), 0.1 * initial);
+}
+
+TEST(HeadTracker, TheBiasLearntInMotionStaysWithinTheClip) {
+  // A gyro bias of 8 °/s on x, beyond biasClipDps (5 °/s), learnt in motion: the estimate goes to
+  // the clip and no further (the rest detector refuses a rest beyond it too).
+  HeadTrackerSettings s;
+  s.tauBiasMotionS = 20.0;
+  HeadTracker tracker(s);
+  Board board(285.714, 5);
+  board.biasDps[0] = 8.0;
+  const int n = static_cast<int>(8.0 * D(s.tauBiasMotionS) / board.dt);
+  double largest = 0;
+  for (int i = 0; i < n; ++i) {
+    const double t = board.t;
+    const double rate[3] = {40.0 * std::sin(0.7 * t), 35.0 * std::sin(0.45 * t + 1.0), 30.0 * std::cos(0.3 * t)};
+    board.step(tracker, rate);
+    Scalar b[3];
+    tracker.gyrBias(b);
+    largest = std::max(largest, D(b[0]));
+  }
+  EXPECT_EQ(largest, D(s.biasClipDps));
 }
 
 TEST(HeadTracker, RejectsALinearAccelerationBurst) {
@@ -296,6 +418,90 @@ TEST(HeadTracker, IgnoresSaturatedAccelerometerSamples) {
   const Scalar strong[3] = {0.5f * s.accSaturationMps2, 9.81f, 0.0f};
   for (int i = 0; i < 2000; ++i) tracker.update(gyr, strong, 0.001f);
   EXPECT_GT(tiltErrorDeg(tracker.orientation(), Quatd()), 1.0);
+}
+
+TEST(HeadTracker, IgnoresAccelerometerSamplesOutsideTheMagnitudeTolerance) {
+  // With a tolerance of 1 m/s² around g (8.81 to 10.81 m/s²), a steady sideways force of 7 m/s² on
+  // top of gravity (|a| = 12.05 m/s²) is not gravity and leaves the tilt alone; 6 m/s² sideways with
+  // a vertical 5 m/s² (|a| = 7.81 m/s²) neither. Inside the tolerance (3 m/s² sideways, |a| =
+  // 10.26 m/s²) the force tilts the estimate towards atan(3/9.81) = 17°, by over 1° in 4 s.
+  HeadTrackerSettings s;
+  s.accMagnitudeToleranceMps2 = 1.0f;
+  HeadTracker tracker(s);
+  const Scalar gyr[3] = {0.0f, 0.0f, 0.0f}, level[3] = {0.0f, 9.81f, 0.0f};
+  for (int i = 0; i < 1000; ++i) tracker.update(gyr, level, 0.001f);
+  const Scalar heavy[3] = {7.0f, 9.81f, 0.0f}, light[3] = {6.0f, 5.0f, 0.0f};
+  for (int i = 0; i < 4000; ++i) tracker.update(gyr, heavy, 0.001f);
+  EXPECT_LT(tiltErrorDeg(tracker.orientation(), Quatd()), 1e-3) << "|a| above g + tol";
+  for (int i = 0; i < 4000; ++i) tracker.update(gyr, light, 0.001f);
+  EXPECT_LT(tiltErrorDeg(tracker.orientation(), Quatd()), 1e-3) << "|a| below g - tol";
+  const Scalar inside[3] = {3.0f, 9.81f, 0.0f};
+  for (int i = 0; i < 4000; ++i) tracker.update(gyr, inside, 0.001f);
+  EXPECT_GT(tiltErrorDeg(tracker.orientation(), Quatd()), 1.0) << "|a| within the tolerance is used";
+}
+
+TEST(HeadTracker, RelearnsTheTiltQuicklyAfterAGyrSaturation) {
+  // 20 ms at 2100 °/s on x and −2100 °/s on z, beyond the gyro's range (both clipped to ±1990 °/s):
+  // about the horizontal axis (1, 0, −1) the tracker turns 56.3° where the board turned 59.4°, a tilt
+  // error of 3.1°. For recoveryS (1 s) the tilt filter then
+  // has the time constant tauAccRecoveryS (0.3 s); its two stages leave (1 + t/τ)·exp(−t/τ) of the
+  // error, 15 % after 1 s (with the normal tauAccS of 2 s it would be 91 %).
+  HeadTrackerSettings s;
+  HeadTracker tracker(s);
+  Board board(1000.0);
+  board.rest(tracker, 2.0 * D(s.tauAccS));  // past the start-up ramp
+  const double spin[3] = {2100.0, 0.0, -2100.0};
+  for (int i = 0; i < 20; ++i) board.step(tracker, spin);
+  const double before = tiltErrorDeg(tracker.orientation(), board.truth);
+  EXPECT_NEAR(before, 3.1, 0.3);
+  board.rest(tracker, D(s.recoveryS));
+  EXPECT_LT(tiltErrorDeg(tracker.orientation(), board.truth), 0.3 * before);
+  // Then the recovery is over and the filter slow again: a 0.4 s push of 3 m/s² sideways (the raw
+  // accelerometer leans by 17°) moves the estimate by 17°·(1 − (1 + t/τ)·exp(−t/τ)) = 0.5° with τ =
+  // 2 s; with the recovery's 0.3 s it would be 6.5°.
+  board.rest(tracker, 1.0);
+  const double zero[3] = {0, 0, 0}, push[3] = {3.0, 0.0, 0.0};
+  const double settled = tiltErrorDeg(tracker.orientation(), board.truth);
+  double worst = 0;
+  for (int i = 0; i < 400; ++i) {
+    board.step(tracker, zero, push);
+    worst = std::max(worst, tiltErrorDeg(tracker.orientation(), board.truth));
+  }
+  EXPECT_LT(worst - settled, 1.0);
+}
+
+TEST(HeadTracker, KeepsTheTiltWhileTumblingFast) {
+  // 300 °/s for 8 s about the horizontal sensor axis (1, 0, 1)/√2: the accelerometer samples of a
+  // 10 ms block were measured up to 2.7° of turn before its end, so their mean lags the end of the
+  // block by 1.35°, which the tilt filter would follow (with the block mean taken as it is, the tilt
+  // error reaches 3.4° here). The tracker turns the mean to the block's end; what is left is second
+  // order, Θ²/12 of g (0.002°).
+  HeadTracker tracker;
+  Board board(1000.0);
+  board.rest(tracker, 2.0);
+  const double spin[3] = {212.13, 0.0, 212.13};
+  double worst = 0;
+  for (int i = 0; i < 8000; ++i) {
+    board.step(tracker, spin);
+    worst = std::max(worst, tiltErrorDeg(tracker.orientation(), board.truth));
+  }
+  EXPECT_LT(worst, 0.3);
+}
+
+// The rest test on the gyro compares the rms deviation of the rate, all three axes together, with
+// restGyrThresholdDps (2 °/s): white noise of 0.8 °/s rms per axis (1.4 °/s together) is rest, 1.6 °/s
+// per axis (2.8 °/s together) is not.
+bool gyrAtRestWithNoise(double gyrNoiseDps) {
+  HeadTracker tracker;
+  Board board(1000.0, 17);
+  board.gyrNoiseDps = gyrNoiseDps;
+  board.rest(tracker, 5.0);
+  return tracker.gyrAtRest() && tracker.atRest();
+}
+
+TEST(HeadTracker, RestMeansGyrNoiseBelowTheThreshold) {
+  EXPECT_TRUE(gyrAtRestWithNoise(0.8));
+  EXPECT_FALSE(gyrAtRestWithNoise(1.6));
 }
 
 // Runs the same motion (turns, a bias, a push) at a given rate; returns the final orientation
@@ -531,6 +737,26 @@ TEST(HeadTrackerState, SnapshotRestoreAndContinueIsBitIdenticalIn9D) {
   EXPECT_NE(runFrom(partial, rec, snapshotAt), first);
 }
 
+// The constructor sets every part of the state: a tracker built in memory filled with a pattern
+// (0x7F bytes: the float 3.4e38) gives, over the whole recording (rest, motion, a gyro saturation),
+// bit for bit what one built in zeroed memory gives.
+TEST(HeadTrackerState, TheConstructorLeavesNothingUnset) {
+  HeadTrackerSettings settings;
+  settings.tauBiasMotionS = 20.0f;
+  const std::vector<StateSample> rec = stateRecording();
+  std::vector<std::uint32_t> runs[2];
+  for (int pattern = 0; pattern < 2; ++pattern) {
+    alignas(HeadTracker) unsigned char memory[sizeof(HeadTracker)];
+    std::memset(memory, pattern ? 0x7F : 0x00, sizeof memory);
+    HeadTracker* tracker = new (memory) HeadTracker(settings);
+    for (int i = 0; i < 9; ++i) EXPECT_EQ(tracker->gyrSensitivityError()[i], 0.0f) << "element " << i;
+    runs[pattern] = runFrom(*tracker, rec, 0);
+    tracker->~HeadTracker();
+  }
+  ASSERT_FALSE(runs[0].empty());
+  EXPECT_EQ(runs[1], runs[0]);
+}
+
 }  // namespace
 
 TEST(HeadTracker, LongTimeStepsIntegrateAConstantRateToThirdOrder) {
@@ -546,4 +772,18 @@ TEST(HeadTracker, LongTimeStepsIntegrateAConstantRateToThirdOrder) {
     for (int i = 0; i < n; ++i) board.step(tracker, spin);
     EXPECT_LT(angleDeg(multiply(fromTracker(tracker.orientation()), conjugate(board.truth))), 0.05) << rateHz << " Hz";
   }
+}
+
+TEST(HeadTracker, LongTimeStepsIntegrateAnObliqueTurnFromATiltedStart) {
+  // The same third-order step for a turn about an axis with parts on all three sensor axes, from a
+  // start tilted by 30° about an axis with x and z parts: every term of the quaternion product
+  // counts. 606 °/s for 2 s at 95 Hz.
+  HeadTracker tracker;
+  Board board(95.0);
+  board.truth = fromAngleAxisDeg(30.0, 1.0, 0.0, 0.5);
+  board.rest(tracker, 3.0);
+  const double spin[3] = {350.0, 350.0, 350.0};
+  const int n = static_cast<int>(std::lround(2.0 / board.dt));
+  for (int i = 0; i < n; ++i) board.step(tracker, spin);
+  EXPECT_LT(angleDeg(multiply(fromTracker(tracker.orientation()), conjugate(board.truth))), 0.05);
 }
