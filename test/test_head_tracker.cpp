@@ -34,7 +34,7 @@ Quatd fromAngleAxisDeg(double angleDeg, double x, double y, double z) {
 }
 Quatd fromTracker(const Quaternion& q) { return {q.q[0], q.q[1], q.q[2], q.q[3]}; }
 
-double angleDeg(const Quatd& e) { return 2.0 * std::acos(std::min(1.0, std::fabs(e.w))) * kDegPerRad; }
+using hostmath::angleDeg;
 
 // Angle between the estimated and the true up direction seen from the sensor: the tilt error.
 double tiltErrorDeg(const Quaternion& estimate, const Quatd& truth) {

@@ -29,7 +29,6 @@ struct Vec {
 Vec operator+(Vec a, Vec b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 Vec operator*(double k, Vec a) { return {k * a.x, k * a.y, k * a.z}; }
 double dot(Vec a, Vec b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-double norm(Vec a) { return std::sqrt(dot(a, a)); }
 
 // q·v·q⁻¹ (sensor → world for a truth or estimate) and its inverse, with the metric's quaternion product.
 Vec rotate(const Quatd& q, Vec v) {
@@ -58,11 +57,7 @@ double headingErrorDeg(const Quatd& est, const Quatd& truth) {
   return h;
 }
 // Angle between the two estimates' "up" in sensor axes (deg): their difference in inclination.
-double upAngleDeg(const Quatd& a, const Quatd& b) {
-  const Vec ua = rotateInverse(a, {0, 1, 0}), ub = rotateInverse(b, {0, 1, 0});
-  const double c = dot(ua, ub) / (norm(ua) * norm(ub));
-  return std::acos(std::fmin(1.0, std::fmax(-1.0, c))) * 180.0 / kPi;
-}
+double upAngleDeg(const Quatd& a, const Quatd& b) { return hostmath::tiltDeg(vrmetric::multiply(a, vrmetric::conjugate(b))); }
 
 struct Scenario {
   SyntheticMotionSettings motion;

@@ -23,7 +23,7 @@ using hostmath::rotate;
 // Angle of the rotation between estimate and truth (tilt and heading), degrees.
 double totalErrorDeg(const Quaternion& estimate, const Quatd& truth) {
   const Quatd e = multiply(Quatd{estimate.q[0], estimate.q[1], estimate.q[2], estimate.q[3]}, conjugate(truth));
-  return 2.0 * std::acos(std::min(1.0, std::fabs(e.w))) * kDegPerRad;
+  return hostmath::angleDeg(e);
 }
 
 // A board whose gyro has a sensitivity error: it reads (I + E)⁻¹·(true rate) (+ noise), so the
