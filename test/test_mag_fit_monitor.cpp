@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "VrduinoDirectionBins.h"
 #include "VrduinoMagFitMonitor.h"
 #include "support/SeededRandom.h"
 
@@ -126,4 +127,47 @@ TEST(MagFitMonitor, IgnoresReadingsThatAreNoField) {
   ASSERT_GE(cleanAt, 0);
   EXPECT_EQ(mixedAt, cleanAt);
   EXPECT_EQ(mixed.highMicroTesla(), clean.highMicroTesla());
+}
+
+// The board faces three fixed directions in turn (2.5 s each, no noise), each inside one direction
+// bin, with the given |field| per direction; 30 s of readings (both sets have seen every direction
+// for more than 2 s by 20 s). The monitor after them.
+namespace {
+MagFitMonitor threeDirections(const double normUt[3], const double dirs[3][3]) {
+  MagFitMonitor m;
+  for (int i = 0; i < 3000; ++i) {
+    const int d = (i / 250) % 3;
+    const double len = std::sqrt(dirs[d][0] * dirs[d][0] + dirs[d][1] * dirs[d][1] + dirs[d][2] * dirs[d][2]);
+    Scalar v[3];
+    for (int k = 0; k < 3; ++k) v[k] = static_cast<Scalar>(normUt[d] * dirs[d][k] / len);
+    m.add(v);
+  }
+  return m;
+}
+}  // namespace
+
+TEST(MagFitMonitor, ComparesEveryDirectionSeenInBothSetsWhicheverBinItIs) {
+  const double dirs[3][3] = {{1.0, 0.1, 0.1}, {0.1, 1.0, 0.1}, {0.1, 0.1, 1.0}};
+  int bins[3], last = 0;
+  for (int d = 0; d < 3; ++d) {
+    const Scalar v[3] = {static_cast<Scalar>(dirs[d][0]), static_cast<Scalar>(dirs[d][1]), static_cast<Scalar>(dirs[d][2])};
+    bins[d] = directionBin(v);
+    if (bins[d] > bins[last]) last = d;
+  }
+  ASSERT_NE(bins[0], bins[1]);
+  ASSERT_NE(bins[1], bins[2]);
+  ASSERT_NE(bins[0], bins[2]);
+  // The same field every way: a fit, and the three bins were compared.
+  const double same[3] = {50.0, 50.0, 50.0};
+  const MagFitMonitor fit = threeDirections(same, dirs);
+  EXPECT_FALSE(fit.misfit());
+  EXPECT_EQ(fit.binsCompared(), 3);
+  // 65 µT in the direction whose bin comes last, 50 µT in the others: 26 % apart (limit 20 %). The
+  // strongest direction is found wherever it is in the bins' order, and reported with the weakest.
+  double norms[3] = {50.0, 50.0, 50.0};
+  norms[last] = 65.0;
+  const MagFitMonitor misfit = threeDirections(norms, dirs);
+  EXPECT_TRUE(misfit.misfit());
+  EXPECT_NEAR(misfit.highMicroTesla(), 65.0f, 1e-3f);
+  EXPECT_NEAR(misfit.lowMicroTesla(), 50.0f, 1e-3f);
 }
