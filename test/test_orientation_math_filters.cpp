@@ -196,6 +196,26 @@ TEST(QuaternionCompFilter, ConvergesToTheAccelerometerTiltAtTheRateAlphaImplies)
   }
 }
 
+// Large tilts with the reading's components equal in size (45° about x: |a_y| = |a_z|; 45° about z
+// then 45° about x: all three equal): the estimate reaches no special case, and each step leaves
+// alpha of the tilt, as for any other reading (tolerance as above).
+TEST(QuaternionCompFilter, TiltsWithEqualComponentsConvergeLikeAnyOther) {
+  const float still[3] = {0.0f, 0.0f, 0.0f};
+  const float alpha = 0.9f;
+  const float readings[][3] = {{0.0f, 7.0f, 7.0f}, {0.0f, 7.0f, -7.0f}, {5.0f, 5.0f, 5.0f}, {-5.0f, 5.0f, -5.0f}};
+  for (const auto& acc : readings) {
+    Quaternion q;
+    double error = tiltErrorDeg(q, acc);
+    ASSERT_GT(error, 40.0);
+    for (int step = 0; step < 20; ++step) {
+      updateQuaternionComp(q, still, acc, 0.01f, alpha);
+      const double next = tiltErrorDeg(q, acc);
+      ASSERT_NEAR(next, double(alpha) * error, 1e-4 * error + 3e-5) << acc[0] << " " << acc[1] << " " << acc[2];
+      error = next;
+    }
+  }
+}
+
 // The correction only tilts: it never turns the estimate about the world vertical. From a start
 // that differs from the truth by tilt alone, the filter ends on the truth itself (yaw included).
 TEST(QuaternionCompFilter, CorrectionDoesNotChangeHeading) {
