@@ -199,6 +199,8 @@ TEST(CalibrationStore, ValidChecksumOverImplausibleValuesIsRefused) {
       {"acc 1e30", [](CalibrationValues& v) { v.accBias[2] = 1.0e30f; }, CalibrationCheck::Gravity},
       {"nan", [](CalibrationValues& v) { v.accBias[2] = NAN; }, CalibrationCheck::NonFinite},
       {"negative variance", [](CalibrationValues& v) { v.gyrVariance[2] = -0.5f; }, CalibrationCheck::NegativeVariance},
+      {"negative variance x", [](CalibrationValues& v) { v.gyrVariance[0] = -0.5f; }, CalibrationCheck::NegativeVariance},
+      {"negative acc variance x", [](CalibrationValues& v) { v.accVariance[0] = -1e-6f; }, CalibrationCheck::NegativeVariance},
   };
   for (const Case& c : cases) {
     CalibrationValues bad = sampleValues();
@@ -211,8 +213,9 @@ TEST(CalibrationStore, ValidChecksumOverImplausibleValuesIsRefused) {
     EXPECT_GT(std::strlen(calibrationFaultText(why.fault)), 8u);
     EXPECT_TRUE(sameBits(out, CalibrationValues())) << c.name << ": out must be unchanged";
   }
-  // Within the datasheet range (30 °/s over temperature) and at the margin: used.
-  for (const float bias : {30.0f, -30.0f, 49.9f}) {
+  // Within the datasheet range (30 °/s over temperature), at the margin and at the limit itself
+  // (maxGyrBiasDps is the largest accepted |bias|): used.
+  for (const float bias : {30.0f, -30.0f, 49.9f, 50.0f, -50.0f}) {
     CalibrationValues ok = sampleValues();
     ok.gyrBias[0] = bias;
     ASSERT_TRUE(saveCalibration(eeprom, ok));
@@ -220,6 +223,45 @@ TEST(CalibrationStore, ValidChecksumOverImplausibleValuesIsRefused) {
     EXPECT_EQ(loadCalibration(eeprom, out), CalibrationLoad::Loaded) << bias;
     EXPECT_EQ(out.gyrBias[0], bias);
   }
+}
+
+// The gravity range's bounds are accepted values (minGravityMps2 .. maxGravityMps2, inclusive); a
+// mean along one axis keeps |mean acc| exact (the square root of a rounded square is the value).
+TEST(CalibrationStore, GravityAtTheBoundsOfItsRangeIsUsed) {
+  RamStorage eeprom(2048);
+  const RestCalibrationSettings limits;
+  for (const float g : {limits.minGravityMps2, limits.maxGravityMps2, -limits.maxGravityMps2}) {
+    CalibrationValues v = sampleValues();
+    v.accBias[0] = v.accBias[2] = 0.0f;
+    v.accBias[1] = g;
+    ASSERT_TRUE(saveCalibration(eeprom, v));
+    CalibrationValues out;
+    CalibrationCheck why;
+    EXPECT_EQ(loadCalibration(eeprom, out, 0, &why), CalibrationLoad::Loaded)
+        << g << ": " << calibrationFaultText(why.fault);
+  }
+}
+
+// The default limits are those VrduinoRestCalibration.h derives from the datasheet noise: a gyro
+// std of 1 °/s and an accelerometer std of 0.2 m/s² per axis are the largest accepted (the limit
+// itself included), 5 % more is refused, and the variance limit reported is the std limit squared.
+TEST(CalibrationCheck, DefaultMotionLimitsAreTheDocumentedOnes) {
+  CalibrationValues v = sampleValues();
+  v.gyrVariance[1] = 1.0f * 1.0f;
+  v.accVariance[2] = 0.2f * 0.2f;
+  EXPECT_TRUE(checkCalibration(v).plausible()) << calibrationFaultText(checkCalibration(v).fault);
+  CalibrationValues gyr = v;
+  gyr.gyrVariance[1] = 1.05f * 1.05f;
+  const CalibrationCheck g = checkCalibration(gyr);
+  EXPECT_EQ(g.fault, CalibrationCheck::GyrVariance);
+  EXPECT_EQ(g.axis, 1);
+  EXPECT_EQ(g.limit, 1.0f);
+  CalibrationValues acc = v;
+  acc.accVariance[2] = 0.21f * 0.21f;
+  const CalibrationCheck a = checkCalibration(acc);
+  EXPECT_EQ(a.fault, CalibrationCheck::AccVariance);
+  EXPECT_EQ(a.axis, 2);
+  EXPECT_EQ(a.limit, 0.2f * 0.2f);
 }
 
 TEST(CalibrationStore, BaseAddressAndTooSmallStorage) {
@@ -278,6 +320,40 @@ TEST(RestCalibration, HandTremorIsRejectedAsMotion) {
   EXPECT_EQ(runCalibration(cal, samples), RestCalibration::RejectedGyrMotion);
   EXPECT_GT(cal.gyrStdMax(), 2.0f);
   EXPECT_FALSE(cal.accepted());
+}
+
+// The warning line shows the largest per-axis standard deviation: a tremor about any one axis,
+// the others still, is what it reports (within the 1000-sample estimate's scatter of ±5 %).
+TEST(RestCalibration, TheReportedStdIsThatOfTheAxisThatMoved) {
+  for (int axis = 0; axis < 3; ++axis) {
+    NoisyImu imu(21 + static_cast<uint32_t>(axis));
+    std::vector<ImuSample> samples;
+    for (int i = 0; i < 1000; ++i) {
+      float r[3] = {0.0f, 0.0f, 0.0f};
+      r[axis] = 4.0f * std::sin(2.0f * 3.14159265f * 8.0f * static_cast<float>(i) * 1e-3f);  // 8 Hz, std 4/√2 °/s
+      const float a[3] = {0.1f, 9.8f, -0.2f};
+      samples.push_back(imu.at(r, a));
+    }
+    RestCalibration cal;
+    EXPECT_EQ(runCalibration(cal, samples), RestCalibration::RejectedGyrMotion) << "axis " << axis;
+    const float expected = std::sqrt(8.0f + imu.gyrNoise * imu.gyrNoise);
+    EXPECT_NEAR(cal.gyrStdMax(), expected, 0.05f * expected) << "axis " << axis;
+  }
+}
+
+// An unbiased variance needs two samples: fewer asked for are raised to two.
+TEST(RestCalibration, AtLeastTwoSamples) {
+  for (const uint32_t asked : {0u, 1u}) {
+    RestCalibrationSettings few;
+    few.samples = asked;
+    RestCalibration cal(few);
+    EXPECT_EQ(cal.settings().samples, 2u) << asked;
+    NoisyImu imu(3);
+    cal.start();
+    EXPECT_FALSE(cal.add(imu.still())) << asked << ": finished on one sample";
+    EXPECT_TRUE(cal.add(imu.still())) << asked;
+    EXPECT_EQ(cal.state(), RestCalibration::Accepted) << asked;
+  }
 }
 
 TEST(RestCalibration, SlowSteadyTurnIsCaughtByTheAccelerometer) {
