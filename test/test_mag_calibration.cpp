@@ -316,6 +316,56 @@ TEST(MagCalibrationCheck, GoodValuesPassAndEachLimitIsReported) {
   }
 }
 
+// The value and the limit of a verdict are what the refusal line shows the user ("offset 1039.2 uT,
+// limit 1000 uT", VrduinoMagCalibrationLines.cpp), so each must be the one that was crossed; and a
+// value exactly at a limit is still accepted (the limits are the largest and smallest accepted).
+TEST(MagCalibrationCheck, EachVerdictCarriesTheValueAndTheLimitItCrossed) {
+  const MagCalibrationLimits limits;
+  // Every component within the limit, the length not: 600·√3 = 1039.2 µT.
+  MagCalibration c = goodCalibration();
+  c.offsetMicroTesla[0] = -600.0f;
+  c.offsetMicroTesla[1] = c.offsetMicroTesla[2] = 600.0f;
+  MagCalibrationCheck check = checkMagCalibration(c);
+  EXPECT_EQ(check.fault, MagCalibrationCheck::Offset) << magCalibrationFaultText(check.fault);
+  EXPECT_NEAR(check.value, 600.0f * std::sqrt(3.0f), 0.01f);
+  EXPECT_EQ(check.limit, limits.maxOffsetMicroTesla);
+  // A soft-iron entry beyond the bound on entries (10, before any eigenvalue is computed).
+  c = goodCalibration();
+  c.softIron[2] = 11.0f;
+  check = checkMagCalibration(c);
+  EXPECT_EQ(check.fault, MagCalibrationCheck::Anisotropy) << magCalibrationFaultText(check.fault);
+  EXPECT_EQ(check.value, 11.0f);
+  EXPECT_EQ(check.limit, 10.0f);
+  // W = diag(1.2, 1.2, 1/1.44) keeps the volume (determinant 1) but its axes differ by 1.2³.
+  c = goodCalibration();
+  const Scalar w[6] = {1.2f, 0.0f, 0.0f, 1.2f, 0.0f, 1.0f / 1.44f};
+  for (int i = 0; i < 6; ++i) c.softIron[i] = w[i];
+  check = checkMagCalibration(c);
+  EXPECT_EQ(check.fault, MagCalibrationCheck::Anisotropy) << magCalibrationFaultText(check.fault);
+  EXPECT_NEAR(check.value, 1.728f, 1e-4f);
+  EXPECT_EQ(check.limit, limits.maxAxisRatio);
+  // W scaled by 1.5 % in volume: the fit always gives determinant 1, so this is no fit's W (1 % tolerance).
+  c = goodCalibration();
+  for (int i = 0; i < 6; ++i) c.softIron[i] *= std::cbrt(1.015f);
+  check = checkMagCalibration(c);
+  EXPECT_EQ(check.fault, MagCalibrationCheck::NotEllipsoid) << magCalibrationFaultText(check.fault);
+  EXPECT_NEAR(check.value, 1.015f, 1e-4f);
+  // A non-finite offset on the first axis, or field, is named as such, not as a large offset or a
+  // field out of range.
+  c = goodCalibration();
+  c.offsetMicroTesla[0] = NAN;
+  EXPECT_EQ(checkMagCalibration(c).fault, MagCalibrationCheck::NonFinite);
+  c = goodCalibration();
+  c.fieldMicroTesla = NAN;
+  EXPECT_EQ(checkMagCalibration(c).fault, MagCalibrationCheck::NonFinite);
+  // At the limits themselves: accepted.
+  c = goodCalibration();
+  c.rmsRelative = limits.maxRmsRelative;
+  c.coverage = limits.minCoverage;
+  check = checkMagCalibration(c);
+  EXPECT_TRUE(check.plausible()) << magCalibrationFaultText(check.fault) << " " << check.value;
+}
+
 // ------------------------------------------------------------------------------------------------
 // Coverage
 
@@ -489,6 +539,48 @@ TEST(MagCalibrator, PlanarTurnIsRefusedForCoverage) {
   EXPECT_EQ(s.cal.verdict().limit, 0.75f);
 }
 
+// A second session on the same calibrator starts from nothing: a turn in one plane after a full
+// tumble is refused for its own coverage (the first session's directions do not count), and a
+// session refused before any fit reports no axis ratio (0: not computed), not the previous one's.
+TEST(MagCalibrator, ARestartForgetsThePreviousSession) {
+  Session s;
+  ASSERT_EQ(s.run(spiral, noDisturbance), MagCalibrator::Accepted);
+  EXPECT_GT(s.cal.axisRatio(), 1.0f);
+  auto turntable = [](double t, double dir[3]) {
+    const double a = 6.283185307179586 * 6.0 * t;
+    dir[0] = 0.5 * std::cos(a);
+    dir[1] = 0.5 * std::sin(a);
+    dir[2] = -0.8660254;
+  };
+  s.coverage.clear();
+  EXPECT_EQ(s.run(turntable, noDisturbance), MagCalibrator::Rejected);
+  EXPECT_EQ(s.cal.verdict().fault, MagCalibrationCheck::PoorCoverage);
+  EXPECT_LE(s.cal.verdict().value, 0.5f);
+  ASSERT_FALSE(s.coverage.empty());
+  EXPECT_LE(s.coverage.back(), 0.5f) << "the first session's directions counted";
+  ASSERT_EQ(s.run(spiral, noDisturbance), MagCalibrator::Accepted);
+  EXPECT_EQ(s.run(spiral, noDisturbance, false), MagCalibrator::Rejected);
+  EXPECT_EQ(s.cal.verdict().fault, MagCalibrationCheck::NoSamples);
+  EXPECT_EQ(s.cal.axisRatio(), 0.0f);
+}
+
+// Readings that fit a quadric but no ellipsoid, seen from a band of directions (the board swung
+// about its vertical, tilted up to 27° (atan tanh 0.55), the field stronger the more it tilts: x² + y² − z² = 1):
+// the user's remedy is to turn through more orientations, so the refusal names the coverage.
+TEST(MagCalibrator, NoEllipsoidFromABandOfDirectionsIsRefusedForCoverage) {
+  Session s;
+  auto band = [](double t, double dir[3]) {
+    const double a = 6.283185307179586 * 10.0 * t, h = 0.55 * std::sin(6.283185307179586 * 3.0 * t);
+    dir[0] = std::cosh(h) * std::cos(a);
+    dir[1] = std::cosh(h) * std::sin(a);
+    dir[2] = std::sinh(h);
+  };
+  EXPECT_EQ(s.run(band, noDisturbance), MagCalibrator::Rejected);
+  EXPECT_EQ(s.cal.verdict().fault, MagCalibrationCheck::PoorCoverage) << magCalibrationFaultText(s.cal.verdict().fault);
+  EXPECT_LT(s.cal.verdict().value, 0.75f);
+  EXPECT_EQ(s.cal.verdict().limit, 0.75f);
+}
+
 TEST(MagCalibrator, WrongFieldStrengthIsRefused) {
   Session s;
   s.scene.fieldMicroTesla = 110.0;  // a magnet's field, not the Earth's
@@ -512,6 +604,31 @@ TEST(MagCalibrator, NoMagnetometerGivesUpAfterTwoSeconds) {
   EXPECT_EQ(s.cal.verdict().fault, MagCalibrationCheck::NoSamples);
   EXPECT_EQ(s.cal.verdict().value, 0.0f);
   EXPECT_EQ(s.progress, 3) << "reports at 0.5, 1.0, 1.5 s, the result at 2 s";
+}
+
+// A magnetometer that stops after its first 50 readings (0.5 s): the session runs its 20 s (it had
+// readings), then refuses for too few, and says how many it had ("50 readings, need 200").
+TEST(MagCalibrator, AMagnetometerThatStopsIsRefusedWithItsCount) {
+  Session s;
+  s.cal.start(s.t0);
+  MagCalibrator::Event ev = MagCalibrator::NoEvent;
+  for (int k = 1; k <= 25000 && ev != MagCalibrator::Finished; ++k) {
+    ImuSample sample{};
+    sample.acc[1] = 9.81f;
+    if (k <= 500 && k % 10 == 0) {
+      double dir[3];
+      spiral(k * 1e-3 / 20.0, dir);
+      s.scene.reading(dir, sample.mag);
+      sample.magFresh = true;
+    }
+    ev = s.cal.add(sample, s.t0 + static_cast<uint32_t>(k * 1000));
+  }
+  ASSERT_EQ(ev, MagCalibrator::Finished);
+  EXPECT_EQ(s.cal.state(), MagCalibrator::Rejected);
+  EXPECT_EQ(s.cal.verdict().fault, MagCalibrationCheck::NoSamples);
+  EXPECT_EQ(s.cal.verdict().value, 50.0f);
+  EXPECT_EQ(s.cal.verdict().limit, static_cast<Scalar>(s.cal.settings().minSamples));
+  EXPECT_EQ(s.cal.magSamples(), 50u);
 }
 
 TEST(MagCalibrator, FieldDisturbedDuringTheTurnsIsRefused) {
