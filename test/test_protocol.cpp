@@ -228,6 +228,19 @@ TEST(LineWriter, OverflowGivesAnEmptyLineNeverATruncatedOne) {
   EXPECT_EQ(protocol::formatGyr(exact, sizeof exact - 1, v), 0u);
 }
 
+// "The text is always NUL-terminated (capacity ≥ 1)": also before anything is written, in a buffer
+// of one char (room for the NUL only) as in a larger one.
+TEST(LineWriter, AWriterHoldsAnEmptyStringBeforeAnythingIsWritten) {
+  for (const size_t capacity : {size_t{1}, size_t{2}, size_t{16}}) {
+    char buf[16];
+    std::memset(buf, 'x', sizeof buf);
+    const LineWriter w(buf, capacity);
+    EXPECT_STREQ(w.c_str(), "") << capacity;
+    EXPECT_EQ(w.length(), 0u);
+    EXPECT_EQ(buf[1], 'x') << capacity << ": wrote beyond the NUL";
+  }
+}
+
 TEST(LineWriter, IntegersAndHex) {
   char buf[64];
   LineWriter w(buf, sizeof buf);
