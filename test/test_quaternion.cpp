@@ -21,6 +21,7 @@
 #include <glm/gtx/quaternion.hpp>
 
 #include "VrduinoQuaternion.h"
+#include "VrduinoQuaternionMath.h"
 #include "support/SeededRandom.h"
 
 namespace {
@@ -175,6 +176,61 @@ TEST(QuaternionAgainstReferences, Multiply) {
     ASSERT_LE(maxDiff(p, a.eigen * b.eigen), 2.0 * kEps * scale) << "case " << i;
     ASSERT_LE(maxDiff(p, a.glmq * b.glmq), 4.0 * kEps * scale) << "case " << i;
   }
+}
+
+// The small steps of VrduinoQuaternionMath.h are Hamilton products with a quaternion of a special
+// form, written out: each against Eigen's product of the same floats. A component is a sum of four
+// products (three for the special forms), each rounded (eps/2 of |q|·|factor| at most) and the sum
+// rounded three times: within 4 eps·|q|·|factor| (|factor| = the special quaternion's length).
+TEST(QuaternionMathAgainstReferences, IncrementsAreTheHamiltonProducts) {
+  SeededRandom rng(kSeed + 20);
+  for (int i = 0; i < kCases; ++i) {
+    const Sample a = randomUnit(rng);
+    const float v[3] = {static_cast<float>(rng.uniform(-0.1, 0.1)), static_cast<float>(rng.uniform(-0.1, 0.1)),
+                        static_cast<float>(rng.uniform(-0.1, 0.1))};
+    const Eigen::Quaterniond body(1.0, v[0], v[1], v[2]);
+    Quaternion post = a.ours;
+    vrmath::postMultiplyIncrement(post, v);
+    ASSERT_LE(maxDiff(post, a.eigen * body), 4.0 * kEps * body.norm()) << "case " << i;
+
+    const Eigen::Quaterniond horizontal(1.0, v[0], 0.0, v[2]);
+    Quaternion pre = a.ours;
+    vrmath::preMultiplyHorizontal(pre, v[0], v[2]);
+    ASSERT_LE(maxDiff(pre, horizontal * a.eigen), 4.0 * kEps * horizontal.norm()) << "case " << i;
+
+    const double half = rng.uniform(-kPiD / 2.0, kPiD / 2.0);
+    const float c = static_cast<float>(std::cos(half)), sn = static_cast<float>(std::sin(half));
+    const Eigen::Quaterniond vertical(c, 0.0, sn, 0.0);
+    Quaternion turned = a.ours;
+    vrmath::preMultiplyVertical(turned, c, sn);
+    ASSERT_LE(maxDiff(turned, vertical * a.eigen), 4.0 * kEps * vertical.norm()) << "case " << i;
+  }
+}
+
+// levelFromGravity(acc) is the shortest rotation taking acc's direction to the world's +y: it
+// takes acc to +y (within 16 eps: the half-angle quaternion's few roundings, doubled by the
+// rotation, and Eigen's own), and its axis is horizontal (y component exactly 0, w ≥ 0: less than a
+// half turn). Readings from every direction, straight down and close to it included.
+TEST(QuaternionMathAgainstReferences, LevelFromGravityTakesTheReadingToUp) {
+  SeededRandom rng(kSeed + 21);
+  for (int i = 0; i < kCases + 2; ++i) {
+    double d[3];
+    rng.unitVector3(d);
+    if (i == kCases) d[0] = 1e-4, d[1] = -1.0, d[2] = 0.0;  // nearly straight down
+    if (i == kCases + 1) d[0] = 0.0, d[1] = 0.0, d[2] = -1.0;
+    const double g = rng.uniform(0.5, 20.0);
+    const float acc[3] = {static_cast<float>(g * d[0]), static_cast<float>(g * d[1]), static_cast<float>(g * d[2])};
+    const Quaternion q = vrmath::levelFromGravity(acc);
+    EXPECT_EQ(q.q[2], 0.0f) << "case " << i;
+    EXPECT_GE(q.q[0], 0.0f) << "case " << i;
+    const Eigen::Vector3d a(acc[0], acc[1], acc[2]);
+    const Eigen::Vector3d up = Eigen::Quaterniond(q.q[0], q.q[1], q.q[2], q.q[3]).normalized() * a.normalized();
+    ASSERT_LE((up - Eigen::Vector3d(0.0, 1.0, 0.0)).norm(), 16.0 * kEps) << "case " << i;
+  }
+  // Straight down has no shortest rotation: half a turn about x.
+  const float down[3] = {0.0f, -9.81f, 0.0f};
+  const Quaternion flip = vrmath::levelFromGravity(down);
+  EXPECT_EQ(maxDiff(flip, 0.0, 1.0, 0.0, 0.0), 0.0);
 }
 
 // r·(0, v)·r⁻¹ for a unit r is two products and an inverse: about 3 × 2 eps·|v| plus the inverse
