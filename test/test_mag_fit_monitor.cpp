@@ -129,13 +129,14 @@ TEST(MagFitMonitor, IgnoresReadingsThatAreNoField) {
   EXPECT_EQ(mixed.highMicroTesla(), clean.highMicroTesla());
 }
 
-// The board faces three fixed directions in turn (2.5 s each, no noise), each inside one direction
+// The board faces three fixed directions in turn (2.5 s each, no noise; one may be given twice), each inside one direction
 // bin, with the given |field| per direction; 30 s of readings (both sets have seen every direction
 // for more than 2 s by 20 s). The monitor after them.
 namespace {
-MagFitMonitor threeDirections(const double normUt[3], const double dirs[3][3]) {
-  MagFitMonitor m;
-  for (int i = 0; i < 3000; ++i) {
+MagFitMonitor threeDirections(const double normUt[3], const double dirs[3][3], int readings = 3000,
+                              const MagFitMonitorSettings& settings = MagFitMonitorSettings()) {
+  MagFitMonitor m(settings);
+  for (int i = 0; i < readings; ++i) {
     const int d = (i / 250) % 3;
     const double len = std::sqrt(dirs[d][0] * dirs[d][0] + dirs[d][1] * dirs[d][1] + dirs[d][2] * dirs[d][2]);
     Scalar v[3];
@@ -170,4 +171,18 @@ TEST(MagFitMonitor, ComparesEveryDirectionSeenInBothSetsWhicheverBinItIs) {
   EXPECT_TRUE(misfit.misfit());
   EXPECT_NEAR(misfit.highMicroTesla(), 65.0f, 1e-3f);
   EXPECT_NEAR(misfit.lowMicroTesla(), 50.0f, 1e-3f);
+}
+
+// With fading off (fadeS far beyond the session), a bin's count reaches its cap of 30000 readings
+// and is halved with its sum, so its mean stays. The board faces +x twice as long as +y (a third of
+// the readings in each set for +x: its bins reach the cap after some 15 minutes, +y's after 30): 20
+// minutes of the same field both ways are still a fit, between bins past the cap and bins below it.
+TEST(MagFitMonitor, BinsKeepTheirMeanPastTheCountCap) {
+  MagFitMonitorSettings noFade;
+  noFade.fadeS = 1.0e9f;
+  const double dirs[3][3] = {{1.0, 0.1, 0.1}, {0.1, 1.0, 0.1}, {1.0, 0.1, 0.1}};
+  const double same[3] = {50.0, 50.0, 50.0};
+  const MagFitMonitor fit = threeDirections(same, dirs, 120000, noFade);
+  EXPECT_FALSE(fit.misfit());
+  EXPECT_EQ(fit.binsCompared(), 2);
 }
