@@ -525,6 +525,18 @@ TEST(MagCalibrator, ProgressEveryHalfSecondThenAcceptsAGoodTumble) {
   EXPECT_TRUE(s.cal.verdict().plausible());
 }
 
+// The session's time is the difference of the µs counter from its start, whenever it starts: 25
+// minutes after power-up (1.5e9 µs, past 2³¹ when added to itself) it lasts its 20 s as at 0.
+TEST(MagCalibrator, ASessionStartedLateLastsItsDuration) {
+  Session s;
+  s.t0 = 1500000000u;
+  EXPECT_EQ(s.run(spiral, noDisturbance), MagCalibrator::Accepted)
+      << magCalibrationFaultText(s.cal.verdict().fault) << " " << s.cal.verdict().value;
+  EXPECT_EQ(s.progress, 39) << "20 s at one report per 0.5 s, the last one is the result";
+  ASSERT_FALSE(s.secondsLeft.empty());
+  EXPECT_NEAR(s.secondsLeft.front(), 19.5f, 1e-3f);
+}
+
 TEST(MagCalibrator, PlanarTurnIsRefusedForCoverage) {
   Session s;
   auto turntable = [](double t, double dir[3]) {
@@ -579,6 +591,23 @@ TEST(MagCalibrator, NoEllipsoidFromABandOfDirectionsIsRefusedForCoverage) {
   EXPECT_EQ(s.cal.verdict().fault, MagCalibrationCheck::PoorCoverage) << magCalibrationFaultText(s.cal.verdict().fault);
   EXPECT_LT(s.cal.verdict().value, 0.75f);
   EXPECT_EQ(s.cal.verdict().limit, 0.75f);
+}
+
+// Readings on a hyperboloid seen from every direction (x² + y² − 0.2·z² = 1, |z| up to 1.5 field
+// units: past 45° of elevation, so every bin is reached): enough coverage, but no ellipsoid fits;
+// refused for that, with its own fault (and so its own line), not as plausible nor for coverage.
+TEST(MagCalibrator, NoEllipsoidSeenFromEveryDirectionIsRefusedAsSuch) {
+  Session s;
+  auto hyperboloid = [](double t, double dir[3]) {
+    const double a = 6.283185307179586 * 10.0 * t, z = 1.5 * std::sin(6.283185307179586 * 3.0 * t);
+    const double r = std::sqrt(1.0 + 0.2 * z * z);
+    dir[0] = r * std::cos(a);
+    dir[1] = r * std::sin(a);
+    dir[2] = z;
+  };
+  EXPECT_EQ(s.run(hyperboloid, noDisturbance), MagCalibrator::Rejected);
+  EXPECT_EQ(s.cal.verdict().fault, MagCalibrationCheck::NotEllipsoid) << magCalibrationFaultText(s.cal.verdict().fault);
+  EXPECT_GE(s.cal.result().coverage, 0.75f);
 }
 
 TEST(MagCalibrator, WrongFieldStrengthIsRefused) {
