@@ -226,6 +226,12 @@ TEST(LineWriter, OverflowGivesAnEmptyLineNeverATruncatedOne) {
   char exact[sizeof "GYR: 1.000 2.000 3.000\n"];
   EXPECT_EQ(protocol::formatGyr(exact, sizeof exact, v), sizeof exact - 1);
   EXPECT_EQ(protocol::formatGyr(exact, sizeof exact - 1, v), 0u);
+  // formatFixed alike: "12.500" needs 7 chars with its NUL; in 6 it gives 0 and an empty string.
+  char number[7];
+  EXPECT_EQ(formatFixed(number, sizeof number, 12.5f, 3), 6u);
+  EXPECT_STREQ(number, "12.500");
+  EXPECT_EQ(formatFixed(number, sizeof number - 1, 12.5f, 3), 0u);
+  EXPECT_STREQ(number, "");
 }
 
 // "The text is always NUL-terminated (capacity ≥ 1)": also before anything is written, in a buffer
