@@ -129,9 +129,9 @@ TEST(MagFitMonitor, IgnoresReadingsThatAreNoField) {
   EXPECT_EQ(mixed.highMicroTesla(), clean.highMicroTesla());
 }
 
-// The board faces three fixed directions in turn (2.5 s each, no noise; one may be given twice), each inside one direction
-// bin, with the given |field| per direction; 30 s of readings (both sets have seen every direction
-// for more than 2 s by 20 s). The monitor after them.
+// The board faces three fixed directions in turn (2.5 s each, no noise; one may be given twice),
+// each inside one direction bin, with the given |field| per direction; by default 30 s of readings
+// (both sets have seen every direction for more than 2 s by 20 s). The monitor after them.
 namespace {
 MagFitMonitor threeDirections(const double normUt[3], const double dirs[3][3], int readings = 3000,
                               const MagFitMonitorSettings& settings = MagFitMonitorSettings()) {
