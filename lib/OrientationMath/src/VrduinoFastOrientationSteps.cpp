@@ -42,12 +42,4 @@ bool tiltIncrement(const Quaternion& q, const Scalar acc[3], Scalar accWeight, S
   return true;
 }
 
-void postMultiplyIncrement(Quaternion& q, const Scalar v[3]) {
-  const Scalar w = q.q[0], x = q.q[1], y = q.q[2], z = q.q[3];
-  q.q[0] = w - (x * v[0] + y * v[1] + z * v[2]);
-  q.q[1] = x + (w * v[0] + y * v[2] - z * v[1]);
-  q.q[2] = y + (w * v[1] - x * v[2] + z * v[0]);
-  q.q[3] = z + (w * v[2] + x * v[1] - y * v[0]);
-}
-
 }  // namespace faststeps
