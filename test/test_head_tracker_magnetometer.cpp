@@ -450,3 +450,71 @@ TEST(HeadTrackerMagnetometer, BadInputIsIgnored) {
   }
   EXPECT_FALSE(t.magneticHeading().detector().hasReference());
 }
+
+TEST(HeadTrackerMagnetometer, LearnsTheVerticalGyrBiasOfATiltedBoard) {
+  // As LearnsTheGyrBiasThatTurnsTheHeading, on a board rolled by 60°: the world vertical then lies
+  // mostly along sensor x (sin 60° = 0.87 of it), and the start-up calibration is 0.5 °/s off along
+  // that vertical. The heading turns at up·b (up: the vertical in sensor axes), so the bias must be
+  // learnt and taken off along up with its x component in full; a vertical read with a smaller x
+  // component learns the 0.5 °/s more slowly and leaves more of it meanwhile to the proportional
+  // correction, which the rate limit (0.3 °/s) cuts: the heading runs away further and settles
+  // later. Held within 1° once settled (3·tauGyrBiasS), as on the level board.
+  Scenario sc = wobbling();
+  sc.motion.restRollDeg = 60.0;
+  sc.motion.initialRestS = 0.5;  // shorter than the rest detector needs (1.5 s): the error stays
+  sc.calibrated = true;
+  const Vec up = rotateInverse(SyntheticMotion(sc.motion).at(0.0).q, Vec{0.0, 1.0, 0.0});
+  ASSERT_GT(std::fabs(up.x), 0.8);
+  sc.calibrationErrorDps[0] = 0.5 * up.x;
+  sc.calibrationErrorDps[1] = 0.5 * up.y;
+  sc.calibrationErrorDps[2] = 0.5 * up.z;
+  sc.sensor.gyrBiasRandomWalkDpsPerSqrtS = 0.0;
+  sc.durationS = 180.0;
+  const Trace six = run(sc, HeadTrackerSettings());
+  const Trace nine = run(sc, withBiasLearning());
+  EXPECT_GT(maxHeadingErrorDeg(six, 100.0, 180.0), 30.0);
+  EXPECT_LT(maxHeadingErrorDeg(nine, 130.0, 180.0), 1.0);
+}
+
+TEST(HeadTrackerMagnetometer, FollowsAFieldWhoseDipChangesSlowly) {
+  // The board is carried slowly to another place (a long walk, a ride): over 120 s the field's dip
+  // goes from 60° to 30° (0.25 °/s) and its norm from 50 to 44 µT. The reference dip follows the
+  // used field with tauReferenceS (20 s), so it lags by 0.25 °/s · 20 s = 5°, within the dip
+  // tolerance (10°): every sample stays in use, nothing is taken for a disturbance or a new field.
+  Scenario sc = wobbling();
+  sc.durationS = 150.0;
+  sc.worldField = [](double t) {
+    const double u = std::fmin(std::fmax((t - 10.0) / 120.0, 0.0), 1.0);
+    return earthField(50.0 - 6.0 * u, 60.0 - 30.0 * u);
+  };
+  const Trace nine = run(sc, nineD());
+  std::size_t disturbedSamples = 0;
+  for (std::size_t i = static_cast<std::size_t>(5.0 * kRateHz); i < nine.t.size(); ++i) disturbedSamples += nine.disturbed[i];
+  EXPECT_EQ(disturbedSamples, 0u);
+  EXPECT_EQ(nine.accepted.back(), 0u);
+  EXPECT_LT(maxHeadingErrorDeg(nine, 5.0, sc.durationS), 2.0);
+}
+
+TEST(HeadTrackerMagnetometer, UsesTheNewFieldOnceAcceptedAndHoldsTheHeadingWithIt) {
+  // At 40 s the board is at a new place for good: 40 µT, dip 30° (from 50 µT, 60°), its horizontal
+  // part 25° from north. The start-up calibration is 0.2 °/s off on the near-vertical axis (below
+  // the rate limit, so a used field holds it), and the board is never at rest to relearn it. While
+  // the new field is checked (newFieldS, 20 s) the heading runs on the gyro and drifts by about
+  // 4°; once it is accepted, its norm and dip are the reference: every later sample matches, the
+  // field is used, and the heading holds where it was taken (within 1° over the next 90 s, where
+  // the gyro alone drifts by 18°).
+  Scenario sc = wobbling();
+  sc.motion.initialRestS = 0.5;  // shorter than the rest detector needs (1.5 s): the error stays
+  sc.calibrated = true;
+  sc.calibrationErrorDps[1] = 0.2;
+  sc.sensor.gyrBiasRandomWalkDpsPerSqrtS = 0.0;
+  sc.durationS = 155.0;
+  sc.worldField = [](double t) { return t < 40.0 ? earthField(50.0, 60.0) : earthField(40.0, 30.0, 25.0); };
+  const Trace nine = run(sc, nineD());
+  EXPECT_EQ(nine.accepted[static_cast<std::size_t>(59.0 * kRateHz)], 0u);
+  EXPECT_EQ(nine.accepted.back(), 1u);
+  std::size_t disturbedSamples = 0;
+  for (std::size_t i = static_cast<std::size_t>(65.0 * kRateHz); i < nine.t.size(); ++i) disturbedSamples += nine.disturbed[i];
+  EXPECT_EQ(disturbedSamples, 0u);
+  EXPECT_LT(std::fabs(headingErrorAtDeg(nine, 154.9) - headingErrorAtDeg(nine, 65.0)), 1.0);
+}
