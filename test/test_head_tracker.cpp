@@ -232,6 +232,51 @@ TEST(HeadTracker, AtRestTheGyrBiasIsTheLowPassAtOnceThenTheMeanOverTauBiasRestS)
   EXPECT_GT((D(b[1]) - before) / 0.3, 0.9);
 }
 
+TEST(HeadTracker, ARestAfterLongMotionStartsFromTheLowPassGyrAgain) {
+  // The bias changed while the board moved (it warmed up). After a minute of motion (6·tauBiasRestS)
+  // the rest before it counts for tauBiasRestS·exp(−6) = 0.025 s, and the rest detector's low-pass
+  // of the still gyro for restTauS (0.5 s): at the rest verdict the bias is the new one within 5 %
+  // of the change. The low-pass has seen restMinS (3·restTauS) of stillness since the gyro's
+  // deviation fell below restGyrThresholdDps (2 °/s), so what is left of the last turn in it is at
+  // most 2 °/s · exp(−3) = 0.1 °/s, and the noise (0.5 °/s rms) leaves about 0.02 °/s. One block
+  // (10 ms) weighed against the old 0.025 s would leave 70 % of the change, used for the orientation
+  // until the next blocks' running mean has caught up.
+  HeadTrackerSettings s;
+  HeadTracker tracker(s);
+  Board board(1000.0, 31);
+  board.gyrNoiseDps = 0.5;
+  const double before[3] = {0.6, -0.8, 0.4}, after[3] = {1.6, -1.8, 1.2};
+  for (int i = 0; i < 3; ++i) board.biasDps[i] = before[i];
+  board.rest(tracker, 2.0 * D(s.tauBiasRestS));
+  ASSERT_TRUE(tracker.gyrAtRest());
+  // A minute of turns back and forth, 1 s each at 40 °/s: the board ends where it began.
+  const double motionS = 6.0 * D(s.tauBiasRestS);
+  for (int k = 0; k < static_cast<int>(motionS / 2.0); ++k) {
+    if (k == static_cast<int>(motionS / 4.0))
+      for (int i = 0; i < 3; ++i) board.biasDps[i] = after[i];
+    for (double sign : {1.0, -1.0}) {
+      const double turn[3] = {40.0 * sign, 12.0 * sign, -20.0 * sign};
+      for (int i = 0; i < 1000; ++i) {
+        board.step(tracker, turn);
+        ASSERT_FALSE(tracker.gyrAtRest());
+      }
+    }
+  }
+  const double zero[3] = {0, 0, 0};
+  int steps = 0;
+  while (!tracker.gyrAtRest() && steps < 5000) {
+    board.step(tracker, zero);
+    ++steps;
+  }
+  ASSERT_TRUE(tracker.gyrAtRest());
+  Scalar b[3];
+  tracker.gyrBias(b);
+  for (int i = 0; i < 3; ++i) {
+    const double change = after[i] - before[i];
+    EXPECT_NEAR(b[i], after[i], 0.05 * std::fabs(change) + 0.1 + 0.03) << "axis " << i << " at the rest verdict";
+  }
+}
+
 TEST(HeadTracker, ASetGyrBiasIsReplacedByTheNextRest) {
   // setGyrBias() (e.g. a bias from the last session) has no rest behind it: if it is wrong, the rest
   // the board is in replaces it at the next block by the low-pass of the gyro (0.5 °/s rms of noise
