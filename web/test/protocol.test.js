@@ -4,7 +4,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync, existsSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { parseLine, isCommandByte, allFinite, COMMAND_BYTES, MAX_LINE_BYTES } from '../shared/protocol.js';
+import { parseLine, isCommandByte, allFinite, COMMAND_BYTES, MAX_LINE_BYTES, STREAM_MODES } from '../shared/protocol.js';
 
 const goldenPath = fileURLToPath(new URL('../../test/data/protocol-golden.txt', import.meta.url));
 
@@ -140,6 +140,32 @@ test('the widest line the board can print (HEAD, every float at 39 digits) parse
   assert.equal(parsed.kind, 'HEAD');
   assert.equal(parsed.values[1], -340282346638528859811704183484516925440);
   assert.equal(parseLine(`${widest}\r`).kind, 'HEAD', 'with a CR too');
+  // The limit is one more than the widest line (not just "at least it"): a longer limit would let a
+  // line through that the board cannot print, so the bridge would pass garbage of that length on.
+  assert.equal(MAX_LINE_BYTES, widest.length + 1, 'the limit is the widest line plus one');
   assert.equal(parseLine(`# ${'x'.repeat(MAX_LINE_BYTES - 2)}`).kind, 'MESSAGE', 'exactly the limit');
   assert.equal(parseLine(`# ${'x'.repeat(MAX_LINE_BYTES - 1)}`), null, 'one more');
+});
+
+test('an empty field (two spaces where a number was lost) is refused, not read as 0', () => {
+  // A dropped byte on the serial line can turn "QC 1 0 0 0" into "QC  0 0 0": the field count is
+  // right, but the empty token is not a number (Number('') would be 0, a made-up value).
+  for (const line of ['QC  0 0 0', 'QC 1 0 0 ', 'GYR:  1 2', 'RAW 5  0 0 0 0 0', 'FLAT gyr: acc:1 comp:2', 'MAG: calibrated  60']) {
+    assert.equal(parseLine(line), null, `refused: ${JSON.stringify(line)}`);
+  }
+  for (const line of ['QC . 0 0 0', 'QC - 0 0 0', 'QC -. 0 0 0']) assert.equal(parseLine(line), null, JSON.stringify(line));
+});
+
+test('the stream mode names are the firmware\'s (streamModeName in lib/SerialProtocol), by number', () => {
+  // The pages name modes from STREAM_MODES; the board acknowledges with `# mode: N NAME` from
+  // streamModeName(). Both lists are read here: the firmware's enum numbers and its switch.
+  const dir = fileURLToPath(new URL('../../lib/SerialProtocol/src/', import.meta.url));
+  const header = readFileSync(`${dir}VrduinoSerialProtocol.h`, 'utf8');
+  const source = readFileSync(`${dir}VrduinoSerialProtocol.cpp`, 'utf8');
+  const numbers = Object.fromEntries([...header.match(/enum class StreamMode[^{]*\{([^}]*)\}/)[1]
+    .matchAll(/(\w+) = (\d+)/g)].map((m) => [m[1], Number(m[2])]));
+  const names = {};
+  for (const m of source.matchAll(/case StreamMode::(\w+): return "([A-Z]+)";/g)) names[numbers[m[1]]] = m[2];
+  assert.equal(Object.keys(names).length, 8, JSON.stringify(names));
+  assert.deepEqual({ ...STREAM_MODES }, names);
 });
