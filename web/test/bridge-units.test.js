@@ -197,6 +197,17 @@ test('access policy: own names with the port only; a wildcard --host adds this m
   assert.equal(w.checkUpgrade(req('192.168.1.5:9000', 'http://192.168.1.5:9000')), null);
   assert.equal(w.checkHost(req('[fe80::1]:9000')), null);
   assert.ok(w.checkHost(req('192.168.1.6:9000')));
+  // Without an injected list, a wildcard --host takes this machine's real addresses (os.networkInterfaces):
+  // a page opened on any of them is the bridge's own; a link-local IPv6 address loses its %zone.
+  const real = new AccessPolicy({ host: '0.0.0.0' });
+  real.setPort(9000);
+  const own = Object.values(os.networkInterfaces()).flat().map((i) => i.address.replace(/%.*$/, ''));
+  assert.ok(own.length > 0, 'this machine has network interfaces');
+  for (const addr of own) {
+    const h = addr.includes(':') ? `[${addr.toLowerCase()}]:9000` : `${addr}:9000`;
+    assert.equal(real.checkUpgrade(req(h, `http://${h}`)), null, h);
+  }
+  assert.ok(real.checkHost(req('evil.example:9000')), 'still not a foreign name');
   const n = new AccessPolicy({ host: 'vrduino.local' });
   n.setPort(80);
   assert.equal(n.checkUpgrade(req('vrduino.local', 'http://vrduino.local')), null, 'port 80 may be left out');
