@@ -50,7 +50,10 @@ test('magcal lines parse to their phases and figures', () => {
   assert.match(misfit.detail, /^\(the field reads 60\.0 uT one way, 40\.0 uT another: 40\.0 %, limit 20 %\); .*send m to calibrate the board as it is now$/);
   // Other messages and malformed progress are not calibration messages.
   for (const text of ['mode: 2 THREED', 'calibrating: hold the board still (1000 samples)',
-    'magcal: 3.0 s left, coverage 50 % (30 of 24 directions)', 'magcal: 3.0 s left', 'magcal:']) {
+    'magcal: 3.0 s left, coverage 50 % (30 of 24 directions)', 'magcal: 3.0 s left', 'magcal:',
+    // A start message must be the whole message and carry its duration: one with text before it
+    // (another message quoting it) or without a number of seconds would start a countdown from nothing.
+    `WARNING: ${examples.START.slice(2)}`, examples.START.slice(2).replace('for 20 s', 'for  s')]) {
     assert.equal(parseMagCalibration(text), null, text);
   }
   assert.equal(parseLine('# mode: 2 THREED').magcal, undefined);
