@@ -4,6 +4,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdtempSync, rmSync, readFileSync, renameSync } from 'node:fs';
+import http from 'node:http';
 import os from 'node:os';
 import path from 'node:path';
 import { startPtyPair } from './helpers/pty-pair.js';
@@ -201,6 +202,39 @@ test('pages, shared modules and three.js are served; other paths are not', async
       const res = await fetch(server.base + p);
       assert.equal(res.status, 404, p);
     }
+    // fetch() and the URL parser fold '..' and '%2e%2e' away before the request leaves, so those
+    // paths above never reach the bridge as written. A raw request can send them, and '%2f' (an
+    // encoded '/') survives URL parsing: decoded, it climbs out of the served folders to the
+    // repository's own files. The bridge must answer those with 404 as well, and not with the file.
+    const raw = (urlPath, method = 'GET') => new Promise((resolve, reject) => {
+      const u = new URL(server.base);
+      const req = http.request({ host: u.hostname, port: u.port, path: urlPath, method }, (res) => {
+        let body = '';
+        res.setEncoding('utf8');
+        res.on('data', (d) => { body += d; });
+        res.on('end', () => resolve({ status: res.statusCode, headers: res.headers, body }));
+      });
+      req.on('error', reject);
+      req.end();
+    });
+    for (const p of ['/shared/..%2fpackage.json', '/..%2fpackage.json', '/shared/..%2f..%2fweb%2fpackage.json',
+      '/three/..%2f..%2f..%2fpackage.json', '/three/addons/..%2f..%2f..%2f..%2fpackage.json', '/%2e%2e%2fpackage.json']) {
+      const res = await raw(p);
+      assert.equal(res.status, 404, `${p}: ${res.body.slice(0, 60)}`);
+      assert.ok(!res.body.includes('"dependencies"'), `${p} must not serve package.json`);
+    }
+    // The pages carry non-ASCII text (µ, °, ·): they are served as UTF-8, or a browser guesses another charset.
+    const index = await raw('/');
+    assert.equal(index.headers['content-type'], 'text/html; charset=utf-8');
+    assert.equal((await raw('/shared/protocol.js')).headers['content-type'], 'text/javascript; charset=utf-8');
+    // HEAD answers the headers of GET without a body; other methods are refused with 405.
+    const head = await raw('/', 'HEAD');
+    assert.equal(head.status, 200);
+    assert.equal(head.body, '');
+    assert.equal(Number(head.headers['content-length']), Buffer.byteLength(index.body));
+    const post = await raw('/', 'POST');
+    assert.equal(post.status, 405);
+    assert.equal(post.headers.allow, 'GET, HEAD');
     await server.waitFor(/waiting for .*no-such-board/);
     assert.ok(server.alive(), 'a missing board is waited for, not fatal');
   } finally {
