@@ -43,6 +43,8 @@ test('THREED lines (QH/QC) with nan or zero quaternions are ignored', () => {
   pose.update(parseLine('QH 0.924 0.000 0.383 0.000'), 0);
   const good = pose.orientationAt(0);
   for (const line of ['QH nan nan nan nan', 'QH 0.000 0.000 0.000 0.000']) assert.equal(pose.update(parseLine(line), 1), false);
+  // A garbage line parses to null; the pages hand every parsed line over: it changes nothing, and does not throw.
+  assert.equal(pose.update(parseLine('QH 0.924 garbage'), 1), false);
   assert.ok(angleBetween(pose.orientationAt(1), good) < 1e-9);
 });
 

@@ -38,6 +38,14 @@ test('identity quaternion gives the plain eye translation', () => {
   near(eyeOffset('left', P), [-32, 0, 0], 0, 'left offset');
 });
 
+test('a viewer off the axes: the eye centre is the viewer position in every coordinate', () => {
+  // The page's viewer sits at (0, 0, 600): x and y are 0 there, so a mix-up of coordinates would not show.
+  const at = [70, -40, 350];
+  const q = fromAxisAngle(normalize([1, 2, 3]), 40 * DEG);
+  near(eyePositionFromView(computeViewTransformFromQuaternion(q, [0, 0, 0], at)), at, 1e-9, 'without the neck model');
+  near(transformPoint(computeViewTransformFromQuaternion([1, 0, 0, 0], [0, 0, 0], at), at), [0, 0, 0], 1e-9, 'viewer at the view origin');
+});
+
 test('a pure yaw rotates the view about the vertical axis through the eye centre', () => {
   const yaw = 30 * DEG;
   const q = fromAxisAngle(Y, yaw);
