@@ -53,7 +53,11 @@ test('magcal lines parse to their phases and figures', () => {
     'magcal: 3.0 s left, coverage 50 % (30 of 24 directions)', 'magcal: 3.0 s left', 'magcal:',
     // A start message must be the whole message and carry its duration: one with text before it
     // (another message quoting it) or without a number of seconds would start a countdown from nothing.
-    `WARNING: ${examples.START.slice(2)}`, examples.START.slice(2).replace('for 20 s', 'for  s')]) {
+    `WARNING: ${examples.START.slice(2)}`, examples.START.slice(2).replace('for 20 s', 'for  s'),
+    // Progress without its figures is not progress (an empty number would read as 0), and the
+    // verdict must open the message, not be quoted inside another one.
+    'magcal:  s left, coverage 50 % (12 of 24 directions)', 'magcal: 3.0 s left, coverage 50 % ( of 24 directions)',
+    'note: magcal: accepted, field 48.2 uT']) {
     assert.equal(parseMagCalibration(text), null, text);
   }
   assert.equal(parseLine('# mode: 2 THREED').magcal, undefined);

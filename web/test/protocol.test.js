@@ -4,7 +4,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync, existsSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { parseLine, isCommandByte, allFinite, COMMAND_BYTES, MAX_LINE_BYTES, STREAM_MODES } from '../shared/protocol.js';
+import { parseLine, isCommandByte, allFinite, COMMAND_BYTES, MAX_LINE_BYTES, STREAM_MODES, modeOfKind } from '../shared/protocol.js';
 
 const goldenPath = fileURLToPath(new URL('../../test/data/protocol-golden.txt', import.meta.url));
 
@@ -168,4 +168,16 @@ test('the stream mode names are the firmware\'s (streamModeName in lib/SerialPro
   for (const m of source.matchAll(/case StreamMode::(\w+): return "([A-Z]+)";/g)) names[numbers[m[1]]] = m[2];
   assert.equal(Object.keys(names).length, 8, JSON.stringify(names));
   assert.deepEqual({ ...STREAM_MODES }, names);
+});
+
+test('each data line belongs to the stream mode of its name (modeOfKind), QC to none', () => {
+  // The pages tell which mode the board streams from the lines that arrive (and the render page asks
+  // for HEAD only while it sees the start-up mode): a line's mode is the one that prints it.
+  const printedBy = {
+    INFO_RATE: 'INFO', GYR_BIAS: 'INFO', GYR_VAR: 'INFO', ACC_BIAS: 'INFO', ACC_VAR: 'INFO', MAG: 'INFO',
+    FLAT: 'FLAT', QG: 'THREED', EA: 'THREED', QH: 'THREED', GYR: 'GYR', ACC: 'ACC', RAW: 'RAW', HEAD: 'HEAD',
+  };
+  for (const [kind, name] of Object.entries(printedBy)) assert.equal(STREAM_MODES[modeOfKind(kind)], name, kind);
+  assert.equal(modeOfKind('QC'), null, 'QC lines come in THREED and QC modes');
+  assert.equal(modeOfKind('MESSAGE'), null);
 });
