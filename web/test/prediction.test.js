@@ -98,3 +98,26 @@ test('minimum-offset clock starts over when the board restarts or stays late', (
   assert.equal(clock.restarts, 2);
   assert.ok(late.at(-1) < 1, `then the delay is measured anew (${late.at(-1)})`);
 });
+
+test('minimum-offset clock with a window forgets a minimum older than windowMs (a drifting crystal)', () => {
+  // A board whose clock runs 1 % slow: its offset (arrival − board time) grows 10 ms per second, and
+  // every third line is 8 ms late on the way. The global minimum keeps the first line's offset, so
+  // later lines look ever later; a 500 ms window takes the minimum over recent lines: the prompt
+  // lines stay near 0 and the late ones near their 8 ms.
+  const run = (windowMs) => {
+    const clock = new MinOffsetClock({ windowMs, restartAfterMs: 1e9 });
+    const delays = [];
+    for (let i = 0; i <= 300; i++) delays.push(clock.observe(i * 9900, i * 10 + 1 + (i % 3 === 0 ? 8 : 0)));
+    return delays;
+  };
+  const global = run(0);
+  assert.ok(Math.abs(global[299] - 29.8) < 1e-6, `without a window the drift piles up (${global[299]} ms after 3 s)`);
+  const windowed = run(500);
+  // (When the minimum expires, the line at hand starts the new one: a late line then reads 0 once.)
+  const recent = windowed.slice(200);
+  assert.ok(recent.every((d) => d >= 0 && d <= 14), `delays within 0..14 ms: ${recent}`);
+  const prompt = recent.filter((d, k) => (200 + k) % 3 !== 0);
+  const late = recent.filter((d, k) => (200 + k) % 3 === 0);
+  assert.ok(prompt.every((d) => d <= 6), `prompt lines near 0: ${prompt}`);
+  assert.ok(late.filter((d) => d >= 3).length >= 0.8 * late.length, `late lines near 8 ms: ${late}`);
+});
