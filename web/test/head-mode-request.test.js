@@ -59,6 +59,9 @@ test('the visualizer asks for THREED (2) by the same rule', () => {
   assert.deepEqual(run(flat, ['FLAT gyr:1.000 acc:2.000 comp:1.500'], 0, 5000), [], 'FLAT chosen: left alone');
   assert.match(flat.hint(5000), /mode 1 FLAT, which has no orientation: press 2 for THREED/);
   assert.throws(() => new HeadModeRequest({ command: '9' }), /mode digit/);
+  // The command comes from the page's URL (?mode=N): only one mode digit 0-7 is a mode the board has.
+  for (const bad of ['8', '12', '07', 'x7', '7 ', '', 'r']) assert.throws(() => new HeadModeRequest({ command: bad }), /mode digit/, JSON.stringify(bad));
+  for (const good of ['0', '7']) assert.equal(new HeadModeRequest({ command: good }).command, good);
 });
 
 test('a mode chosen during the wait wins; disabled (?mode=none) never asks', () => {
