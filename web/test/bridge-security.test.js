@@ -160,3 +160,31 @@ test('refusals are counted exactly but logged without flooding; client and comma
     await server.stop();
   }
 });
+
+test('a page message longer than 64 bytes closes that client (1009) before the bridge buffers it; the bridge and others go on', async () => {
+  // Pages send one command byte per message; a hostile or broken client that sends megabytes must
+  // not make the bridge read them into memory: the ws server's maxPayload (ws-hub maxMessageBytes)
+  // closes it with 1009 "message too big". A message of exactly 64 bytes is still taken (and
+  // refused as not a command, like any other text).
+  const server = await startServer(['--port', path.join(dir, 'no-board')]);
+  try {
+    const other = await connectClient(server.wsUrl);
+    const big = await connectClient(server.wsUrl);
+    const closed = new Promise((resolve) => big.socket.on('close', (code) => resolve(code)));
+    big.socket.send('x'.repeat(4 * 1024 * 1024));
+    const within = (p, ms) => Promise.race([p, new Promise((r) => setTimeout(() => r('still open'), ms))]);
+    assert.equal(await within(closed, 5000), 1009, 'closed as too big');
+    big.socket.terminate();
+    const fits = await connectClient(server.wsUrl);
+    const fitsClosed = new Promise((resolve) => fits.socket.on('close', (code) => resolve(code)));
+    fits.socket.send('y'.repeat(64));
+    const s = parseBridgeStatus(await other.next(status((x) => x.refused >= 1), 3000, 'the 64-byte message refused as not a command'));
+    assert.equal(s.refused, 1);
+    assert.equal(await within(fitsClosed, 300), 'still open', 'a 64-byte message does not close its client');
+    assert.ok(server.alive());
+    await fits.close();
+    await other.close();
+  } finally {
+    await server.stop();
+  }
+});
