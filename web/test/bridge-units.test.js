@@ -30,6 +30,20 @@ test('line splitter: lines across chunks, CR removed, over-long lines dropped wh
   assert.equal(r.overlong, 2);
   assert.deepEqual(split(['a'.repeat(20) + '\r\n'], 20).lines, ['a'.repeat(20)], 'exactly the limit passes');
   assert.deepEqual(split(['\xff\xfe\n'], 20).lines, ['\xff\xfe'], 'bytes kept one-to-one for the parser to refuse');
+  // Serial reads split lines anywhere: after one byte, at a line's start, between CR and LF.
+  assert.deepEqual(split(['Q', 'C 1 0 0 0\n'], 20).lines, ['QC 1 0 0 0'], 'a one-byte start of a line is kept');
+  assert.deepEqual(split(['\nab', 'c\n'], 20).lines, ['', 'abc'], 'the rest after a line end at the chunk start');
+  assert.deepEqual(split(['\r\nx\r', '\n'], 20).lines, ['', 'x'], 'an empty CR LF line is empty, and a CR of its own is removed');
+  assert.deepEqual(split(['a'.repeat(20), '\r\n'], 20).lines, ['a'.repeat(20)], 'exactly the limit, CR LF in the next read');
+  assert.deepEqual(split(['a'.repeat(20) + '\r', '\n'], 20).lines, ['a'.repeat(20)], 'exactly the limit, LF in the next read');
+  // Noise without line ends is not buffered past the limit (+1 for a CR), however many reads it takes.
+  const noise = new LineSplitter({ maxLineBytes: 20 });
+  for (let i = 0; i < 50; i++) {
+    noise.split(Buffer.alloc(7, 0x55));
+    assert.ok(noise.rest.length <= 21, `held ${noise.rest.length} bytes after ${7 * (i + 1)} bytes of noise`);
+  }
+  assert.deepEqual(noise.split(Buffer.from('tail\nQG 1\n', 'latin1')), ['QG 1'], 'the noisy line is dropped whole, the next one passes');
+  assert.equal(noise.overlong, 1);
 });
 
 test('port finder: a Teensy (16c0:0483) is found in sysfs, other USB serial devices are not', () => {
