@@ -68,3 +68,23 @@ test('the terminal forwards every command byte to the board and hints at other k
   assert.deepEqual(commands, COMMAND_BYTES);
   assert.deepEqual(hints, ['x']);
 });
+
+test('the terminal\'s own keys: d toggles the display, s prints the counters, q and Ctrl-C quit; line ends are no key', async () => {
+  // Piped input (as from a script or a test) gives the bytes as typed; the actions are told in order.
+  const input = new PassThrough();
+  const seen = [];
+  const detach = attachTerminal({
+    input,
+    onCommand: (b) => seen.push(`cmd ${b}`),
+    onToggleDisplay: () => seen.push('display'),
+    onStats: () => seen.push('stats'),
+    onQuit: () => seen.push('quit'),
+    onHint: (ch) => seen.push(`hint ${ch}`),
+  });
+  input.write(Buffer.from('d\r\ns1q\u0003\u00e9', 'latin1'));
+  await new Promise((resolve) => setImmediate(resolve));
+  detach();
+  // A byte above 0x7f stays one character (latin1), so the hint names the byte that came.
+  assert.deepEqual(seen, ['display', 'stats', 'cmd 1', 'quit', 'quit', 'hint \u00e9']);
+  assert.equal(input.isPaused(), true, 'detaching stops reading');
+});
