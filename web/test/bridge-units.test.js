@@ -96,6 +96,9 @@ test('recorder: RAW lines become recording CSV rows; time unwraps and survives a
     assert.ok(lines.some((l) => /^# board reconnected; time continues at t_s = 0.003000$/.test(l)));
     assert.equal(rec.rows, 5);
     assert.equal(rec.skipped, 1);
+    // What the user is told at exit names the file, the skipped samples and the segments.
+    assert.equal(rec.summary(), `recording: 5 samples written to ${file}; skipped 1 samples (1 non-finite, 0 repeated time); `
+      + '2 segments (board reconnected or its clock restarted; see the # lines)');
   } finally {
     rmSync(dir, { recursive: true, force: true });
   }
@@ -111,6 +114,7 @@ test('recorder: RAW lines with the magnetometer give the mag_*_uT columns; a mag
     rec.write(parseLine('RAW 2000 1.000 2.000 -3.000 0.1000 9.8100 -0.2000 19.40 -70.21 -11.40 1.00 2.00 3.00'));
     rec.write(parseLine('RAW 3000 1.000 2.000 -3.000 0.1000 9.8100 -0.2000'));
     await rec.close();
+    assert.equal(rec.summary(), `recording: 3 samples written to ${file}`, 'one segment, nothing skipped: nothing more said');
     const lines = readFileSync(file, 'utf8').trim().split('\n');
     assert.equal(lines[1], 't_s,gyr_x_dps,gyr_y_dps,gyr_z_dps,acc_x_mps2,acc_y_mps2,acc_z_mps2,mag_x_uT,mag_y_uT,mag_z_uT,magcal_x_uT,magcal_y_uT,magcal_z_uT');
     const rows = lines.filter((l) => !l.startsWith('#')).slice(1);
@@ -129,6 +133,16 @@ test('recorder: RAW lines with the magnetometer give the mag_*_uT columns; a mag
     } else {
       t.diagnostic(`${REPLAY_BIN} is not built: the file was not read back by the project's reader`);
     }
+
+    // The stop is told once, however many rows follow it.
+    const stops = path.join(dir, 'stops.csv');
+    const rec3 = new Recorder(stops);
+    rec3.write(parseLine('RAW 1000 1.000 2.000 -3.000 0.1000 9.8100 -0.2000 19.25 -70.36 -11.55'));
+    for (let i = 1; i <= 3; i++) rec3.write(parseLine(`RAW ${1000 + i * 1000} 1.000 2.000 -3.000 0.1000 9.8100 -0.2000`));
+    await rec3.close();
+    const l3 = readFileSync(stops, 'utf8').trim().split('\n');
+    assert.equal(l3.filter((l) => l.startsWith('# the magnetometer stopped')).length, 1, l3.join('\n'));
+    assert.equal(l3.filter((l) => /^[0-9]/.test(l)).length, 4);
 
     const late = path.join(dir, 'late.csv');
     const rec2 = new Recorder(late);
