@@ -255,3 +255,18 @@ test('throttled log: one line per kind and interval, the held-back count told la
   log.flush({ force: true });
   assert.deepEqual(out.at(-1), '1 more a not shown');
 });
+
+test('options: --help names every option the parser takes; integer options take their whole range and no empty value', async () => {
+  const { USAGE } = await import('../lib/options.js');
+  const source = readFileSync(fileURLToPath(new URL('../lib/options.js', import.meta.url)), 'utf8');
+  const taken = [...source.matchAll(/case '(--[a-z-]+)':/g)].map((m) => m[1]).filter((o) => o !== '--max-line');
+  assert.ok(taken.length >= 15, taken.join(' '));
+  for (const o of taken) assert.match(USAGE, new RegExp(`^  ${o}\\b`, 'm'), `--help names ${o}`);
+  // The ends of each range are allowed (e.g. --poll-ms 10 and 60000, --sim-restarts 0), one beyond is not.
+  for (const [o, lo, hi] of [['--poll-ms', 10, 60000], ['--max-clients', 1, 10000], ['--sim-restarts', 0, 100], ['--mode', 0, 7]]) {
+    for (const v of [lo, hi]) assert.doesNotThrow(() => parseOptions([o, String(v)]), `${o} ${v}`);
+    for (const v of [lo - 1, hi + 1]) if (v >= 0) assert.throws(() => parseOptions([o, String(v)]), UsageError, `${o} ${v}`);
+  }
+  assert.throws(() => parseOptions(['--http-port', '']), /--http-port needs an integer, not ''/);
+  assert.equal(parseOptions(['--http-port', '0']).httpPort, 0, '0 = any free port');
+});
