@@ -8,7 +8,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { LineSplitter } from '../lib/line-splitter.js';
-import { findInSysfs } from '../lib/port-finder.js';
+import { findInSysfs, findTeensy } from '../lib/port-finder.js';
 import { Recorder, MAG_WAIT_LINES } from '../lib/recorder.js';
 import { parseOptions, UsageError } from '../lib/options.js';
 import { ThrottledLog } from '../lib/throttled-log.js';
@@ -46,7 +46,7 @@ test('line splitter: lines across chunks, CR removed, over-long lines dropped wh
   assert.equal(noise.overlong, 1);
 });
 
-test('port finder: a Teensy (16c0:0483) is found in sysfs, other USB serial devices are not', () => {
+test('port finder: a Teensy (16c0:0483) is found in sysfs, other USB serial devices are not', async () => {
   const root = mkdtempSync(path.join(os.tmpdir(), 'vrduino-sysfs-'));
   try {
     const sys = path.join(root, 'sys');
@@ -65,6 +65,13 @@ test('port finder: a Teensy (16c0:0483) is found in sysfs, other USB serial devi
     mkdirSync(path.join(sys, 'class', 'tty', 'ttyS0'), { recursive: true });
     assert.deepEqual(findInSysfs({ sysRoot: sys, devRoot: '/dev' }), ['/dev/ttyACM1']);
     assert.deepEqual(findInSysfs({ sysRoot: path.join(root, 'none') }), []);
+    // findTeensy (what --auto and a missing --port use) takes the first Teensy of sysfs; with none
+    // there it asks the serialport package (whose Linux lister needs udevadm: without it, or when
+    // it fails, the answer is null, never a throw). This machine has no Teensy plugged in.
+    assert.equal(await findTeensy({ sysRoot: sys, devRoot: '/dev' }), '/dev/ttyACM1');
+    const { SerialPort } = await import('serialport');
+    const listed = await SerialPort.list().then((ports) => ports.some((p) => (p.vendorId ?? '').toLowerCase() === '16c0'), () => false);
+    if (!listed) assert.equal(await findTeensy({ sysRoot: path.join(root, 'none') }), null);
   } finally {
     rmSync(root, { recursive: true, force: true });
   }
