@@ -153,6 +153,8 @@ test('refusals are counted exactly but logged without flooding; client and comma
     const wsLines = server.stderr.split('\n').filter((l) => l.includes('refused a WebSocket'));
     assert.ok(wsLines.length >= 1 && wsLines.length <= 6, `${wsLines.length} log lines for ${attempts + 2} refusals:\n${wsLines.join('\n')}`);
     assert.match(server.stderr, /more like it not shown|more refused WebSockets \(origin\) not shown/);
+    // The user is told that a page went over the rate (once, then throttled), not only counted.
+    assert.match(server.stderr, /refused commands from page \S+: more than 5 per second \(--command-rate\)/);
     const cmdLines = server.stderr.split('\n').filter((l) => /refused (a page command|commands from page)/.test(l));
     assert.ok(cmdLines.length <= 6, `${cmdLines.length} log lines for 60 refused commands`);
     assert.ok(server.alive());
