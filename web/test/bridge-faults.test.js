@@ -196,6 +196,34 @@ test(`the widest protocol line (HEAD, 515 characters) passes the bridge; longer 
   }
 });
 
+test('a line that arrives in one-byte reads (its line end alone, or byte by byte) reaches the pages whole', async () => {
+  // A USB or pty read may hold a single byte: the '\n' of a line sent a moment after it, or a slow
+  // link's every byte. Each read, however short, is part of the stream (mode 99: the fake board
+  // sends nothing of its own, so only these bytes are on the line).
+  const b = await withBoard('bytes', { rateHz: 10, mode: 99 });
+  const server = await startServer(['--port', b.pty.hostPath]);
+  const pause = () => new Promise((r) => setTimeout(r, 60));
+  try {
+    const c = await connectClient(server.wsUrl);
+    await c.next(status((s) => s.board === 'connected'), 5000, 'board connected');
+    const first = 'QC 0.5000 0.5000 0.5000 0.5000';
+    b.board.writeRaw(first);
+    await pause();
+    b.board.writeRaw('\n');
+    await pause();
+    const second = 'QC 1.0000 0.0000 0.0000 0.0000';
+    for (const ch of `${second}\n`) { b.board.writeRaw(ch); await pause(); }
+    for (let i = 0; i < 50 && !c.messages.includes(second); i++) await pause();
+    assert.ok(c.messages.includes(second), `the byte-by-byte line: ${JSON.stringify(c.messages.filter((m) => m.startsWith('QC')))}`);
+    assert.ok(c.messages.includes(first), `the line whose end came alone: ${JSON.stringify(c.messages.filter((m) => m.startsWith('QC')))}`);
+    assert.ok(!c.messages.some((m) => m.startsWith('QC') && m !== first && m !== second), 'no merged or cut lines');
+    await c.close();
+  } finally {
+    await server.stop();
+    await b.stop();
+  }
+});
+
 test('the virtual board killed under the bridge is restarted; at exit its temporary folder is gone', { skip: !existsSync(SIM_BIN) && `no ${SIM_BIN}` }, async () => {
   const server = await startServer(['--sim', '--sim-bin', SIM_BIN, '--mode', '5']);
   try {
