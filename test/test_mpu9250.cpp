@@ -400,6 +400,71 @@ class LosingBus : public I2cBus {
 
 }  // namespace
 
+namespace {
+
+// Passes everything to the chip, but the 14 data bytes read from ACCEL_XOUT_H are replaced by a
+// chosen frame (the temperature's low byte counts up, so consecutive frames differ). The chip's
+// own conversion shares the driver's sensitivity table, so only a frame made here tells whether
+// the driver divides by the datasheet's sensitivities.
+class FrameBus : public I2cBus {
+ public:
+  explicit FrameBus(I2cBus& inner) : inner_(inner) {}
+  bool writeRegisters(uint8_t a, uint8_t reg, const uint8_t* d, uint8_t n) override {
+    return inner_.writeRegisters(a, reg, d, n);
+  }
+  bool readRegisters(uint8_t a, uint8_t reg, uint8_t* d, uint8_t n) override {
+    if (!inner_.readRegisters(a, reg, d, n)) return false;
+    if (reg == 0x3B && n == 14) {
+      for (int i = 0; i < 14; ++i) d[i] = frame[i];
+      d[7] = static_cast<uint8_t>(frame[7] + ++count);
+    }
+    return true;
+  }
+  void recover() override { inner_.recover(); }
+  uint8_t frame[14] = {};
+  uint8_t count = 0;
+
+ private:
+  I2cBus& inner_;
+};
+
+}  // namespace
+
+// facts.md (MPU-9250 table): GYRO_CONFIG / ACCEL_CONFIG bits 4:3 select ±250/500/1000/2000 °/s
+// → 131/65.5/32.8/16.4 LSB per °/s and ±2/4/8/16 g → 16384/8192/4096/2048 LSB per g. For every
+// range the register gets FS_SEL << 3 and a known raw word comes out divided by that sensitivity.
+// Bound: 1e-5 relative, float rounding of one division and one multiplication (a wrong table
+// entry is off by 2x or more; 32.8 against 32.768 would still be 1e-3 off).
+TEST(Mpu9250, EachFullScaleRangeUsesTheDatasheetSensitivity) {
+  const float gyrLsbPerDps[4] = {131.0f, 65.5f, 32.8f, 16.4f};
+  const float accLsbPerG[4] = {16384.0f, 8192.0f, 4096.0f, 2048.0f};
+  for (int r = 0; r < 4; ++r) {
+    Rig rig;
+    FrameBus bus(rig.chip);
+    // accel x +8192, y -1000, z +2048; gyro x +1000, y -3000, z +32000 (big-endian)
+    const uint8_t frame[14] = {0x20, 0x00, 0xFC, 0x18, 0x08, 0x00, 0x00, 0x00,
+                               0x03, 0xE8, 0xF4, 0x48, 0x7D, 0x00};
+    for (int i = 0; i < 14; ++i) bus.frame[i] = frame[i];
+    Mpu9250Settings settings;
+    settings.gyrRange = static_cast<mpu9250::GyrRange>(r);
+    settings.accelRange = static_cast<mpu9250::AccelRange>(r);
+    Mpu9250 imu(bus, rig.clock, settings);
+    ASSERT_EQ(imu.begin(), Mpu9250::kOk) << imu.lastError();
+    EXPECT_EQ(rig.chip.registerValue(0x1B), r << 3) << r;
+    EXPECT_EQ(rig.chip.registerValue(0x1C), r << 3) << r;
+    ImuSample s{};
+    ASSERT_TRUE(readWithin(imu, rig.clock, s, 5000)) << r;
+    const float rawAcc[3] = {8192.0f, -1000.0f, 2048.0f};
+    const float rawGyr[3] = {1000.0f, -3000.0f, 32000.0f};
+    for (int i = 0; i < 3; ++i) {
+      const float acc = rawAcc[i] / accLsbPerG[r] * kG;
+      const float gyr = rawGyr[i] / gyrLsbPerDps[r];
+      EXPECT_NEAR(s.acc[i], acc, 1e-5f * std::fabs(acc)) << "range " << r << " axis " << i;
+      EXPECT_NEAR(s.gyr[i], gyr, 1e-5f * std::fabs(gyr)) << "range " << r << " axis " << i;
+    }
+  }
+}
+
 TEST(Mpu9250, ConfigurationThatDoesNotReadBackIsReported) {
   Rig rig;
   LosingBus bus(rig.chip, 0x1B);  // GYRO_CONFIG stays 0x00 (±250 °/s)
