@@ -82,6 +82,53 @@ TEST(Ak8963, InitSequenceBypassWiaFuseRomThenContinuous100Hz16Bit) {
   EXPECT_EQ(r.chip.magnetometer().registerValue(0x0A), 0x16);
 }
 
+namespace {
+
+// Passes every transaction to the chip and notes the reads (address, first register, count).
+class ReadLog : public I2cBus {
+ public:
+  explicit ReadLog(I2cBus& inner) : inner_(inner) {}
+  bool writeRegisters(uint8_t a, uint8_t reg, const uint8_t* d, uint8_t n) override {
+    return inner_.writeRegisters(a, reg, d, n);
+  }
+  bool readRegisters(uint8_t a, uint8_t reg, uint8_t* d, uint8_t n) override {
+    reads.push_back({a, reg, n});
+    return inner_.readRegisters(a, reg, d, n);
+  }
+  void recover() override { inner_.recover(); }
+  std::vector<std::vector<int>> reads;
+
+ private:
+  I2cBus& inner_;
+};
+
+}  // namespace
+
+// The simulated AK8963 places its registers with the driver's own constants, so a wrong address
+// there would go unnoticed; these are the datasheet's (facts.md, AK8963): WIA 0x00, the factory
+// adjustment ASAX..ASAZ at 0x10-0x12 (3 bytes), CNTL1 0x0A read back, and each sample one burst
+// ST1 (0x02), the data at 0x03-0x08, ST2 (0x09): 8 bytes from 0x02.
+TEST(Ak8963, ReadsTheDatasheetsRegisters) {
+  Rig r;
+  ASSERT_TRUE(r.startImu());
+  ReadLog bus(r.chip);
+  Ak8963 mag(bus, r.clock);
+  ASSERT_EQ(mag.begin(), Ak8963::kOk) << mag.lastError();
+  const std::vector<std::vector<int>> setup = {
+      {0x68, 0x37, 1}, {0x0C, 0x00, 1}, {0x0C, 0x10, 3}, {0x0C, 0x0A, 1}};
+  EXPECT_EQ(bus.reads, setup);
+  bus.reads.clear();
+  Scalar field[3] = {0, 0, 0};
+  int fresh = 0;
+  for (int i = 0; i < 30; ++i) {
+    r.clock.advanceUs(1000);
+    if (mag.read(field)) ++fresh;
+  }
+  ASSERT_GT(fresh, 0);
+  ASSERT_FALSE(bus.reads.empty());
+  for (const auto& read : bus.reads) EXPECT_EQ(read, (std::vector<int>{0x0C, 0x02, 8}));
+}
+
 TEST(Ak8963, FactorySensitivityAdjustmentIsReadAndApplied) {
   Rig r;
   r.chip.magnetometer().setAsa(0xB0, 0x50, 0x80);  // factors 1.1875, 0.8125, 1.0 (chip x, y, z)
