@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "ModelSampleSource.h"
 #include "VrduinoMpu9250.h"
@@ -429,6 +430,51 @@ class FrameBus : public I2cBus {
 };
 
 }  // namespace
+
+namespace {
+
+// Passes every transaction to the chip and notes the reads (address, first register, count).
+class ReadLog : public I2cBus {
+ public:
+  explicit ReadLog(I2cBus& inner) : inner_(inner) {}
+  bool writeRegisters(uint8_t a, uint8_t reg, const uint8_t* d, uint8_t n) override {
+    return inner_.writeRegisters(a, reg, d, n);
+  }
+  bool readRegisters(uint8_t a, uint8_t reg, uint8_t* d, uint8_t n) override {
+    reads.push_back({a, reg, n});
+    return inner_.readRegisters(a, reg, d, n);
+  }
+  void recover() override { inner_.recover(); }
+  std::vector<std::vector<int>> reads;
+
+ private:
+  I2cBus& inner_;
+};
+
+}  // namespace
+
+// The simulated chip places its registers with the driver's own constants, so a wrong address
+// there would go unnoticed; these are the datasheet's (facts.md, MPU-9250 table): WHO_AM_I 0x75
+// (1 byte), INT_STATUS 0x3A (1 byte, bit 0 data ready), then the 14 data bytes from 0x3B.
+TEST(Mpu9250, ReadsTheDatasheetsRegisters) {
+  Rig rig;
+  ReadLog bus(rig.chip);
+  Mpu9250 imu(bus, rig.clock);
+  ASSERT_EQ(imu.begin(), Mpu9250::kOk) << imu.lastError();
+  ASSERT_FALSE(bus.reads.empty());
+  EXPECT_EQ(bus.reads.front(), (std::vector<int>{0x68, 0x75, 1}));
+  // The configuration read back, register by register, in the order written.
+  const int config[] = {0x6C, 0x1A, 0x19, 0x1B, 0x1C, 0x1D, 0x38};
+  ASSERT_GE(bus.reads.size(), 1u + 7u + 1u);
+  for (int i = 0; i < 7; ++i) EXPECT_EQ(bus.reads[1 + i], (std::vector<int>{0x68, config[i], 1})) << i;
+  for (size_t i = 8; i < bus.reads.size(); ++i) EXPECT_EQ(bus.reads[i], (std::vector<int>{0x68, 0x3A, 1})) << i;
+  bus.reads.clear();
+  rig.clock.advanceUs(1000);
+  ImuSample s{};
+  ASSERT_TRUE(imu.read(s));
+  const std::vector<std::vector<int>> sample = {{0x68, 0x3A, 1}, {0x68, 0x3B, 14}};
+  EXPECT_EQ(bus.reads, sample);
+}
 
 // facts.md (MPU-9250 table): GYRO_CONFIG / ACCEL_CONFIG bits 4:3 select ±250/500/1000/2000 °/s
 // → 131/65.5/32.8/16.4 LSB per °/s and ±2/4/8/16 g → 16384/8192/4096/2048 LSB per g. For every
