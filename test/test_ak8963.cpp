@@ -287,6 +287,18 @@ TEST(Ak8963, WrongIdAndSilentChipAreReported) {
   }
 }
 
+// whoAmI() is the WIA of the latest begin(), 0 when it could not be read (VrduinoAk8963.h): a
+// retry that cannot reach the chip must not keep showing the 0x48 of an earlier success.
+TEST(Ak8963, WhoAmIIsZeroAfterABeginThatCouldNotReadIt) {
+  Rig r;
+  ASSERT_TRUE(r.startImu());
+  ASSERT_EQ(r.mag.begin(), Ak8963::kOk);
+  EXPECT_EQ(r.mag.whoAmI(), 0x48);
+  r.chip.setFault(SimulatedMpu9250::Fault::kAbsent);  // the IMU (and its bypass) is gone
+  EXPECT_EQ(r.mag.begin(), Ak8963::kBypassFailed);
+  EXPECT_EQ(r.mag.whoAmI(), 0x00);
+}
+
 TEST(Ak8963, BusErrorsAreRecoveredThenReportedWhenPersistentAndBeginRestarts) {
   Rig r;
   ASSERT_TRUE(r.startImu());
