@@ -104,6 +104,29 @@ TEST(Mpu9250, SettingsChooseOtherRangesFiltersAndAddress) {
   EXPECT_DOUBLE_EQ(chip.samplePeriodUs(), 2000.0);
 }
 
+// facts.md (MPU-9250 table): CONFIG DLPF_CFG 1..6 = 184, 92, 41, 20, 10, 5 Hz (bits 2:0); the
+// accelerometer's A_DLPFCFG in ACCEL_CONFIG2 likewise. The slowest settings (6, binary 110) need
+// all three bits: the register must hold the value chosen, not a part of it.
+TEST(Mpu9250, TheSlowestFiltersAreWrittenWithAllThreeBits) {
+  SimClock clock;
+  clock.setAutoAdvanceUs(3);
+  ConstantSource source;
+  SimulatedMpu9250 chip(clock, &source);
+  Mpu9250Settings s;
+  s.gyrDlpf = mpu9250::kGyrDlpf5Hz;
+  s.accelDlpf = mpu9250::kAccelDlpf5Hz;
+  Mpu9250 imu(chip, clock, s);
+  ASSERT_EQ(imu.begin(), Mpu9250::kOk) << imu.lastError();
+  EXPECT_EQ(chip.registerValue(0x1A), 0x06);
+  EXPECT_EQ(chip.registerValue(0x1D), 0x06);
+  s.gyrDlpf = mpu9250::kGyrDlpf20Hz;
+  s.accelDlpf = mpu9250::kAccelDlpf21Hz;
+  Mpu9250 imu20(chip, clock, s);
+  ASSERT_EQ(imu20.begin(), Mpu9250::kOk) << imu20.lastError();
+  EXPECT_EQ(chip.registerValue(0x1A), 0x04);
+  EXPECT_EQ(chip.registerValue(0x1D), 0x04);
+}
+
 class WrongWhoAmI : public ::testing::TestWithParam<int> {};
 
 TEST_P(WrongWhoAmI, IsRefusedWithTheValueInTheMessageAndNoWrites) {
