@@ -431,6 +431,10 @@ TEST(App, OutputRateIsDecoupledFromTheSampleRate) {
       {StreamMode::Head, 250, 1000, "HEAD ", 250}, {StreamMode::Raw, 100, 1000, "RAW ", 1000},
       {StreamMode::Qc, 0, 1000, "QC ", 1000},    {StreamMode::Qc, 100, 2000, "QC ", 100},
       {StreamMode::Info, 100, 1000, "nReads/sec: 1000", 1}, {StreamMode::Info, 100, 2000, "nReads/sec: 500", 1},
+      // A period (3333 us) that is not a whole number of samples: the schedule keeps its phase
+      // (due times 3333 us apart, each line at the first sample after), 300 lines/s as asked,
+      // not one line per 4 samples (250/s) as a schedule restarted at each line would give.
+      {StreamMode::Qc, 300, 1000, "QC ", 300},
   };
   for (const Case& c : cases) {
     VrduinoSettings s = withMode(c.mode);
