@@ -107,7 +107,8 @@ class ReadLog : public I2cBus {
 // The simulated AK8963 places its registers with the driver's own constants, so a wrong address
 // there would go unnoticed; these are the datasheet's (facts.md, AK8963): WIA 0x00, the factory
 // adjustment ASAX..ASAZ at 0x10-0x12 (3 bytes), CNTL1 0x0A read back, and each sample one burst
-// ST1 (0x02), the data at 0x03-0x08, ST2 (0x09): 8 bytes from 0x02.
+// ST1 (0x02), the data at 0x03-0x08, ST2 (0x09): 8 bytes from 0x02. The counts matter too: WIA and
+// CNTL1 are read into a one-byte variable.
 TEST(Ak8963, ReadsTheDatasheetsRegisters) {
   Rig r;
   ASSERT_TRUE(r.startImu());

@@ -478,7 +478,8 @@ class ReadLog : public I2cBus {
 
 // The simulated chip places its registers with the driver's own constants, so a wrong address
 // there would go unnoticed; these are the datasheet's (facts.md, MPU-9250 table): WHO_AM_I 0x75
-// (1 byte), INT_STATUS 0x3A (1 byte, bit 0 data ready), then the 14 data bytes from 0x3B.
+// (1 byte), INT_STATUS 0x3A (1 byte, bit 0 data ready), then the 14 data bytes from 0x3B. The counts
+// matter too: the driver reads single registers into one-byte variables.
 TEST(Mpu9250, ReadsTheDatasheetsRegisters) {
   Rig rig;
   ReadLog bus(rig.chip);
