@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "ModelSampleSource.h"
 #include "VrduinoMpu9250.h"
@@ -101,6 +102,29 @@ TEST(Mpu9250, SettingsChooseOtherRangesFiltersAndAddress) {
   EXPECT_EQ(chip.registerValue(0x1A), 0x02);
   EXPECT_EQ(chip.registerValue(0x1D), 0x03);
   EXPECT_DOUBLE_EQ(chip.samplePeriodUs(), 2000.0);
+}
+
+// facts.md (MPU-9250 table): CONFIG DLPF_CFG 1..6 = 184, 92, 41, 20, 10, 5 Hz (bits 2:0); the
+// accelerometer's A_DLPFCFG in ACCEL_CONFIG2 likewise. The slowest settings (6, binary 110) need
+// all three bits: the register must hold the value chosen, not a part of it.
+TEST(Mpu9250, TheSlowestFiltersAreWrittenWithAllThreeBits) {
+  SimClock clock;
+  clock.setAutoAdvanceUs(3);
+  ConstantSource source;
+  SimulatedMpu9250 chip(clock, &source);
+  Mpu9250Settings s;
+  s.gyrDlpf = mpu9250::kGyrDlpf5Hz;
+  s.accelDlpf = mpu9250::kAccelDlpf5Hz;
+  Mpu9250 imu(chip, clock, s);
+  ASSERT_EQ(imu.begin(), Mpu9250::kOk) << imu.lastError();
+  EXPECT_EQ(chip.registerValue(0x1A), 0x06);
+  EXPECT_EQ(chip.registerValue(0x1D), 0x06);
+  s.gyrDlpf = mpu9250::kGyrDlpf20Hz;
+  s.accelDlpf = mpu9250::kAccelDlpf21Hz;
+  Mpu9250 imu20(chip, clock, s);
+  ASSERT_EQ(imu20.begin(), Mpu9250::kOk) << imu20.lastError();
+  EXPECT_EQ(chip.registerValue(0x1A), 0x04);
+  EXPECT_EQ(chip.registerValue(0x1D), 0x04);
 }
 
 class WrongWhoAmI : public ::testing::TestWithParam<int> {};
@@ -399,6 +423,117 @@ class LosingBus : public I2cBus {
 };
 
 }  // namespace
+
+namespace {
+
+// Passes everything to the chip, but the 14 data bytes read from ACCEL_XOUT_H are replaced by a
+// chosen frame (the temperature's low byte counts up, so consecutive frames differ). The chip's
+// own conversion shares the driver's sensitivity table, so only a frame made here tells whether
+// the driver divides by the datasheet's sensitivities.
+class FrameBus : public I2cBus {
+ public:
+  explicit FrameBus(I2cBus& inner) : inner_(inner) {}
+  bool writeRegisters(uint8_t a, uint8_t reg, const uint8_t* d, uint8_t n) override {
+    return inner_.writeRegisters(a, reg, d, n);
+  }
+  bool readRegisters(uint8_t a, uint8_t reg, uint8_t* d, uint8_t n) override {
+    if (!inner_.readRegisters(a, reg, d, n)) return false;
+    if (reg == 0x3B && n == 14) {
+      for (int i = 0; i < 14; ++i) d[i] = frame[i];
+      d[7] = static_cast<uint8_t>(frame[7] + ++count);
+    }
+    return true;
+  }
+  void recover() override { inner_.recover(); }
+  uint8_t frame[14] = {};
+  uint8_t count = 0;
+
+ private:
+  I2cBus& inner_;
+};
+
+}  // namespace
+
+namespace {
+
+// Passes every transaction to the chip and notes the reads (address, first register, count).
+class ReadLog : public I2cBus {
+ public:
+  explicit ReadLog(I2cBus& inner) : inner_(inner) {}
+  bool writeRegisters(uint8_t a, uint8_t reg, const uint8_t* d, uint8_t n) override {
+    return inner_.writeRegisters(a, reg, d, n);
+  }
+  bool readRegisters(uint8_t a, uint8_t reg, uint8_t* d, uint8_t n) override {
+    reads.push_back({a, reg, n});
+    return inner_.readRegisters(a, reg, d, n);
+  }
+  void recover() override { inner_.recover(); }
+  std::vector<std::vector<int>> reads;
+
+ private:
+  I2cBus& inner_;
+};
+
+}  // namespace
+
+// The simulated chip places its registers with the driver's own constants, so a wrong address
+// there would go unnoticed; these are the datasheet's (facts.md, MPU-9250 table): WHO_AM_I 0x75
+// (1 byte), INT_STATUS 0x3A (1 byte, bit 0 data ready), then the 14 data bytes from 0x3B. The counts
+// matter too: the driver reads single registers into one-byte variables.
+TEST(Mpu9250, ReadsTheDatasheetsRegisters) {
+  Rig rig;
+  ReadLog bus(rig.chip);
+  Mpu9250 imu(bus, rig.clock);
+  ASSERT_EQ(imu.begin(), Mpu9250::kOk) << imu.lastError();
+  ASSERT_FALSE(bus.reads.empty());
+  EXPECT_EQ(bus.reads.front(), (std::vector<int>{0x68, 0x75, 1}));
+  // The configuration read back, register by register, in the order written.
+  const int config[] = {0x6C, 0x1A, 0x19, 0x1B, 0x1C, 0x1D, 0x38};
+  ASSERT_GE(bus.reads.size(), 1u + 7u + 1u);
+  for (int i = 0; i < 7; ++i) EXPECT_EQ(bus.reads[1 + i], (std::vector<int>{0x68, config[i], 1})) << i;
+  for (size_t i = 8; i < bus.reads.size(); ++i) EXPECT_EQ(bus.reads[i], (std::vector<int>{0x68, 0x3A, 1})) << i;
+  bus.reads.clear();
+  rig.clock.advanceUs(1000);
+  ImuSample s{};
+  ASSERT_TRUE(imu.read(s));
+  const std::vector<std::vector<int>> sample = {{0x68, 0x3A, 1}, {0x68, 0x3B, 14}};
+  EXPECT_EQ(bus.reads, sample);
+}
+
+// facts.md (MPU-9250 table): GYRO_CONFIG / ACCEL_CONFIG bits 4:3 select ±250/500/1000/2000 °/s
+// → 131/65.5/32.8/16.4 LSB per °/s and ±2/4/8/16 g → 16384/8192/4096/2048 LSB per g. For every
+// range the register gets FS_SEL << 3 and a known raw word comes out divided by that sensitivity.
+// Bound: 1e-5 relative, float rounding of one division and one multiplication (a wrong table
+// entry is off by 2x or more; 32.8 against 32.768 would still be 1e-3 off).
+TEST(Mpu9250, EachFullScaleRangeUsesTheDatasheetSensitivity) {
+  const float gyrLsbPerDps[4] = {131.0f, 65.5f, 32.8f, 16.4f};
+  const float accLsbPerG[4] = {16384.0f, 8192.0f, 4096.0f, 2048.0f};
+  for (int r = 0; r < 4; ++r) {
+    Rig rig;
+    FrameBus bus(rig.chip);
+    // accel x +8192, y -1000, z +2048; gyro x +1000, y -3000, z +32000 (big-endian)
+    const uint8_t frame[14] = {0x20, 0x00, 0xFC, 0x18, 0x08, 0x00, 0x00, 0x00,
+                               0x03, 0xE8, 0xF4, 0x48, 0x7D, 0x00};
+    for (int i = 0; i < 14; ++i) bus.frame[i] = frame[i];
+    Mpu9250Settings settings;
+    settings.gyrRange = static_cast<mpu9250::GyrRange>(r);
+    settings.accelRange = static_cast<mpu9250::AccelRange>(r);
+    Mpu9250 imu(bus, rig.clock, settings);
+    ASSERT_EQ(imu.begin(), Mpu9250::kOk) << imu.lastError();
+    EXPECT_EQ(rig.chip.registerValue(0x1B), r << 3) << r;
+    EXPECT_EQ(rig.chip.registerValue(0x1C), r << 3) << r;
+    ImuSample s{};
+    ASSERT_TRUE(readWithin(imu, rig.clock, s, 5000)) << r;
+    const float rawAcc[3] = {8192.0f, -1000.0f, 2048.0f};
+    const float rawGyr[3] = {1000.0f, -3000.0f, 32000.0f};
+    for (int i = 0; i < 3; ++i) {
+      const float acc = rawAcc[i] / accLsbPerG[r] * kG;
+      const float gyr = rawGyr[i] / gyrLsbPerDps[r];
+      EXPECT_NEAR(s.acc[i], acc, 1e-5f * std::fabs(acc)) << "range " << r << " axis " << i;
+      EXPECT_NEAR(s.gyr[i], gyr, 1e-5f * std::fabs(gyr)) << "range " << r << " axis " << i;
+    }
+  }
+}
 
 TEST(Mpu9250, ConfigurationThatDoesNotReadBackIsReported) {
   Rig rig;
