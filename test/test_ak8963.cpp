@@ -13,6 +13,7 @@
 #include "VrduinoAk8963.h"
 #include "VrduinoMpu9250.h"
 #include "VrduinoMpu9250Device.h"
+#include "support/ReadLogBus.h"
 
 namespace {
 
@@ -82,28 +83,6 @@ TEST(Ak8963, InitSequenceBypassWiaFuseRomThenContinuous100Hz16Bit) {
   EXPECT_EQ(r.chip.magnetometer().registerValue(0x0A), 0x16);
 }
 
-namespace {
-
-// Passes every transaction to the chip and notes the reads (address, first register, count).
-class ReadLog : public I2cBus {
- public:
-  explicit ReadLog(I2cBus& inner) : inner_(inner) {}
-  bool writeRegisters(uint8_t a, uint8_t reg, const uint8_t* d, uint8_t n) override {
-    return inner_.writeRegisters(a, reg, d, n);
-  }
-  bool readRegisters(uint8_t a, uint8_t reg, uint8_t* d, uint8_t n) override {
-    reads.push_back({a, reg, n});
-    return inner_.readRegisters(a, reg, d, n);
-  }
-  void recover() override { inner_.recover(); }
-  std::vector<std::vector<int>> reads;
-
- private:
-  I2cBus& inner_;
-};
-
-}  // namespace
-
 // The simulated AK8963 places its registers with the driver's own constants, so a wrong address
 // there would go unnoticed; these are the datasheet's (facts.md, AK8963): WIA 0x00, the factory
 // adjustment ASAX..ASAZ at 0x10-0x12 (3 bytes), CNTL1 0x0A read back, and each sample one burst
@@ -112,7 +91,7 @@ class ReadLog : public I2cBus {
 TEST(Ak8963, ReadsTheDatasheetsRegisters) {
   Rig r;
   ASSERT_TRUE(r.startImu());
-  ReadLog bus(r.chip);
+  ReadLogBus bus(r.chip);
   Ak8963 mag(bus, r.clock);
   ASSERT_EQ(mag.begin(), Ak8963::kOk) << mag.lastError();
   const std::vector<std::vector<int>> setup = {

@@ -10,6 +10,7 @@
 #include "VrduinoMpu9250.h"
 #include "SimClock.h"
 #include "SimulatedMpu9250.h"
+#include "support/ReadLogBus.h"
 
 namespace {
 
@@ -454,35 +455,13 @@ class FrameBus : public I2cBus {
 
 }  // namespace
 
-namespace {
-
-// Passes every transaction to the chip and notes the reads (address, first register, count).
-class ReadLog : public I2cBus {
- public:
-  explicit ReadLog(I2cBus& inner) : inner_(inner) {}
-  bool writeRegisters(uint8_t a, uint8_t reg, const uint8_t* d, uint8_t n) override {
-    return inner_.writeRegisters(a, reg, d, n);
-  }
-  bool readRegisters(uint8_t a, uint8_t reg, uint8_t* d, uint8_t n) override {
-    reads.push_back({a, reg, n});
-    return inner_.readRegisters(a, reg, d, n);
-  }
-  void recover() override { inner_.recover(); }
-  std::vector<std::vector<int>> reads;
-
- private:
-  I2cBus& inner_;
-};
-
-}  // namespace
-
 // The simulated chip places its registers with the driver's own constants, so a wrong address
 // there would go unnoticed; these are the datasheet's (facts.md, MPU-9250 table): WHO_AM_I 0x75
 // (1 byte), INT_STATUS 0x3A (1 byte, bit 0 data ready), then the 14 data bytes from 0x3B. The counts
 // matter too: the driver reads single registers into one-byte variables.
 TEST(Mpu9250, ReadsTheDatasheetsRegisters) {
   Rig rig;
-  ReadLog bus(rig.chip);
+  ReadLogBus bus(rig.chip);
   Mpu9250 imu(bus, rig.clock);
   ASSERT_EQ(imu.begin(), Mpu9250::kOk) << imu.lastError();
   ASSERT_FALSE(bus.reads.empty());
