@@ -113,19 +113,21 @@ TEST(Mpu9250, TheSlowestFiltersAreWrittenWithAllThreeBits) {
   clock.setAutoAdvanceUs(3);
   ConstantSource source;
   SimulatedMpu9250 chip(clock, &source);
-  Mpu9250Settings s;
-  s.gyrDlpf = mpu9250::kGyrDlpf5Hz;
-  s.accelDlpf = mpu9250::kAccelDlpf5Hz;
-  Mpu9250 imu(chip, clock, s);
-  ASSERT_EQ(imu.begin(), Mpu9250::kOk) << imu.lastError();
-  EXPECT_EQ(chip.registerValue(0x1A), 0x06);
-  EXPECT_EQ(chip.registerValue(0x1D), 0x06);
-  s.gyrDlpf = mpu9250::kGyrDlpf20Hz;
-  s.accelDlpf = mpu9250::kAccelDlpf21Hz;
-  Mpu9250 imu20(chip, clock, s);
-  ASSERT_EQ(imu20.begin(), Mpu9250::kOk) << imu20.lastError();
-  EXPECT_EQ(chip.registerValue(0x1A), 0x04);
-  EXPECT_EQ(chip.registerValue(0x1D), 0x04);
+  struct Case {
+    mpu9250::GyrDlpf gyr;  // the settings, and the DLPF_CFG / A_DLPF_CFG value they must write
+    mpu9250::AccelDlpf accel;
+    uint8_t bits;
+  };
+  for (const Case c : {Case{mpu9250::kGyrDlpf5Hz, mpu9250::kAccelDlpf5Hz, 0x06},
+                       Case{mpu9250::kGyrDlpf20Hz, mpu9250::kAccelDlpf21Hz, 0x04}}) {
+    Mpu9250Settings s;
+    s.gyrDlpf = c.gyr;
+    s.accelDlpf = c.accel;
+    Mpu9250 imu(chip, clock, s);
+    ASSERT_EQ(imu.begin(), Mpu9250::kOk) << imu.lastError();
+    EXPECT_EQ(chip.registerValue(0x1A), c.bits);
+    EXPECT_EQ(chip.registerValue(0x1D), c.bits);
+  }
 }
 
 class WrongWhoAmI : public ::testing::TestWithParam<int> {};
@@ -406,51 +408,35 @@ TEST(Mpu9250, NotStartedReadsNothing) {
 namespace {
 
 // Passes everything to the chip except writes to one register, which are acknowledged but lost.
-class LosingBus : public I2cBus {
+class LosingBus : public ForwardingBus {
  public:
-  LosingBus(I2cBus& inner, uint8_t lost) : inner_(inner), lost_(lost) {}
+  LosingBus(I2cBus& inner, uint8_t lost) : ForwardingBus(inner), lost_(lost) {}
   bool writeRegisters(uint8_t a, uint8_t reg, const uint8_t* d, uint8_t n) override {
     if (reg == lost_) return true;
-    return inner_.writeRegisters(a, reg, d, n);
+    return ForwardingBus::writeRegisters(a, reg, d, n);
   }
-  bool readRegisters(uint8_t a, uint8_t reg, uint8_t* d, uint8_t n) override {
-    return inner_.readRegisters(a, reg, d, n);
-  }
-  void recover() override { inner_.recover(); }
 
  private:
-  I2cBus& inner_;
   uint8_t lost_;
 };
-
-}  // namespace
-
-namespace {
 
 // Passes everything to the chip, but the 14 data bytes read from ACCEL_XOUT_H are replaced by a
 // chosen frame (the temperature's low byte counts up, so consecutive frames differ). The chip's
 // own conversion shares the driver's sensitivity table, so only a frame made here tells whether
 // the driver divides by the datasheet's sensitivities.
-class FrameBus : public I2cBus {
+class FrameBus : public ForwardingBus {
  public:
-  explicit FrameBus(I2cBus& inner) : inner_(inner) {}
-  bool writeRegisters(uint8_t a, uint8_t reg, const uint8_t* d, uint8_t n) override {
-    return inner_.writeRegisters(a, reg, d, n);
-  }
+  explicit FrameBus(I2cBus& inner) : ForwardingBus(inner) {}
   bool readRegisters(uint8_t a, uint8_t reg, uint8_t* d, uint8_t n) override {
-    if (!inner_.readRegisters(a, reg, d, n)) return false;
+    if (!ForwardingBus::readRegisters(a, reg, d, n)) return false;
     if (reg == 0x3B && n == 14) {
       for (int i = 0; i < 14; ++i) d[i] = frame[i];
       d[7] = static_cast<uint8_t>(frame[7] + ++count);
     }
     return true;
   }
-  void recover() override { inner_.recover(); }
   uint8_t frame[14] = {};
   uint8_t count = 0;
-
- private:
-  I2cBus& inner_;
 };
 
 }  // namespace

@@ -1,4 +1,4 @@
-// Test helper: an I2cBus that passes every transaction to another bus (a simulated chip) and notes
+// Test helper: a ForwardingBus (every transaction goes to another bus, a simulated chip) that notes
 // each read as {I2C address, first register, byte count}, so a test can check which registers a
 // driver reads against the datasheet, and how many bytes.
 //
@@ -15,23 +15,16 @@
 
 #include <vector>
 
-#include "VrduinoI2cBus.h"
+#include "ForwardingBus.h"
 
-class ReadLogBus : public I2cBus {
+class ReadLogBus : public ForwardingBus {
  public:
-  explicit ReadLogBus(I2cBus& inner) : inner_(inner) {}
-  bool writeRegisters(uint8_t a, uint8_t reg, const uint8_t* d, uint8_t n) override {
-    return inner_.writeRegisters(a, reg, d, n);
-  }
+  explicit ReadLogBus(I2cBus& inner) : ForwardingBus(inner) {}
   bool readRegisters(uint8_t a, uint8_t reg, uint8_t* d, uint8_t n) override {
     reads.push_back({a, reg, n});
-    return inner_.readRegisters(a, reg, d, n);
+    return ForwardingBus::readRegisters(a, reg, d, n);
   }
-  void recover() override { inner_.recover(); }
   std::vector<std::vector<int>> reads;
-
- private:
-  I2cBus& inner_;
 };
 
 #endif
