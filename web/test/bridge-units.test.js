@@ -123,6 +123,10 @@ test('recorder: RAW lines with the magnetometer give the mag_*_uT columns; a mag
     await rec.close();
     assert.equal(rec.summary(), `recording: 3 samples written to ${file}`, 'one segment, nothing skipped: nothing more said');
     const lines = readFileSync(file, 'utf8').trim().split('\n');
+    // The first comment's opening words are how vrduino-eval/-replay tell a bridge recording
+    // (host/filters/RecommendedFilter.cpp, kVrduinoRecording): one made before the magcal columns
+    // has only the raw field, which recommended-9d must not take for a calibrated one.
+    assert.ok(lines[0].startsWith('# VRduino recording from '), lines[0]);
     assert.equal(lines[1], 't_s,gyr_x_dps,gyr_y_dps,gyr_z_dps,acc_x_mps2,acc_y_mps2,acc_z_mps2,mag_x_uT,mag_y_uT,mag_z_uT,magcal_x_uT,magcal_y_uT,magcal_z_uT');
     const rows = lines.filter((l) => !l.startsWith('#')).slice(1);
     assert.deepEqual(rows, [
