@@ -105,6 +105,25 @@ TEST(AppMagnetometer, InfoShowsTheMagnetometerNormAndDip) {
   EXPECT_EQ(countPrefix(lines, "MAG: "), countPrefix(lines, "nReads/sec: "));
 }
 
+TEST(AppMagnetometer, InfoOfA6DBuildSaysTheMagnetometerIsUnused) {
+  // magnetometer9D false: the heading never uses the field, so INFO must not read "uncalibrated"
+  // (which the page turns into "send m to calibrate") nor "calibrated" (a magnetic heading).
+  MagRig rig(true);
+  rig.settings.magnetometer9D = false;
+  rig.start(protocol::StreamMode::Info);
+  const std::vector<std::string> lines = rig.runMs(3000);
+  int mag = 0;
+  for (const std::string& l : lines) {
+    if (!startsWith(l, "MAG: ")) continue;
+    ++mag;
+    ASSERT_TRUE(startsWith(l, "MAG: unused ")) << l;
+    const std::vector<double> v = numbers(l.substr(std::string("MAG: ").size()));
+    ASSERT_EQ(v.size(), 2u) << l;
+    EXPECT_NEAR(v[0], 50.0, 0.3) << l;  // the field is still measured and shown
+  }
+  EXPECT_GE(mag, 2);
+}
+
 TEST(AppMagnetometer, WithoutAMagnetometerTheBoardSaysSoOnceAndStreams6D) {
   MagRig rig(false);
   rig.start(protocol::StreamMode::Raw);

@@ -292,6 +292,8 @@ TEST(ProtocolLines, MagInfoLine) {
   EXPECT_STREQ(buf, "MAG: uncalibrated 74.46 70.69\n");
   ASSERT_GT(protocol::formatMagInfo(buf, sizeof buf, protocol::MagState::Calibrated, 49.98f, -61.375f), 0u);
   EXPECT_STREQ(buf, "MAG: calibrated 49.98 -61.38\n");
+  ASSERT_GT(protocol::formatMagInfo(buf, sizeof buf, protocol::MagState::Unused, 49.98f, 61.375f), 0u);
+  EXPECT_STREQ(buf, "MAG: unused 49.98 61.38\n") << "a 6D build";
   const Scalar nan = std::nanf("");
   ASSERT_GT(protocol::formatMagInfo(buf, sizeof buf, protocol::MagState::Calibrated, nan, 3e38f), 0u);
   EXPECT_STREQ(buf, "MAG: calibrated nan 99999.99\n");

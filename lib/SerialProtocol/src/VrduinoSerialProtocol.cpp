@@ -115,6 +115,7 @@ const char* magStateName(MagState state) {
     case MagState::None: return "none";
     case MagState::Uncalibrated: return "uncalibrated";
     case MagState::Calibrated: return "calibrated";
+    case MagState::Unused: return "unused";
   }
   return "none";
 }

@@ -77,10 +77,11 @@ size_t formatRaw(char* buf, size_t cap, uint32_t timeUs, const Scalar gyrDps[3],
                  const Scalar* magRawUt = nullptr, const Scalar* magCalibratedUt = nullptr);
 
 // INFO, once a second, the magnetometer: "MAG: none" (no magnetometer, or not working), or
-// "MAG: STATE N D" with STATE "uncalibrated" or "calibrated", N the field norm in µT and D its dip
+// "MAG: STATE N D" with STATE "uncalibrated" or "calibrated" (9D build), or "unused" (6D build:
+// the heading ignores the magnetometer, calibrated or not), N the field norm in µT and D its dip
 // (inclination below the horizontal, degrees), both of the calibrated field when calibrated.
-enum class MagState : uint8_t { None, Uncalibrated, Calibrated };
-const char* magStateName(MagState state);  // "none", "uncalibrated", "calibrated"
+enum class MagState : uint8_t { None, Uncalibrated, Calibrated, Unused };
+const char* magStateName(MagState state);  // "none", "uncalibrated", "calibrated", "unused"
 size_t formatMagInfo(char* buf, size_t cap, MagState state, Scalar normUt, Scalar dipDeg);
 
 // HEAD: "HEAD t hw hx hy hz cw cx cy cz wx wy wz" (µs; quaternions 4 decimals; deg/s 2 decimals).

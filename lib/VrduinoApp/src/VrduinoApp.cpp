@@ -335,9 +335,12 @@ void VrduinoApp::streamInfo() {
   const Scalar horizontal = sqrtf(world.q[1] * world.q[1] + world.q[3] * world.q[3]);
   const Scalar norm = sqrtf(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
   const Scalar dipDeg = atan2f(-world.q[2], horizontal) * vrmath::kDegPerRad;
-  send(protocol::formatMagInfo(line_, sizeof line_,
-                               haveMagCal_ ? protocol::MagState::Calibrated : protocol::MagState::Uncalibrated, norm,
-                               dipDeg));
+  // A 6D build (magnetometer9D false) says so: its heading never uses the field, so "calibrated"
+  // or "uncalibrated" would suggest a magnetic heading, or a calibration it needs.
+  const protocol::MagState state = !settings_.magnetometer9D ? protocol::MagState::Unused
+                                   : haveMagCal_             ? protocol::MagState::Calibrated
+                                                             : protocol::MagState::Uncalibrated;
+  send(protocol::formatMagInfo(line_, sizeof line_, state, norm, dipDeg));
 }
 
 void VrduinoApp::streamLines() {

@@ -4,12 +4,14 @@
 // the lines of one serial read (splitMessage), each is parsed with the shared protocol parser and
 // handed on with its message's arrival time (stamped in the worker). Keeps what
 // the status line shows: connection, board state, sample and line rate, stream mode, and in INFO
-// the board's filter rate and its magnetometer (none, or uncalibrated/calibrated with field and dip).
+// the board's filter rate and its magnetometer (none, or uncalibrated/calibrated/unused with field and
+// dip: shared/magnetometer-status.js).
 // With `?probe=N` in the page URL it also keeps the arrival of the last N timestamped lines
 // (HEAD/RAW: board µs, arrival epoch ms, epoch ms when this thread handled it) for the latency
 // benchmark.
 
 import { parseLine, splitMessage, modeOfKind, isCommandByte, STREAM_MODES } from '/shared/protocol.js';
+import { magnetometerInfo, magnetometerText } from '/shared/magnetometer-status.js';
 
 export class BridgeConnection {
   constructor({ url = defaultUrl(), onLine = () => {}, onOpen = () => {}, retryMs = 1000 } = {}) {
@@ -95,7 +97,7 @@ export class BridgeConnection {
     }
     this.lines += 1;
     if (parsed.kind === 'INFO_RATE') this.boardReadRate = parsed.values[0];
-    if (parsed.kind === 'MAG') this.magInfo = { state: parsed.state, ...parsed.fields };
+    if (parsed.kind === 'MAG') this.magInfo = magnetometerInfo(parsed);
     this.kindCounts.set(parsed.kind, (this.kindCounts.get(parsed.kind) ?? 0) + 1);
     const mode = modeOfKind(parsed.kind);
     if (mode !== null) this.mode = mode;
@@ -135,13 +137,6 @@ export class BridgeConnection {
     return `board: ${this.board} · ${this.sampleRate} samples/s (${this.rate} lines/s) · mode ${mode}${reads}${mag}`
       + (dropped > 0 ? ` · dropped ${dropped}` : '') + (this.lastMessage ? ` · “${this.lastMessage}”` : '');
   }
-}
-
-/** INFO's magnetometer for the status line, e.g. `magnetometer calibrated: 49.98 µT, dip 61.38°`. */
-export function magnetometerText(info) {
-  if (info.state === 'none') return 'magnetometer: none (heading from the gyro only)';
-  const hint = info.state === 'uncalibrated' ? ' (heading from the gyro only; send m to calibrate)' : '';
-  return `magnetometer ${info.state}: ${info.norm.toFixed(2)} µT, dip ${info.dip.toFixed(2)}°${hint}`;
 }
 
 function defaultUrl() {
