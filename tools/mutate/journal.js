@@ -28,7 +28,16 @@ function append(file, mutant, verdict, seconds) {
   for (const f of FIELDS) r[f] = mutant[f];
   r.verdict = verdict;
   r.seconds = Math.round(seconds * 10) / 10;
-  fs.appendFileSync(file, JSON.stringify(r) + '\n');
+  // After a line cut short by a crash, start on a line of its own.
+  let sep = '';
+  if (fs.existsSync(file) && fs.statSync(file).size > 0) {
+    const fd = fs.openSync(file, 'r');
+    const last = Buffer.alloc(1);
+    fs.readSync(fd, last, 0, 1, fs.statSync(file).size - 1);
+    fs.closeSync(fd);
+    if (last[0] !== 0x0a) sep = '\n';
+  }
+  fs.appendFileSync(file, sep + JSON.stringify(r) + '\n');
   return r;
 }
 

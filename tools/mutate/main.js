@@ -109,7 +109,7 @@ async function main(argv) {
     const base = await baseline(options);
     if (typeof base === 'string') { say(base); return 1; }
     const timeoutS = options.timeout || Math.max(10, Math.ceil(4 * base));
-    say(`the unmutated tests pass (${base.toFixed(1)} s); ${todo.length} mutants to run, test timeout ${timeoutS} s`);
+    say(`the unmutated tests pass (${base.toFixed(1)} s); ${todo.length} mutant${todo.length === 1 ? '' : 's'} to run, test timeout ${timeoutS} s`);
     guard = new Guard(paths);
     guard.arm();
     const byPath = new Map(files.map((f) => [f.path, f]));

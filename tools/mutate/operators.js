@@ -17,9 +17,11 @@ function isSpace(c) { return c === ' ' || c === '\t' || c === '\n' || c === '\r'
 
 function binaryPlace(tokens, k, text, lang) {
   const tok = tokens[k];
-  let prev = null;
-  for (let j = k - 1; j >= 0; j--) if (tokens[j].kind !== 'comment') { prev = tokens[j]; break; }
-  if (!endsOperand(prev)) return false;
+  const before = (j) => { while (j >= 0 && tokens[j].kind === 'comment') j--; return j; };
+  let j = before(k - 1);
+  // A postfix ++/-- (n-- > 0) ends an operand too.
+  if (j >= 0 && tokens[j].kind === 'punct' && (tokens[j].text === '++' || tokens[j].text === '--')) j = before(j - 1);
+  if (j < 0 || !endsOperand(tokens[j])) return false;
   if (lang === 'c') return isSpace(text[tok.start - 1] || '') && isSpace(text[tok.end] || '');
   return true;
 }
