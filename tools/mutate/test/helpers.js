@@ -20,6 +20,18 @@ function mutate(dir, args) {
   return { code: r.status, stdout: r.stdout, stderr: r.stderr };
 }
 
+// The same, without waiting: several runs at once.
+function mutateAsync(dir, args) {
+  return new Promise((resolve) => {
+    const child = spawn(process.execPath, [TOOL, ...args], { cwd: dir, stdio: ['ignore', 'pipe', 'pipe'] });
+    let stdout = '';
+    let stderr = '';
+    child.stdout.on('data', (d) => { stdout += d; });
+    child.stderr.on('data', (d) => { stderr += d; });
+    child.on('close', (code) => resolve({ code, stdout, stderr }));
+  });
+}
+
 // Starts the tool and resolves once `file` no longer reads as `original` (a mutant is applied).
 function startUntilMutated(dir, args, file, original) {
   const child = spawn(process.execPath, [TOOL, ...args], { cwd: dir, stdio: ['ignore', 'pipe', 'pipe'] });
@@ -52,4 +64,4 @@ function survivors(stdout) {
   return stdout.slice(k).split('\n').slice(1).filter(Boolean);
 }
 
-module.exports = { TOOL, copyFixture, mutate, startUntilMutated, alive, tableRow, survivors };
+module.exports = { TOOL, copyFixture, mutate, mutateAsync, startUntilMutated, alive, tableRow, survivors };
