@@ -34,6 +34,7 @@ class Guard {
   constructor(files) {
     this.originals = new Map(files.map((f) => [f, fs.readFileSync(f)]));
     this.dirty = new Set();
+    this.foreign = new Set(); // files changed by someone else during the run: not touched again
     this.armed = false;
   }
 
@@ -50,7 +51,13 @@ class Guard {
     process.on('exit', this.onExit);
   }
 
+  // Writes a mutant; refuses when the file no longer holds what the run started with (someone
+  // edited it after its last mutant was put back): that file is then left as it is.
   write(file, text) {
+    if (!fs.readFileSync(file).equals(this.originals.get(file))) {
+      this.foreign.add(file);
+      throw new Error(`${file} was changed by something else while mutants were running (it held no mutant then); stopped, and left it as it is now`);
+    }
     this.dirty.add(file);
     fs.writeFileSync(file, text);
   }
@@ -67,9 +74,11 @@ class Guard {
   // Restores every file, checks it byte for byte against the start, removes the backups.
   disarm() {
     if (!this.armed) return [];
-    for (const f of this.originals.keys()) this.restore(f);
+    const ours = [...this.originals.keys()].filter((f) => !this.foreign.has(f));
+    for (const f of ours) this.restore(f);
+    for (const f of this.foreign) fs.unlinkSync(backupPath(f)); // it holds no mutant: its backup is stale
     const lines = [];
-    for (const f of this.originals.keys()) {
+    for (const f of ours) {
       fs.unlinkSync(backupPath(f));
       lines.push(`${f} restored`);
     }

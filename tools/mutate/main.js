@@ -123,6 +123,10 @@ async function main(argv) {
         results.push({ mutant: m, verdict });
         progress.line(m, verdict, seconds);
       }
+    } catch (err) {
+      guard.disarm();
+      say(err.message);
+      return 1;
     } finally {
       guard.disarm();
     }

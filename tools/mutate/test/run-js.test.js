@@ -126,3 +126,18 @@ test('a failing unmutated suite or build: exit 1 with the reason, nothing mutate
   assert.ok(fs.readFileSync(path.join(dir, 'ages.js')).equals(original));
   assert.deepStrictEqual(fs.readdirSync(dir).sort(), ['ages.js', 'check-ages.js']);
 });
+
+test('a file changed by something else during the run: stop (exit 1) and leave that change alone', () => {
+  const dir = copyFixture('js');
+  fs.copyFileSync(path.join(dir, 'ages.js'), path.join(dir, 'ages.orig'));
+  const original = fs.readFileSync(path.join(dir, 'ages.js'));
+  // While a mutant of ages.js runs, the test command edits check-ages.js, the next file to mutate.
+  const r = mutate(dir, ['--file', 'ages.js:6', '--file', 'check-ages.js:8', '--test',
+    `cmp -s ages.js ages.orig || echo '// edited' >> check-ages.js; ${TEST}`]);
+  assert.strictEqual(r.code, 1, r.stderr);
+  assert.match(r.stderr, /check-ages\.js was changed by something else while mutants were running \(it held no mutant then\); stopped, and left it as it is now/);
+  assert.match(fs.readFileSync(path.join(dir, 'check-ages.js'), 'utf8'), /\/\/ edited\n$/, 'the edit is kept');
+  assert.ok(fs.readFileSync(path.join(dir, 'ages.js')).equals(original), 'ages.js restored');
+  assert.ok(!fs.existsSync(path.join(dir, '.ages.js.mutate-backup')));
+  assert.ok(!fs.existsSync(path.join(dir, '.check-ages.js.mutate-backup')), 'no stale backup that --restore would put over the edit');
+});
