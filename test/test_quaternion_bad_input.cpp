@@ -209,7 +209,9 @@ TEST(QuaternionBadInput, ToRotationMatrixNeedsAUnitQuaternion) {
 // quaternion too (the sine of the pitch is clamped to [−1, 1] before asin).
 TEST(QuaternionBadInput, ToEulerYXZClampsThePitchSine) {
   const float h = std::sqrt(0.5f) * 1.0001f;  // 90° about x, 1e-4 too long
-  float pitch = 0.0f, yaw = 0.0f, roll = 0.0f;
+  // Not 0 before the call: the pole branch must write roll 0 itself (scripts/mutate found that
+  // deleting its `rollDeg = 0.0f;` went unnoticed while roll started at 0 here).
+  float pitch = 12.0f, yaw = 34.0f, roll = 56.0f;
   Quaternion(h, h, 0.0f, 0.0f).toEulerYXZ(pitch, yaw, roll);
   EXPECT_TRUE(std::isfinite(pitch) && std::isfinite(yaw) && std::isfinite(roll));
   EXPECT_EQ(pitch, 90.0f);
