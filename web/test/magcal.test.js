@@ -57,9 +57,12 @@ test('magcal lines parse to their phases and figures', () => {
     // Progress without its figures is not progress (an empty number would read as 0), and the
     // verdict must open the message, not be quoted inside another one.
     'magcal:  s left, coverage 50 % (12 of 24 directions)', 'magcal: 3.0 s left, coverage 50 % ( of 24 directions)',
-    'note: magcal: accepted, field 48.2 uT']) {
+    'note: magcal: accepted, field 48.2 uT',
+    // No directions at all would be a coverage of 0/0 (NaN).
+    'magcal: 3.0 s left, coverage 0 % (0 of 0 directions)']) {
     assert.equal(parseMagCalibration(text), null, text);
   }
+  assert.equal(parseMagCalibration(undefined), null, 'not a string');
   assert.equal(parseLine('# mode: 2 THREED').magcal, undefined);
   assert.ok(isCommandByte('m'), 'm is a command the bridge forwards');
 });

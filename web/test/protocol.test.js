@@ -65,6 +65,7 @@ test('well-formed lines of every kind parse with named fields', () => {
   const flat = parseLine('FLAT gyr:1.500 acc:-2.000 comp:0.250');
   assert.deepEqual(flat.values, [1.5, -2, 0.25]);
   assert.deepEqual(parseLine('nReads/sec: 1000').values, [1000]);
+  assert.equal(parseLine('nReads/sec: 1000.5'), null, 'the read rate is a whole number');
   assert.deepEqual(parseLine('EA 10.000 -20.000 30.000').fields, { pitch: 10, yaw: -20, roll: 30 });
   assert.deepEqual(parseLine('GYR: 0.100 0.200 0.300\r').values, [0.1, 0.2, 0.3]);
   assert.equal(parseLine('RAW 123 1.000 2.000 3.000 0.1000 9.8100 0.0000').fields.ay, 9.81);
