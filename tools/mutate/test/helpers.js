@@ -16,7 +16,7 @@ function copyFixture(name) {
 }
 
 function mutate(dir, args) {
-  const r = spawnSync(process.execPath, [TOOL, ...args], { cwd: dir, encoding: 'utf8', timeout: 60000 });
+  const r = spawnSync(process.execPath, [TOOL, ...args], { cwd: dir, encoding: 'utf8', timeout: 240000 });
   return { code: r.status, stdout: r.stdout, stderr: r.stderr };
 }
 

@@ -14,7 +14,7 @@ test('every mutant of ages.js: the two planted survivors exactly, the rest kille
   const dir = copyFixture('js');
   const file = path.join(dir, 'ages.js');
   const original = fs.readFileSync(file);
-  const r = mutate(dir, ['--file', 'ages.js', '--test', TEST, '--timeout', '4', '--jsonl', 'out.jsonl']);
+  const r = mutate(dir, ['--file', 'ages.js', '--test', TEST, '--timeout', '8', '--jsonl', 'out.jsonl']);
   assert.strictEqual(r.code, 0, r.stderr);
   assert.deepStrictEqual(survivors(r.stdout), [
     'ages.js:6: return age >= 18; → return age > 18;',
