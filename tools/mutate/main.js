@@ -76,6 +76,7 @@ async function main(argv) {
     } catch (err) { say(err.message); return 1; }
   }
   const left = leftovers(paths);
+  if (left.length && options.list) say(`warning: ${left[0]} has a leftover backup (run with --restore): it may hold a mutant, and so may this list`);
   if (left.length && !options.list) {
     say(`${left[0]} has a leftover backup ${backupPath(left[0])} from a run that did not finish (the file may still hold a mutant). Run the same command with --restore to put it back, then start again`);
     return 1;

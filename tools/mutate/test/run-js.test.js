@@ -105,6 +105,7 @@ test('a crash (SIGKILL) leaves the backup: the next start refuses, --restore put
   assert.strictEqual(refused.code, 1);
   assert.match(refused.stderr, /^mutate: ages\.js has a leftover backup \.ages\.js\.mutate-backup from a run that did not finish .*Run the same command with --restore/);
   assert.ok(fs.readFileSync(file).equals(mutated), 'refusing changes nothing');
+  assert.match(mutate(dir, [...args, '--list']).stderr, /warning: ages\.js has a leftover backup \(run with --restore\)/);
 
   const restored = mutate(dir, [...args, '--restore']);
   assert.strictEqual(restored.code, 0, restored.stderr);
