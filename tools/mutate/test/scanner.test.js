@@ -71,3 +71,25 @@ test('statements: expression statements are deleted, declarations are not; retur
     '8:10 negate-return x > 1 -> !(x > 1)',
   ]);
 });
+
+test('booleans, && and ||, an operator after a postfix -- or a comment, and one at a line start in C++', () => {
+  assert.deepStrictEqual(mutantsOf('x = a-- > b /* c */ || !true && false;', 'js'), [
+    '1:1 delete-statement x = a-- > b /* c */ || !true && false; -> ',
+    '1:6 arithmetic -- -> ++',
+    '1:9 relational > -> >=',
+    '1:21 logical || -> &&',
+    '1:25 boolean true -> false',
+    '1:30 logical && -> ||',
+    '1:33 boolean false -> true',
+  ]);
+  assert.deepStrictEqual(mutantsOf('y = f(a /* c */ + b,\n      c\n      - d);', 'c').slice(1), [
+    '1:17 arithmetic + -> -',
+    '3:7 arithmetic - -> +',
+  ]);
+  // A unary minus is not arithmetic; a line end of a CRLF file is white space.
+  assert.deepStrictEqual(mutantsOf('y = g(-x) + h[-1];', 'js').slice(1), ['1:11 arithmetic + -> -', '1:16 integer 1 -> 0']);
+  assert.deepStrictEqual(mutantsOf('y = a +\r\n  b;', 'c').slice(1), ['1:7 arithmetic + -> -']);
+  assert.deepStrictEqual(mutantsOf('y = a\t*\tb;', 'c').slice(1), ['1:7 arithmetic * -> /']);
+  // The very first token is an operand too.
+  assert.deepStrictEqual(mutantsOf('a + b;', 'js'), ['1:3 arithmetic + -> -']);
+});
