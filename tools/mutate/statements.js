@@ -112,6 +112,9 @@ function statementMutants(tokens, text, lang) {
       if (k + 2 === last && a.kind === 'ident' && (a.text === 'true' || a.text === 'false')) continue; // the boolean operator's
       if (a.kind === 'punct' && a.text === '{') continue;
       const expr = text.slice(a.start, b.end);
+      // C++: *this and a constructed object (Quaternion(...), Vec{...}: a capitalised name, as the
+      // project names types) have no operator!; such a mutant would only cost a failing build.
+      if (lang === 'c' && (expr === '*this' || /^[A-Z]\w*\s*[({]/.test(expr) && closing(tokens, k + 2) === last - 1)) continue;
       out.push({ start: a.start, end: b.end, operator: 'negate-return', replacement: `!(${expr})` });
     } else if (isExpressionStatement(tokens, k, last)) {
       // The body of an if/for/while/else without braces becomes {} (an empty ';' body is a warning in C++).

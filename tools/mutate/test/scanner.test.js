@@ -93,3 +93,8 @@ test('booleans, && and ||, an operator after a postfix -- or a comment, and one 
   // The very first token is an operand too.
   assert.deepStrictEqual(mutantsOf('a + b;', 'js'), ['1:3 arithmetic + -> -']);
 });
+
+test('C++: no return of *this or of a constructed object is negated (it would only fail to build)', () => {
+  const text = 'Q& f() { return *this; }\nQ g() const { return Q(1, 2); }\nbool h() { return Q(1) == b; }';
+  assert.deepStrictEqual(mutantsOf(text, 'c').filter((m) => m.includes('negate-return')), ['3:19 negate-return Q(1) == b -> !(Q(1) == b)']);
+});
