@@ -5,10 +5,11 @@
 const VERDICTS = ['killed', 'survived', 'timeout', 'no-compile'];
 const SHOWN = { killed: 'killed', survived: 'SURVIVED', timeout: 'timeout (killed)', 'no-compile': 'does not compile (not counted)' };
 
-function duration(s) {
-  if (s < 60) return `${Math.round(s)} s`;
+function duration(seconds) {
+  const s = Math.round(seconds);
+  if (s < 60) return `${s} s`;
   const m = Math.floor(s / 60);
-  return m < 60 ? `${m} min ${Math.round(s - 60 * m)} s` : `${Math.floor(m / 60)} h ${m % 60} min`;
+  return m < 60 ? `${m} min ${s - 60 * m} s` : `${Math.floor(m / 60)} h ${m % 60} min`;
 }
 
 class Progress {
