@@ -146,6 +146,9 @@ TEST(QuaternionBadInput, InverseOfDegenerateQuaternions) {
   big.inverse();
   EXPECT_NEAR(big.q[1] / -1.2e-21f, 1.0f, 8.0f * kEps);  // −3e20 / (5e20)²
   EXPECT_NEAR(big.q[2] / -1.6e-21f, 1.0f, 8.0f * kEps);
+  Quaternion bigZ(0.0f, 0.0f, 0.0f, 5e20f);  // z on the same path (scripts/mutate: q[3] /= survived)
+  bigZ.inverse();
+  EXPECT_NEAR(bigZ.q[3] / -2e-21f, 1.0f, 8.0f * kEps);  // −5e20 / (5e20)²
 
   Quaternion small(2e-20f, 0.0f, 0.0f, 0.0f);  // |q|² underflows; inverse 5e19
   small.inverse();
