@@ -146,6 +146,9 @@ TEST(QuaternionBadInput, InverseOfDegenerateQuaternions) {
   big.inverse();
   EXPECT_NEAR(big.q[1] / -1.2e-21f, 1.0f, 8.0f * kEps);  // −3e20 / (5e20)²
   EXPECT_NEAR(big.q[2] / -1.6e-21f, 1.0f, 8.0f * kEps);
+  Quaternion bigZ(0.0f, 0.0f, 0.0f, 5e20f);  // z on the same path (scripts/mutate: q[3] /= survived)
+  bigZ.inverse();
+  EXPECT_NEAR(bigZ.q[3] / -2e-21f, 1.0f, 8.0f * kEps);  // −5e20 / (5e20)²
 
   Quaternion small(2e-20f, 0.0f, 0.0f, 0.0f);  // |q|² underflows; inverse 5e19
   small.inverse();
@@ -209,7 +212,9 @@ TEST(QuaternionBadInput, ToRotationMatrixNeedsAUnitQuaternion) {
 // quaternion too (the sine of the pitch is clamped to [−1, 1] before asin).
 TEST(QuaternionBadInput, ToEulerYXZClampsThePitchSine) {
   const float h = std::sqrt(0.5f) * 1.0001f;  // 90° about x, 1e-4 too long
-  float pitch = 0.0f, yaw = 0.0f, roll = 0.0f;
+  // Not 0 before the call: the pole branch must write roll 0 itself (scripts/mutate found that
+  // deleting its `rollDeg = 0.0f;` went unnoticed while roll started at 0 here).
+  float pitch = 12.0f, yaw = 34.0f, roll = 56.0f;
   Quaternion(h, h, 0.0f, 0.0f).toEulerYXZ(pitch, yaw, roll);
   EXPECT_TRUE(std::isfinite(pitch) && std::isfinite(yaw) && std::isfinite(roll));
   EXPECT_EQ(pitch, 90.0f);
