@@ -85,6 +85,8 @@ test('messages are recognised, mode acknowledgements decoded', () => {
   assert.equal(parseLine('# mode: 7 HEAD plus').mode, undefined);
   assert.equal(parseLine('# ERROR: IMU not found').kind, 'MESSAGE');
   assert.equal(parseLine('#').kind, 'MESSAGE');
+  // '# ' with nothing after it is a message with empty text (it starts with '# '), not garbage.
+  assert.deepEqual(parseLine('# '), { kind: 'MESSAGE', text: '', line: '# ' });
 });
 
 test('RAW with the magnetometer (10 fields) and its calibration (13) and INFO MAG lines parse', () => {
