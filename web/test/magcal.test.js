@@ -142,3 +142,52 @@ test('visualizer: the m button starts it, the panel shows time, coverage and the
   assert.deepEqual(page.errors, []);
   await page.close();
 });
+
+test('visualizer: the start message, a verdict not stored is not green, verdicts hide after 30 s but not during a new calibration', { timeout: 120000 }, async () => {
+  const page = await browser.newPage();
+  await page.clock.install(); // the page's timers run in real time until fast-forwarded
+  await page.goto(`${server.base}/visualizer.html?mode=none`);
+  await until(page, () => window.vrduinoVisualizer?.twins().QC.updates > 5, null, 'the page is live');
+  const phase = (p) => until(page, (want) => {
+    const m = window.vrduinoVisualizer.magcal();
+    return m.state?.phase === want && m;
+  }, p, `${p} shown`);
+  const panel = () => page.evaluate(() => ({
+    ...window.vrduinoVisualizer.magcal(), classes: [...document.getElementById('magcal').classList].sort(),
+  }));
+
+  board.writeRaw(`${examples.START}\n`);
+  const start = await phase('start');
+  assert.equal(start.text, 'Magnetometer calibration: turn the board slowly through all orientations, upside down too (20 s)');
+  assert.deepEqual([parseFloat(start.time), parseFloat(start.coverage), start.hidden], [0, 0, false]);
+
+  board.writeRaw('# WARNING: magcal: accepted, field 48.2 uT; in use but could not be stored in EEPROM\n');
+  await phase('accepted');
+  assert.deepEqual((await panel()).classes, ['bad'], 'accepted but not stored: marked bad, not ok');
+  // The page's clock also runs in real time: seconds of a busy machine fit in the margins.
+  await page.clock.fastForward(25000);
+  assert.equal((await panel()).hidden, false, '25 s after the verdict: shown');
+  await page.clock.fastForward(10000);
+  assert.equal((await panel()).hidden, true, '35 s after the verdict: hidden');
+
+  board.writeRaw(`${examples.REFUSED_PLANAR}\n`);
+  await phase('refused');
+  await page.clock.fastForward(20000);
+  assert.equal((await panel()).hidden, false, '20 s after the verdict: still shown');
+  board.writeRaw(`${examples.START}\n${examples['PROGRESS 10.0 11']}\n`);
+  await phase('progress');
+  await page.clock.fastForward(20000); // 40 s after the verdict, 20 s into the new calibration
+  const running = await panel();
+  assert.equal(running.hidden, false, 'a calibration under way is not hidden by the last verdict\'s timer');
+  assert.deepEqual(running.classes, [], 'no verdict colour while it runs');
+
+  for (const kind of ['MISFIT', 'REFUSED_NO_SAMPLES']) {
+    board.writeRaw(`${examples[kind]}\n`);
+    await phase(kind === 'MISFIT' ? 'misfit' : 'refused');
+    assert.equal((await panel()).hidden, false);
+    await page.clock.fastForward(35000);
+    assert.equal((await panel()).hidden, true, `${kind} hides after 30 s too`);
+  }
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});
