@@ -7,10 +7,11 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import net from 'node:net';
 import { spawnSync } from 'node:child_process';
-import { mkdtempSync, mkdirSync, rmSync, readFileSync, writeFileSync, chmodSync, existsSync, realpathSync } from 'node:fs';
+import { mkdtempSync, mkdirSync, rmSync, readFileSync, writeFileSync, chmodSync, existsSync, realpathSync, openSync, closeSync, constants as fsConstants } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { SerialPort } from 'serialport';
 import { startPtyPair } from './helpers/pty-pair.js';
 import { FakeBoard } from './helpers/fake-board.js';
 import { startServer, runToExit, unprivileged, unprivilegedProblem } from './helpers/server-process.js';
@@ -172,6 +173,31 @@ test('a --port that is not a serial device: the bridge says so', async () => {
     await server.waitFor(/cannot open .*not-a-tty: .*not-a-tty is not a serial device/);
   } finally {
     await server.stop();
+  }
+});
+
+test('a serial device held by another program (a serial monitor\'s lock): the bridge says so, once, and opens it once it is free', async () => {
+  const b = await withBoard('busy', { rateHz: 100, mode: 5 });
+  // Another descriptor of the host end, never read: closing the monitor is then not the pty's last
+  // close, which would end socat (an unplug).
+  const keep = openSync(b.pty.hostPath, fsConstants.O_RDWR | fsConstants.O_NOCTTY | fsConstants.O_NONBLOCK);
+  const monitor = new SerialPort({ path: b.pty.hostPath, baudRate: 115200, autoOpen: false }); // locks it, as serialport does
+  await new Promise((resolve, reject) => monitor.open((e) => (e ? reject(e) : resolve())));
+  const server = await startServer(['--port', b.pty.hostPath]);
+  try {
+    await server.waitFor(/cannot open .*busy-h: .*busy-h is in use by another program \(a serial monitor\?\): .*still trying/);
+    await sleep(500); // several retries
+    assert.equal((server.stderr.match(/in use by another program/g) ?? []).length, 1, 'told once, not at every retry');
+    await new Promise((resolve) => monitor.close(() => resolve()));
+    await server.waitFor(/board connected: .*busy-h/);
+    // (Lines are not checked here: with the test's extra descriptor open the pty passes none to the
+    // bridge; the reconnection's lines are checked by bridge.test.js's unplug test.)
+    assert.ok(server.alive());
+  } finally {
+    if (monitor.isOpen) await new Promise((resolve) => monitor.close(() => resolve()));
+    await server.stop();
+    closeSync(keep);
+    await b.stop();
   }
 });
 
