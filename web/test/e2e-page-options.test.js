@@ -96,6 +96,9 @@ test('?mode=none and an unknown ?mode= send no mode to a board in its start-up m
   const render = await browser.newPage();
   await render.goto(`${server.base}/render.html?mode=3`);
   await gyrAck;
+  // The fake board streams nothing in GYR: the status takes the mode from the acknowledgement.
+  await until(render, () => window.vrduinoRender.connection.mode === 3
+    && / · mode 3 GYR · “mode: 3 GYR”$/.test(document.getElementById('status').textContent), null, 'mode 3 from its acknowledgement');
   const flatAck = tap.next((m) => m === '# mode: 1 FLAT', 10000, 'the visualizer sent ?mode=1');
   const visualizer = await browser.newPage();
   await visualizer.goto(`${server.base}/visualizer.html?mode=1`);
@@ -224,5 +227,20 @@ test('status line: mode, dropped lines, last message; the board unplugged, the b
   await until(page, (n) => window.vrduinoVisualizer.twins().QC.updates > n + 20, updates, 'QC lines after the restart');
   assert.ok(!(await statusText(page)).includes('dropped'), 'the new bridge dropped nothing');
   assert.deepEqual(page.errors.filter((e) => !/WebSocket|ERR_CONNECTION_REFUSED/.test(e)), []);
+  await page.close();
+});
+
+test('visualizer on HEAD lines: the head tracker twin shows their QH, the complementary twin their QC', async () => {
+  const page = await browser.newPage();
+  await page.goto(`${server.base}/visualizer.html?mode=7`);
+  await until(page, () => window.vrduinoVisualizer?.connection.mode === 7 && window.vrduinoVisualizer.twins().QH.updates > 20, null, 'HEAD lines applied');
+  const snap = await page.evaluate(() => ({ line: window.vrduinoVisualizer.lastLine, twins: window.vrduinoVisualizer.twins() }));
+  assert.match(snap.line, /^HEAD /);
+  const v = snap.line.split(' ').slice(1).map(Number);
+  const unit = (q) => { const n = Math.hypot(...q); return q.map((x) => x / n); };
+  const close = (a, b, what) => assert.ok(a.every((x, i) => Math.abs(x - b[i]) < 1e-6), `${what}: ${a} vs ${b}`);
+  close(snap.twins.QH.streamed, unit(v.slice(1, 5)), 'QH twin = the line\'s head tracker');
+  close(snap.twins.QC.streamed, unit(v.slice(5, 9)), 'QC twin = the line\'s complementary filter');
+  assert.deepEqual(page.errors, []);
   await page.close();
 });
