@@ -274,9 +274,10 @@ test('the virtual board killed under the bridge is restarted; at exit its tempor
 });
 
 test('a virtual board that keeps dying: restarted a bounded number of times, then the reason and exit 1', async () => {
-  // A stand-in that makes its pty link and dies after 0.3 s with a message.
+  // A stand-in that makes its pty link and dies after 0.3 s with two lines (one write): the reason
+  // told is the last one.
   const bin = path.join(dir, 'dying-sim.sh');
-  writeFileSync(bin, '#!/bin/sh\nln -s /dev/null "$2"\nsleep 0.3\necho "vrduino-sim: IMU not found" >&2\nexit 3\n');
+  writeFileSync(bin, '#!/bin/sh\nln -s /dev/null "$2"\nsleep 0.3\nprintf "vrduino-sim: reading the IMU\\nvrduino-sim: IMU not found\\n" >&2\nexit 3\n');
   chmodSync(bin, 0o755);
   const r = await runToExit(['--sim', '--sim-bin', bin, '--sim-restarts', '2', '--http-port', '0'], { timeoutMs: 20000 });
   assert.equal(r.code, 1, r.stderr);
