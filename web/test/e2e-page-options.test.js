@@ -154,6 +154,10 @@ test('render page: ?neck ?lens ?k1 ?k2 ?source ?predict ?horizon ?ui are applied
   assert.deepEqual(toggled, { neck: false, lens: false, predict: true, source: 'QH' });
   await page.waitForTimeout(200);
   assert.match(await page.evaluate(() => document.getElementById('hud').textContent), /neck model off · plain stereo · /);
+  // The toolbar's board buttons send their command.
+  const qcAck = tap.next((m) => m === '# mode: 5 QC', 10000, 'the QC button sent 5');
+  await page.click('button[data-cmd="5"]');
+  await qcAck;
   assert.deepEqual(page.errors, []);
   await page.close();
 });
