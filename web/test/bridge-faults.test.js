@@ -7,10 +7,11 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import net from 'node:net';
 import { spawnSync } from 'node:child_process';
-import { mkdtempSync, mkdirSync, rmSync, readFileSync, writeFileSync, chmodSync, existsSync, realpathSync } from 'node:fs';
+import { mkdtempSync, mkdirSync, rmSync, readFileSync, writeFileSync, chmodSync, existsSync, realpathSync, openSync, closeSync, constants as fsConstants } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { SerialPort } from 'serialport';
 import { startPtyPair } from './helpers/pty-pair.js';
 import { FakeBoard } from './helpers/fake-board.js';
 import { startServer, runToExit, unprivileged, unprivilegedProblem } from './helpers/server-process.js';
@@ -175,6 +176,31 @@ test('a --port that is not a serial device: the bridge says so', async () => {
   }
 });
 
+test('a serial device held by another program (a serial monitor\'s lock): the bridge says so, once, and opens it once it is free', async () => {
+  const b = await withBoard('busy', { rateHz: 100, mode: 5 });
+  // Another descriptor of the host end, never read: closing the monitor is then not the pty's last
+  // close, which would end socat (an unplug).
+  const keep = openSync(b.pty.hostPath, fsConstants.O_RDWR | fsConstants.O_NOCTTY | fsConstants.O_NONBLOCK);
+  const monitor = new SerialPort({ path: b.pty.hostPath, baudRate: 115200, autoOpen: false }); // locks it, as serialport does
+  await new Promise((resolve, reject) => monitor.open((e) => (e ? reject(e) : resolve())));
+  const server = await startServer(['--port', b.pty.hostPath]);
+  try {
+    await server.waitFor(/cannot open .*busy-h: .*busy-h is in use by another program \(a serial monitor\?\): .*still trying/);
+    await sleep(500); // several retries
+    assert.equal((server.stderr.match(/in use by another program/g) ?? []).length, 1, 'told once, not at every retry');
+    await new Promise((resolve) => monitor.close(() => resolve()));
+    await server.waitFor(/board connected: .*busy-h/);
+    // (Lines are not checked here: with the test's extra descriptor open the pty passes none to the
+    // bridge; the reconnection's lines are checked by bridge.test.js's unplug test.)
+    assert.ok(server.alive());
+  } finally {
+    if (monitor.isOpen) await new Promise((resolve) => monitor.close(() => resolve()));
+    await server.stop();
+    closeSync(keep);
+    await b.stop();
+  }
+});
+
 test(`the widest protocol line (HEAD, 515 characters) passes the bridge; longer than ${MAX_LINE_BYTES} does not`, async () => {
   const b = await withBoard('wide', { rateHz: 10, mode: 5 });
   const server = await startServer(['--port', b.pty.hostPath]);
@@ -248,9 +274,10 @@ test('the virtual board killed under the bridge is restarted; at exit its tempor
 });
 
 test('a virtual board that keeps dying: restarted a bounded number of times, then the reason and exit 1', async () => {
-  // A stand-in that makes its pty link and dies after 0.3 s with a message.
+  // A stand-in that makes its pty link and dies after 0.3 s with two lines (one write): the reason
+  // told is the last one.
   const bin = path.join(dir, 'dying-sim.sh');
-  writeFileSync(bin, '#!/bin/sh\nln -s /dev/null "$2"\nsleep 0.3\necho "vrduino-sim: IMU not found" >&2\nexit 3\n');
+  writeFileSync(bin, '#!/bin/sh\nln -s /dev/null "$2"\nsleep 0.3\nprintf "vrduino-sim: reading the IMU\\nvrduino-sim: IMU not found\\n" >&2\nexit 3\n');
   chmodSync(bin, 0o755);
   const r = await runToExit(['--sim', '--sim-bin', bin, '--sim-restarts', '2', '--http-port', '0'], { timeoutMs: 20000 });
   assert.equal(r.code, 1, r.stderr);
