@@ -549,6 +549,27 @@ TEST(HeadTracker, RestMeansGyrNoiseBelowTheThreshold) {
   EXPECT_FALSE(gyrAtRestWithNoise(1.6));
 }
 
+// The spread inside a block counts toward the threshold however small it is: a 5 Hz wobble of
+// 1.93 °/s amplitude (the rest detector's low-pass hardly follows it) is just below the threshold on
+// its own, and a jitter of 0.95 °/s rms from sample to sample (spread 0.9 (°/s)², below 1) takes it
+// over: that is motion, and its bias must not be learnt as at rest.
+// Returns how many of gyrAtRest() and atRest() hold at the end (8 s).
+int restFlagsWithWobbleAndJitter(double jitterDps) {
+  HeadTracker tracker;
+  Board board(1000.0);
+  for (int k = 0; k < 8000; ++k) {
+    const double rate[3] = {1.93 * std::sin(2.0 * 3.14159265358979 * 5.0 * board.t), k % 2 ? jitterDps : -jitterDps, 0.0};
+    board.step(tracker, rate);
+  }
+  return (tracker.gyrAtRest() ? 1 : 0) + (tracker.atRest() ? 1 : 0);
+}
+
+TEST(HeadTracker, RestCountsTheSpreadInsideABlockEvenBelowOneDegPerSecond) {
+  EXPECT_EQ(restFlagsWithWobbleAndJitter(0.0), 2);
+  EXPECT_EQ(restFlagsWithWobbleAndJitter(0.5), 2);  // 3.5 + 0.25 (°/s)²: still below 4
+  EXPECT_EQ(restFlagsWithWobbleAndJitter(0.95), 0);
+}
+
 // Runs the same motion (turns, a bias, a push) at a given rate; returns the final orientation
 // and the worst tilt error.
 struct RunResult {
