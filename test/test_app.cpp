@@ -110,7 +110,7 @@ TEST(App, StoredCalibrationIsUsedAndKeptWhenTheStartUpCalibrationSeesMotion) {
 // values and QG/QC never left the identity (the trackers refuse such rates). Now it is refused
 // with a message naming the value, the board keeps zero bias, and the lines stay sane.
 TEST(App, StoredCalibrationWithAbsurdBiasIsRefusedEvenWhenTheStartUpCalibrationFails) {
-  for (const float absurd : {1.0e30f, 3.0e38f, -400.0f}) {
+  for (const float absurd : {1.0e30f, 3.0e38f, -1.0e30f, -400.0f}) {
     Rig rig(withMode(StreamMode::Gyr));
     CalibrationValues bad = storedValues();
     bad.gyrBias[0] = absurd;
@@ -122,6 +122,12 @@ TEST(App, StoredCalibrationWithAbsurdBiasIsRefusedEvenWhenTheStartUpCalibrationF
                                     "zero-rate offset range (x "))
         << absurd;
     EXPECT_TRUE(containsLine(lines, "deg/s, limit +-50)"));
+    // An absurd value is shown as a bound, either way (-1e30 would print 32 characters).
+    if (absurd > 1.0e6f) {
+      EXPECT_TRUE(containsLine(lines, "(x >1000000 deg/s, limit")) << absurd;
+    } else if (absurd < -1.0e6f) {
+      EXPECT_TRUE(containsLine(lines, "(x <-1000000 deg/s, limit")) << absurd;
+    }
     EXPECT_FALSE(containsLine(lines, "calibration loaded from EEPROM"));
     EXPECT_EQ(rig.app->tracker().getGyrBias()[0], 0.0f);
     lines = rig.runMs(1100);
@@ -454,6 +460,39 @@ TEST(App, OutputRateIsDecoupledFromTheSampleRate) {
   EXPECT_EQ(rig.app->readsPerSecond(), 1000u);
 }
 
+// A mode command applies at once: the new mode's first line goes out with the first sample after
+// the command, not when the old mode's schedule would have sent its next line (up to a period,
+// 10 ms here, later); from there the new mode keeps its own rate.
+TEST(App, ANewModesFirstLineGoesOutWithTheNextSample) {
+  Rig rig(withMode(StreamMode::Flat));  // 100 lines/s, a sample every 1000 us
+  rig.start();
+  rig.runMs(1500);
+  // One loop (500 us) at a time until a FLAT line has just gone out: the next is 10 samples away.
+  std::vector<std::string> lines;
+  for (int i = 0; i < 40 && countPrefix(lines, "FLAT ") == 0; ++i) {
+    rig.clock.advanceUs(500);
+    rig.app->loop();
+    lines = rig.serial.takeLines();
+  }
+  ASSERT_EQ(countPrefix(lines, "FLAT "), 1);
+  EXPECT_EQ(rig.command("3"), std::vector<std::string>{"# mode: 3 GYR"});  // no sample in that loop
+  const uint32_t before = rig.app->samplesFiltered();
+  lines.clear();
+  while (rig.app->samplesFiltered() == before) {
+    rig.clock.advanceUs(500);
+    rig.app->loop();
+    const std::vector<std::string> more = rig.serial.takeLines();
+    lines.insert(lines.end(), more.begin(), more.end());
+  }
+  EXPECT_EQ(rig.app->samplesFiltered(), before + 1);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_TRUE(startsWith(lines[0], "GYR: ")) << lines[0];
+  EXPECT_EQ(countPrefix(lines, "FLAT "), 0);
+  // Then 100 GYR lines a second, counted from that first one.
+  lines = rig.runMs(1000);
+  EXPECT_NEAR(countPrefix(lines, "GYR: "), 100, 1);
+}
+
 TEST(App, MissingImuGivesErrorsOncePerSecondAndNoData) {
   Rig rig(withMode(StreamMode::Qc));
   rig.imu.present = false;
@@ -494,6 +533,50 @@ TEST(App, ImuGoingSilentMidRunIsReportedAndRecovers) {
   EXPECT_TRUE(containsLine(lines, "# IMU: ready"));
   EXPECT_GE(countPrefix(lines, "QC "), 20);
   EXPECT_LE(rig.app->tracker().getDeltaT(), 0.0011f);
+}
+
+// A calibration under way when the IMU goes silent starts again when it is back: the samples from
+// before the gap do not count (the board may have been moved meanwhile), so it takes its 1000
+// samples after the "# IMU: ready", not what was left of them.
+TEST(App, ACalibrationInterruptedByTheImuStartsAgainWhenItIsBack) {
+  Rig rig(withMode(StreamMode::Info));
+  rig.start();
+  rig.runMs(500);  // half of the start-up calibration
+  ASSERT_TRUE(rig.app->calibrating());
+  rig.imu.silent = true;
+  std::vector<std::string> lines = rig.runMs(300);
+  ASSERT_TRUE(containsLine(lines, "# ERROR: IMU silent"));
+  rig.imu.silent = false;
+  lines.clear();
+  for (int i = 0; i < 30 && !containsLine(lines, "# IMU: ready"); ++i) lines = rig.runMs(100);
+  ASSERT_TRUE(containsLine(lines, "# IMU: ready"));
+  EXPECT_FALSE(containsLine(lines, "# calibration done"));
+  lines = rig.runMs(850);
+  EXPECT_TRUE(rig.app->calibrating());
+  EXPECT_FALSE(containsLine(lines, "# calibration done"));
+  lines = rig.runMs(300);
+  EXPECT_FALSE(rig.app->calibrating());
+  EXPECT_TRUE(containsLine(lines, "# calibration done: gyro bias"));
+}
+
+// Only the start-up calibration restarts the estimates (from the identity, with the right bias):
+// a 'b' later in the session gives a new bias and leaves the orientation where it is.
+TEST(App, ALaterCalibrationKeepsTheOrientation) {
+  Rig rig(withMode(StreamMode::Info));
+  rig.imu.motion = [](double t, ImuSample& s) {  // a 90 deg turn about y from 2 s to 3 s
+    if (t >= 2.0 && t < 3.0) s.gyr[1] = 90.0f;
+  };
+  rig.start();
+  std::vector<std::string> lines = rig.runMs(1100);
+  ASSERT_TRUE(containsLine(lines, "# calibration done"));
+  rig.runMs(2500);  // turned, then still
+  const float w = rig.app->headOrientation().q[0];
+  ASSERT_NEAR(w, std::cos(0.25 * 3.14159265), 0.01);
+  rig.command("b");
+  lines = rig.runMs(1100);
+  ASSERT_TRUE(containsLine(lines, "# calibration done"));
+  EXPECT_NEAR(rig.app->headOrientation().q[0], w, 0.001);
+  EXPECT_NEAR(rig.app->tracker().getQuaternionGyr().q[0], w, 0.01);
 }
 
 TEST(App, SampleClockWrapOverA72MinuteRun) {
