@@ -493,6 +493,33 @@ TEST(App, ANewModesFirstLineGoesOutWithTheNextSample) {
   EXPECT_NEAR(countPrefix(lines, "GYR: "), 100, 1);
 }
 
+// A gap in the samples that ends exactly on the due time of the line after next (here 20 ms
+// after a line at 100 lines/s): the line goes out then, and the next one a period later, not with
+// the sample right after it.
+TEST(App, AfterAGapOfExactlyTwoPeriodsTheNextLineIsAPeriodLater) {
+  Rig rig(withMode(StreamMode::Head));  // 100 lines/s, a sample every 1000 us
+  rig.start();
+  rig.runMs(1500);
+  auto loopOnce = [&rig]() {  // one loop of 500 us
+    rig.clock.advanceUs(500);
+    rig.app->loop();
+    return rig.serial.takeLines();
+  };
+  std::vector<std::string> lines;
+  for (int i = 0; i < 40 && countPrefix(lines, "HEAD ") == 0; ++i) lines = loopOnce();
+  ASSERT_EQ(countPrefix(lines, "HEAD "), 1);
+  rig.imu.silent = true;
+  for (int i = 0; i < 39; ++i) loopOnce();  // 19.5 ms without a sample
+  rig.imu.silent = false;
+  ASSERT_EQ(countPrefix(loopOnce(), "HEAD "), 1);  // the sample 20 ms after that line
+  int soon = 0;
+  for (int i = 0; i < 18; ++i) soon += countPrefix(loopOnce(), "HEAD ");  // the 9 ms after it
+  EXPECT_EQ(soon, 0);
+  int then = 0;
+  for (int i = 0; i < 4; ++i) then += countPrefix(loopOnce(), "HEAD ");
+  EXPECT_EQ(then, 1);
+}
+
 TEST(App, MissingImuGivesErrorsOncePerSecondAndNoData) {
   Rig rig(withMode(StreamMode::Qc));
   rig.imu.present = false;
