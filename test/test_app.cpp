@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <regex>
@@ -421,6 +422,14 @@ TEST(App, LinesCarryTheLatestSample) {
   lines = rig.serial.takeLines();
   ASSERT_EQ(lines.size(), 1u);
   EXPECT_TRUE(startsWith(lines[0], "HEAD " + std::to_string(rig.clock.nowUs()) + " ")) << lines[0];
+  // Its rate is the sample's, with the gyro bias removed: the turn about x (more than 15 deg/s by
+  // now), nothing about y and z.
+  std::vector<double> fields;
+  for (size_t at = 0; (at = lines[0].find(' ', at)) != std::string::npos; ++at) fields.push_back(std::atof(lines[0].c_str() + at + 1));
+  ASSERT_EQ(fields.size(), 12u) << lines[0];
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(fields[9 + i], rig.imu.last.gyr[i] - rig.imu.bias[i], 0.1) << "axis " << i << ": " << lines[0];
+  EXPECT_GT(fields[9], 15.0) << lines[0];
 }
 
 TEST(App, OutputRateIsDecoupledFromTheSampleRate) {
