@@ -255,6 +255,24 @@ TEST(App, EveryCommandByte) {
   }
 }
 
+// A flood of input (a paste, a runaway host) cannot starve the IMU: one loop() handles at most 64
+// command bytes and still reads the waiting sample; the rest wait for the next loops, in order.
+TEST(App, AFloodOfInputIsHandledAFewBytesPerLoop) {
+  Rig rig(withMode(StreamMode::Info));
+  rig.start();
+  rig.runMs(1500);
+  rig.serial.send(std::string(1000, '\n') + "3");
+  const uint32_t filtered = rig.app->samplesFiltered();
+  rig.clock.advanceUs(1000);  // a sample is waiting
+  rig.app->loop();
+  EXPECT_EQ(rig.app->samplesFiltered(), filtered + 1);
+  EXPECT_GE(rig.serial.in.size(), 1001u - 64u);
+  EXPECT_EQ(rig.app->streamMode(), StreamMode::Info);
+  for (int i = 0; i < 20; ++i) rig.app->loop();
+  EXPECT_TRUE(rig.serial.in.empty());
+  EXPECT_EQ(rig.app->streamMode(), StreamMode::Gyr);
+}
+
 TEST(App, GarbageBytesBetweenSamplesChangeNothing) {
   Rig rig(withMode(StreamMode::Qc));
   rig.start();
