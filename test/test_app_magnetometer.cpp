@@ -23,28 +23,29 @@ SensorModelSettings unbiasedAccelerometer() {
   return s;
 }
 
-SyntheticMotionSettings rest() {
+SyntheticMotionSettings rest(double yawDeg) {
   SyntheticMotionSettings m;
   m.amplitudeScale = 0.0;
   m.translationScale = 0.0;
+  m.restYawDeg = yawDeg;
   return m;
 }
 
-std::unique_ptr<ModelSampleSource> restingBoard(bool withMagnetometer) {
+std::unique_ptr<ModelSampleSource> restingBoard(bool withMagnetometer, double yawDeg) {
   return std::unique_ptr<ModelSampleSource>(
-      withMagnetometer ? new ModelSampleSource(SyntheticMotion(rest()), SensorModel(unbiasedAccelerometer()),
+      withMagnetometer ? new ModelSampleSource(SyntheticMotion(rest(yawDeg)), SensorModel(unbiasedAccelerometer()),
                                                MagnetometerModel(MagnetometerModelSettings::ideal()))
-                       : new ModelSampleSource(SyntheticMotion(rest()), SensorModel(unbiasedAccelerometer())));
+                       : new ModelSampleSource(SyntheticMotion(rest(yawDeg)), SensorModel(unbiasedAccelerometer())));
 }
 
 struct MagSourceHolder {
   std::unique_ptr<ModelSampleSource> source;
 };
 // The virtual board at rest (test/support/VirtualBoard.h), its device reading the AK8963, which
-// answers only when the source has a field.
+// answers only when the source has a field; yawDeg: its heading from magnetic north.
 struct MagRig : MagSourceHolder, VirtualBoard {
-  explicit MagRig(bool withMagnetometer)
-      : MagSourceHolder{restingBoard(withMagnetometer)}, VirtualBoard(source.get(), true, 2000) {}
+  explicit MagRig(bool withMagnetometer, double yawDeg = 0.0)
+      : MagSourceHolder{restingBoard(withMagnetometer, yawDeg)}, VirtualBoard(source.get(), true, 2000) {}
   void start(protocol::StreamMode mode) {
     settings.streamMode = mode;
     VirtualBoard::start();
@@ -87,22 +88,26 @@ TEST(AppMagnetometer, RawLinesCarryTheFieldInMicroTesla) {
 }
 
 TEST(AppMagnetometer, InfoShowsTheMagnetometerNormAndDip) {
-  MagRig rig(true);
-  rig.start(protocol::StreamMode::Info);
-  const std::vector<std::string> lines = rig.runMs(4000);
-  int mag = 0;
-  for (const std::string& l : lines) {
-    if (!startsWith(l, "MAG: ")) continue;
-    ++mag;
-    ASSERT_TRUE(startsWith(l, "MAG: uncalibrated ")) << l;
-    std::istringstream in(l.substr(std::string("MAG: uncalibrated ").size()));
-    double norm = 0, dip = 0;
-    in >> norm >> dip;
-    EXPECT_NEAR(norm, 50.0, 0.3) << l;
-    EXPECT_NEAR(dip, 60.0, 2.0) << l;  // the head tracker's tilt from the noisy accelerometer
+  // The dip is the same whichever way the board faces (its heading sets where north is in the
+  // tracker's world, so there the field's horizontal part has x and z components).
+  for (const double yawDeg : {0.0, 40.0, -120.0}) {
+    MagRig rig(true, yawDeg);
+    rig.start(protocol::StreamMode::Info);
+    const std::vector<std::string> lines = rig.runMs(4000);
+    int mag = 0;
+    for (const std::string& l : lines) {
+      if (!startsWith(l, "MAG: ")) continue;
+      ++mag;
+      ASSERT_TRUE(startsWith(l, "MAG: uncalibrated ")) << l;
+      std::istringstream in(l.substr(std::string("MAG: uncalibrated ").size()));
+      double norm = 0, dip = 0;
+      in >> norm >> dip;
+      EXPECT_NEAR(norm, 50.0, 0.3) << l;
+      EXPECT_NEAR(dip, 60.0, 2.0) << l << " facing " << yawDeg;  // the tilt from the noisy accelerometer
+    }
+    EXPECT_GE(mag, 3);
+    EXPECT_EQ(countPrefix(lines, "MAG: "), countPrefix(lines, "nReads/sec: "));
   }
-  EXPECT_GE(mag, 3);
-  EXPECT_EQ(countPrefix(lines, "MAG: "), countPrefix(lines, "nReads/sec: "));
 }
 
 TEST(AppMagnetometer, InfoOfA6DBuildSaysTheMagnetometerIsUnused) {
