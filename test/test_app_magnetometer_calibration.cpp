@@ -99,6 +99,12 @@ TEST(AppMagnetometer, GuidedCalibrationIsStoredAndApplied) {
   const std::vector<std::string> result = matching(lines, "# magcal: accepted, field ");
   ASSERT_EQ(result.size(), 1u) << (progress.empty() ? "" : progress.back());
   EXPECT_NE(result[0].find("; stored in EEPROM"), std::string::npos) << result[0];
+  // Every figure of the accepted line is there (docs/protocol.md): field, rms error, coverage, offset
+  // and the axis ratios.
+  EXPECT_TRUE(std::regex_match(result[0], std::regex(R"(# magcal: accepted, field \d+\.\d uT, rms error \d+\.\d %, )"
+                                                     R"(coverage \d+ %, offset( -?\d+\.\d){3} uT, axes \d+\.\d\d to )"
+                                                     R"(\d+\.\d\d; stored in EEPROM)")))
+      << result[0];
   for (const std::string& l : lines) EXPECT_TRUE(serialPlotterSeries(l).empty()) << "'" << l << "' adds a series";
 
   ASSERT_TRUE(rig.app->hasMagCalibration());
