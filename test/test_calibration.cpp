@@ -285,6 +285,22 @@ TEST(CalibrationStore, FailingStorageIsReported) {
     void write(size_t, uint8_t) override {}  // worn-out cells keep their old value
   } eeprom;
   EXPECT_FALSE(saveCalibration(eeprom, sampleValues()));
+  // One worn-out cell, whichever of the record's 54 it is, the first and the last included: the
+  // read-back finds it and the save says it failed (never "stored in EEPROM" for a broken record).
+  class OneStuckCell : public RamStorage {
+   public:
+    explicit OneStuckCell(size_t at) : RamStorage(2048), stuck_(at) {}
+    void write(size_t address, uint8_t value) override {
+      if (address != stuck_) RamStorage::write(address, value);
+    }
+
+   private:
+    size_t stuck_;
+  };
+  for (size_t at = 0; at < kCalibrationRecordBytes; ++at) {
+    OneStuckCell cell(at);
+    EXPECT_FALSE(saveCalibration(cell, sampleValues())) << "cell " << at;
+  }
 }
 
 TEST(RestCalibration, StillBoardIsAcceptedAndTheBiasIsMeasured) {
