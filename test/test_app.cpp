@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <regex>
@@ -110,7 +111,7 @@ TEST(App, StoredCalibrationIsUsedAndKeptWhenTheStartUpCalibrationSeesMotion) {
 // values and QG/QC never left the identity (the trackers refuse such rates). Now it is refused
 // with a message naming the value, the board keeps zero bias, and the lines stay sane.
 TEST(App, StoredCalibrationWithAbsurdBiasIsRefusedEvenWhenTheStartUpCalibrationFails) {
-  for (const float absurd : {1.0e30f, 3.0e38f, -400.0f}) {
+  for (const float absurd : {1.0e30f, 3.0e38f, -1.0e30f, -400.0f}) {
     Rig rig(withMode(StreamMode::Gyr));
     CalibrationValues bad = storedValues();
     bad.gyrBias[0] = absurd;
@@ -122,6 +123,12 @@ TEST(App, StoredCalibrationWithAbsurdBiasIsRefusedEvenWhenTheStartUpCalibrationF
                                     "zero-rate offset range (x "))
         << absurd;
     EXPECT_TRUE(containsLine(lines, "deg/s, limit +-50)"));
+    // An absurd value is shown as a bound, either way (-1e30 would print 32 characters).
+    if (absurd > 1.0e6f) {
+      EXPECT_TRUE(containsLine(lines, "(x >1000000 deg/s, limit")) << absurd;
+    } else if (absurd < -1.0e6f) {
+      EXPECT_TRUE(containsLine(lines, "(x <-1000000 deg/s, limit")) << absurd;
+    }
     EXPECT_FALSE(containsLine(lines, "calibration loaded from EEPROM"));
     EXPECT_EQ(rig.app->tracker().getGyrBias()[0], 0.0f);
     lines = rig.runMs(1100);
@@ -246,6 +253,24 @@ TEST(App, EveryCommandByte) {
       EXPECT_EQ(rig.app->calibrating(), calibratingBefore) << byte;
     }
   }
+}
+
+// A flood of input (a paste, a runaway host) cannot starve the IMU: one loop() handles at most 64
+// command bytes and still reads the waiting sample; the rest wait for the next loops, in order.
+TEST(App, AFloodOfInputIsHandledAFewBytesPerLoop) {
+  Rig rig(withMode(StreamMode::Info));
+  rig.start();
+  rig.runMs(1500);
+  rig.serial.send(std::string(1000, '\n') + "3");
+  const uint32_t filtered = rig.app->samplesFiltered();
+  rig.clock.advanceUs(1000);  // a sample is waiting
+  rig.app->loop();
+  EXPECT_EQ(rig.app->samplesFiltered(), filtered + 1);
+  EXPECT_GE(rig.serial.in.size(), 1001u - 64u);
+  EXPECT_EQ(rig.app->streamMode(), StreamMode::Info);
+  for (int i = 0; i < 20; ++i) rig.app->loop();
+  EXPECT_TRUE(rig.serial.in.empty());
+  EXPECT_EQ(rig.app->streamMode(), StreamMode::Gyr);
 }
 
 TEST(App, GarbageBytesBetweenSamplesChangeNothing) {
@@ -415,6 +440,14 @@ TEST(App, LinesCarryTheLatestSample) {
   lines = rig.serial.takeLines();
   ASSERT_EQ(lines.size(), 1u);
   EXPECT_TRUE(startsWith(lines[0], "HEAD " + std::to_string(rig.clock.nowUs()) + " ")) << lines[0];
+  // Its rate is the sample's, with the gyro bias removed: the turn about x (more than 15 deg/s by
+  // now), nothing about y and z.
+  std::vector<double> fields;
+  for (size_t at = 0; (at = lines[0].find(' ', at)) != std::string::npos; ++at) fields.push_back(std::atof(lines[0].c_str() + at + 1));
+  ASSERT_EQ(fields.size(), 12u) << lines[0];
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(fields[9 + i], rig.imu.last.gyr[i] - rig.imu.bias[i], 0.1) << "axis " << i << ": " << lines[0];
+  EXPECT_GT(fields[9], 15.0) << lines[0];
 }
 
 TEST(App, OutputRateIsDecoupledFromTheSampleRate) {
@@ -452,6 +485,66 @@ TEST(App, OutputRateIsDecoupledFromTheSampleRate) {
   rig.runMs(3000);
   EXPECT_NEAR(static_cast<double>(rig.app->samplesFiltered()), 3000.0, 2.0);
   EXPECT_EQ(rig.app->readsPerSecond(), 1000u);
+}
+
+// A mode command applies at once: the new mode's first line goes out with the first sample after
+// the command, not when the old mode's schedule would have sent its next line (up to a period,
+// 10 ms here, later); from there the new mode keeps its own rate.
+TEST(App, ANewModesFirstLineGoesOutWithTheNextSample) {
+  Rig rig(withMode(StreamMode::Flat));  // 100 lines/s, a sample every 1000 us
+  rig.start();
+  rig.runMs(1500);
+  // One loop (500 us) at a time until a FLAT line has just gone out: the next is 10 samples away.
+  std::vector<std::string> lines;
+  for (int i = 0; i < 40 && countPrefix(lines, "FLAT ") == 0; ++i) {
+    rig.clock.advanceUs(500);
+    rig.app->loop();
+    lines = rig.serial.takeLines();
+  }
+  ASSERT_EQ(countPrefix(lines, "FLAT "), 1);
+  EXPECT_EQ(rig.command("3"), std::vector<std::string>{"# mode: 3 GYR"});  // no sample in that loop
+  const uint32_t before = rig.app->samplesFiltered();
+  lines.clear();
+  while (rig.app->samplesFiltered() == before) {
+    rig.clock.advanceUs(500);
+    rig.app->loop();
+    const std::vector<std::string> more = rig.serial.takeLines();
+    lines.insert(lines.end(), more.begin(), more.end());
+  }
+  EXPECT_EQ(rig.app->samplesFiltered(), before + 1);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_TRUE(startsWith(lines[0], "GYR: ")) << lines[0];
+  EXPECT_EQ(countPrefix(lines, "FLAT "), 0);
+  // Then 100 GYR lines a second, counted from that first one.
+  lines = rig.runMs(1000);
+  EXPECT_NEAR(countPrefix(lines, "GYR: "), 100, 1);
+}
+
+// A gap in the samples that ends exactly on the due time of the line after next (here 20 ms
+// after a line at 100 lines/s): the line goes out then, and the next one a period later, not with
+// the sample right after it.
+TEST(App, AfterAGapOfExactlyTwoPeriodsTheNextLineIsAPeriodLater) {
+  Rig rig(withMode(StreamMode::Head));  // 100 lines/s, a sample every 1000 us
+  rig.start();
+  rig.runMs(1500);
+  auto loopOnce = [&rig]() {  // one loop of 500 us
+    rig.clock.advanceUs(500);
+    rig.app->loop();
+    return rig.serial.takeLines();
+  };
+  std::vector<std::string> lines;
+  for (int i = 0; i < 40 && countPrefix(lines, "HEAD ") == 0; ++i) lines = loopOnce();
+  ASSERT_EQ(countPrefix(lines, "HEAD "), 1);
+  rig.imu.silent = true;
+  for (int i = 0; i < 39; ++i) loopOnce();  // 19.5 ms without a sample
+  rig.imu.silent = false;
+  ASSERT_EQ(countPrefix(loopOnce(), "HEAD "), 1);  // the sample 20 ms after that line
+  int soon = 0;
+  for (int i = 0; i < 18; ++i) soon += countPrefix(loopOnce(), "HEAD ");  // the 9 ms after it
+  EXPECT_EQ(soon, 0);
+  int then = 0;
+  for (int i = 0; i < 4; ++i) then += countPrefix(loopOnce(), "HEAD ");
+  EXPECT_EQ(then, 1);
 }
 
 TEST(App, MissingImuGivesErrorsOncePerSecondAndNoData) {
@@ -494,6 +587,50 @@ TEST(App, ImuGoingSilentMidRunIsReportedAndRecovers) {
   EXPECT_TRUE(containsLine(lines, "# IMU: ready"));
   EXPECT_GE(countPrefix(lines, "QC "), 20);
   EXPECT_LE(rig.app->tracker().getDeltaT(), 0.0011f);
+}
+
+// A calibration under way when the IMU goes silent starts again when it is back: the samples from
+// before the gap do not count (the board may have been moved meanwhile), so it takes its 1000
+// samples after the "# IMU: ready", not what was left of them.
+TEST(App, ACalibrationInterruptedByTheImuStartsAgainWhenItIsBack) {
+  Rig rig(withMode(StreamMode::Info));
+  rig.start();
+  rig.runMs(500);  // half of the start-up calibration
+  ASSERT_TRUE(rig.app->calibrating());
+  rig.imu.silent = true;
+  std::vector<std::string> lines = rig.runMs(300);
+  ASSERT_TRUE(containsLine(lines, "# ERROR: IMU silent"));
+  rig.imu.silent = false;
+  lines.clear();
+  for (int i = 0; i < 30 && !containsLine(lines, "# IMU: ready"); ++i) lines = rig.runMs(100);
+  ASSERT_TRUE(containsLine(lines, "# IMU: ready"));
+  EXPECT_FALSE(containsLine(lines, "# calibration done"));
+  lines = rig.runMs(850);
+  EXPECT_TRUE(rig.app->calibrating());
+  EXPECT_FALSE(containsLine(lines, "# calibration done"));
+  lines = rig.runMs(300);
+  EXPECT_FALSE(rig.app->calibrating());
+  EXPECT_TRUE(containsLine(lines, "# calibration done: gyro bias"));
+}
+
+// Only the start-up calibration restarts the estimates (from the identity, with the right bias):
+// a 'b' later in the session gives a new bias and leaves the orientation where it is.
+TEST(App, ALaterCalibrationKeepsTheOrientation) {
+  Rig rig(withMode(StreamMode::Info));
+  rig.imu.motion = [](double t, ImuSample& s) {  // a 90 deg turn about y from 2 s to 3 s
+    if (t >= 2.0 && t < 3.0) s.gyr[1] = 90.0f;
+  };
+  rig.start();
+  std::vector<std::string> lines = rig.runMs(1100);
+  ASSERT_TRUE(containsLine(lines, "# calibration done"));
+  rig.runMs(2500);  // turned, then still
+  const float w = rig.app->headOrientation().q[0];
+  ASSERT_NEAR(w, std::cos(0.25 * 3.14159265), 0.01);
+  rig.command("b");
+  lines = rig.runMs(1100);
+  ASSERT_TRUE(containsLine(lines, "# calibration done"));
+  EXPECT_NEAR(rig.app->headOrientation().q[0], w, 0.001);
+  EXPECT_NEAR(rig.app->tracker().getQuaternionGyr().q[0], w, 0.01);
 }
 
 TEST(App, SampleClockWrapOverA72MinuteRun) {
