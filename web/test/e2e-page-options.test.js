@@ -11,37 +11,27 @@
 // - the flatland plot draws each angle where its value is, on the page's real canvas.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdtempSync, rmSync } from 'node:fs';
-import os from 'node:os';
-import path from 'node:path';
 import { startPtyPair } from './helpers/pty-pair.js';
 import { FakeBoard } from './helpers/fake-board.js';
 import { startServer } from './helpers/server-process.js';
-import { launchBrowser, waitInPage } from './helpers/browser.js';
-import { connectClient } from './helpers/ws-client.js';
+import { waitInPage } from './helpers/browser.js';
+import { startFakeBoardRig } from './helpers/fake-board-rig.js';
 import { displayParameters } from '../shared/display-parameters.js';
 
-let dir; let pty; let board; let server; let browser; let tap;
+let rig; let dir; let pty; let board; let server; let browser; let tap;
 
 before(async () => {
-  dir = mkdtempSync(path.join(os.tmpdir(), 'vrduino-e2e-options-'));
-  pty = await startPtyPair(dir);
   // INFO, the sketch's start-up mode: a page without ?mode would ask this board for its mode.
-  board = new FakeBoard({ path: pty.boardPath, rateHz: 100, mode: 0 });
-  await board.open();
-  board.start();
-  server = await startServer(['--port', pty.hostPath]);
-  tap = await connectClient(server.wsUrl);
-  browser = await launchBrowser({ width: 640, height: 360 });
+  rig = await startFakeBoardRig({
+    prefix: 'vrduino-e2e-options-', board: { rateHz: 100, mode: 0 }, viewport: { width: 640, height: 360 }, tap: true,
+  });
+  ({ dir, pty, board, server, tap, browser } = rig);
 });
 
+// A test restarts the board and the bridge: the rig stops the ones running at the end.
 after(async () => {
-  await tap?.close();
-  await browser?.close();
-  await server?.stop();
-  await board?.stop();
-  await pty?.stop();
-  rmSync(dir, { recursive: true, force: true });
+  if (rig) Object.assign(rig, { pty, board, server });
+  await rig?.stop();
 });
 
 const until = (page, fn, arg, what, ms = 20000) => waitInPage(page, fn, arg, what, {

@@ -5,15 +5,12 @@
 // helpers/ on a socat pty, replaying the lines when it receives `m`.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
-import os from 'node:os';
+import { readFileSync } from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { parseLine, parseMagCalibration, isCommandByte } from '../shared/protocol.js';
-import { startPtyPair } from './helpers/pty-pair.js';
-import { FakeBoard } from './helpers/fake-board.js';
-import { startServer } from './helpers/server-process.js';
-import { launchBrowser, waitInPage } from './helpers/browser.js';
+import { startFakeBoardRig } from './helpers/fake-board-rig.js';
+import { waitInPage } from './helpers/browser.js';
 
 const REPO = fileURLToPath(new URL('../../', import.meta.url));
 const examples = Object.fromEntries(readFileSync(path.join(REPO, 'test', 'data', 'magcal-lines.txt'), 'utf8')
@@ -67,25 +64,14 @@ test('magcal lines parse to their phases and figures', () => {
   assert.ok(isCommandByte('m'), 'm is a command the bridge forwards');
 });
 
-let dir; let pty; let board; let server; let browser;
+let rig; let board; let server; let browser;
 
 before(async () => {
-  dir = mkdtempSync(path.join(os.tmpdir(), 'vrduino-magcal-'));
-  pty = await startPtyPair(dir);
-  board = new FakeBoard({ path: pty.boardPath, rateHz: 100, mode: 2 });
-  await board.open();
-  board.start();
-  server = await startServer(['--port', pty.hostPath]);
-  browser = await launchBrowser({ width: 960, height: 540 });
+  rig = await startFakeBoardRig({ prefix: 'vrduino-magcal-', board: { rateHz: 100, mode: 2 }, viewport: { width: 960, height: 540 } });
+  ({ board, server, browser } = rig);
 });
 
-after(async () => {
-  await browser?.close();
-  await server?.stop();
-  await board?.stop();
-  await pty?.stop();
-  rmSync(dir, { recursive: true, force: true });
-});
+after(async () => { await rig?.stop(); });
 
 const until = (page, fn, arg, what, ms = 20000) => waitInPage(page, fn, arg, what, {
   ms,
