@@ -79,6 +79,12 @@ class Board {
     const int n = static_cast<int>(std::lround(seconds / dt));
     for (int i = 0; i < n; ++i) step(tracker, zero);
   }
+  // Still until the tracker's rest verdict, at most maxSteps samples; true if it came.
+  bool restUntilVerdict(HeadTracker& tracker, int maxSteps = 5000) {
+    const double zero[3] = {0, 0, 0};
+    for (int i = 0; i < maxSteps && !tracker.gyrAtRest(); ++i) step(tracker, zero);
+    return tracker.gyrAtRest();
+  }
 
  private:
   double noise() { return rng.uniform(-1.7320508, 1.7320508); }  // unit variance
@@ -208,13 +214,7 @@ TEST(HeadTracker, AtRestTheGyrBiasIsTheLowPassAtOnceThenTheMeanOverTauBiasRestS)
   board.gyrNoiseDps = 0.5;
   const double bias[3] = {0.6, -0.8, 0.4};
   for (int i = 0; i < 3; ++i) board.biasDps[i] = bias[i];
-  const double zero[3] = {0, 0, 0};
-  int steps = 0;
-  while (!tracker.gyrAtRest() && steps < 5000) {
-    board.step(tracker, zero);
-    ++steps;
-  }
-  ASSERT_TRUE(tracker.gyrAtRest());
+  ASSERT_TRUE(board.restUntilVerdict(tracker));
   Scalar b[3];
   tracker.gyrBias(b);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(b[i], bias[i], 0.06) << "axis " << i << " at the rest verdict";
@@ -262,13 +262,7 @@ TEST(HeadTracker, ARestAfterLongMotionStartsFromTheLowPassGyrAgain) {
       }
     }
   }
-  const double zero[3] = {0, 0, 0};
-  int steps = 0;
-  while (!tracker.gyrAtRest() && steps < 5000) {
-    board.step(tracker, zero);
-    ++steps;
-  }
-  ASSERT_TRUE(tracker.gyrAtRest());
+  ASSERT_TRUE(board.restUntilVerdict(tracker));
   Scalar b[3];
   tracker.gyrBias(b);
   for (int i = 0; i < 3; ++i) {

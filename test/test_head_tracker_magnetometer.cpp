@@ -91,6 +91,18 @@ Scenario wobbling(double wobbleDeg = 30.0) {
   return s;
 }
 
+// Wobbling after too short a start (0.5 s, the rest detector needs 1.5 s) with the start-up
+// calibration in use and a bias that does not walk: an error set in calibrationErrorDps stays for
+// the whole run, and only the 9D heading can notice it.
+Scenario calibratedNeverAtRest(double durationS) {
+  Scenario s = wobbling();
+  s.motion.initialRestS = 0.5;
+  s.calibrated = true;
+  s.sensor.gyrBiasRandomWalkDpsPerSqrtS = 0.0;
+  s.durationS = durationS;
+  return s;
+}
+
 struct Trace {
   std::vector<double> t;
   std::vector<Quatd> estimate, truth;
@@ -233,12 +245,8 @@ TEST(HeadTrackerMagnetometer, LearnsTheGyrBiasThatTurnsTheHeading) {
   // default) the correction, cut at maxCorrectionRateDps (0.3 °/s), cannot keep up with the
   // 0.5 °/s error: the heading runs away at the difference, 0.2 °/s (6D: 0.5 °/s). That is the
   // price of the rate limit, and what the bias learning is for (docs/head-tracker.md, "9D").
-  Scenario sc = wobbling();
-  sc.motion.initialRestS = 0.5;  // shorter than the rest detector needs (1.5 s): the error stays
-  sc.calibrated = true;
+  Scenario sc = calibratedNeverAtRest(180.0);
   sc.calibrationErrorDps[1] = 0.5;
-  sc.sensor.gyrBiasRandomWalkDpsPerSqrtS = 0.0;
-  sc.durationS = 180.0;
   const Trace six = run(sc, HeadTrackerSettings());
   const Trace nine = run(sc, withBiasLearning());
   HeadTrackerSettings proportional = withBiasLearning();
@@ -459,17 +467,13 @@ TEST(HeadTrackerMagnetometer, LearnsTheVerticalGyrBiasOfATiltedBoard) {
   // component learns the 0.5 °/s more slowly and leaves more of it meanwhile to the proportional
   // correction, which the rate limit (0.3 °/s) cuts: the heading runs away further and settles
   // later. Held within 1° once settled (3·tauGyrBiasS), as on the level board.
-  Scenario sc = wobbling();
+  Scenario sc = calibratedNeverAtRest(180.0);
   sc.motion.restRollDeg = 60.0;
-  sc.motion.initialRestS = 0.5;  // shorter than the rest detector needs (1.5 s): the error stays
-  sc.calibrated = true;
   const Vec up = rotateInverse(SyntheticMotion(sc.motion).at(0.0).q, Vec{0.0, 1.0, 0.0});
   ASSERT_GT(std::fabs(up.x), 0.8);
   sc.calibrationErrorDps[0] = 0.5 * up.x;
   sc.calibrationErrorDps[1] = 0.5 * up.y;
   sc.calibrationErrorDps[2] = 0.5 * up.z;
-  sc.sensor.gyrBiasRandomWalkDpsPerSqrtS = 0.0;
-  sc.durationS = 180.0;
   const Trace six = run(sc, HeadTrackerSettings());
   const Trace nine = run(sc, withBiasLearning());
   EXPECT_GT(maxHeadingErrorDeg(six, 100.0, 180.0), 30.0);
@@ -503,12 +507,8 @@ TEST(HeadTrackerMagnetometer, UsesTheNewFieldOnceAcceptedAndHoldsTheHeadingWithI
   // 4°; once it is accepted, its norm and dip are the reference: every later sample matches, the
   // field is used, and the heading holds where it was taken (within 1° over the next 90 s, where
   // the gyro alone drifts by 18°).
-  Scenario sc = wobbling();
-  sc.motion.initialRestS = 0.5;  // shorter than the rest detector needs (1.5 s): the error stays
-  sc.calibrated = true;
+  Scenario sc = calibratedNeverAtRest(155.0);
   sc.calibrationErrorDps[1] = 0.2;
-  sc.sensor.gyrBiasRandomWalkDpsPerSqrtS = 0.0;
-  sc.durationS = 155.0;
   sc.worldField = [](double t) { return t < 40.0 ? earthField(50.0, 60.0) : earthField(40.0, 30.0, 25.0); };
   const Trace nine = run(sc, nineD());
   EXPECT_EQ(nine.accepted[static_cast<std::size_t>(59.0 * kRateHz)], 0u);
