@@ -1,7 +1,8 @@
 // INFO's magnetometer (the MAG line, docs/protocol.md) as the pages' status line shows it, e.g.
 // `magnetometer calibrated: 49.98 µT, dip 61.38°`. `info` is what connection.js keeps of the MAG
-// line: {state, norm µT, dip °} (magnetometerInfo below); norm and dip are absent for `none`. A 6D build (magnetometer9D false in vrduino.ino)
-// says `unused`: its heading never uses the field, so no advice to calibrate is given.
+// line: {state, norm µT, dip °} (magnetometerInfo below); norm and dip are absent for `none`. A 6D
+// build (magnetometer9D false in vrduino.ino) says `unused`: its heading never uses the field, so
+// no advice to calibrate is given.
 
 const ADVICE = {
   none: 'heading from the gyro only',
@@ -16,6 +17,6 @@ export function magnetometerInfo(parsed) {
 
 export function magnetometerText(info) {
   if (info.state === 'none') return `magnetometer: none (${ADVICE.none})`;
-  const advice = ADVICE[info.state] ? ` (${ADVICE[info.state]})` : '';
+  const advice = Object.hasOwn(ADVICE, info.state) ? ` (${ADVICE[info.state]})` : '';
   return `magnetometer ${info.state}: ${info.norm.toFixed(2)} µT, dip ${info.dip.toFixed(2)}°${advice}`;
 }

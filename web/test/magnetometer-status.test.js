@@ -23,4 +23,6 @@ test('a 6D build is not told to calibrate', () => {
 
 test('a state this page does not know is shown without advice', () => {
   assert.equal(shown('MAG: future 1.00 2.00'), 'magnetometer future: 1.00 µT, dip 2.00°');
+  // A state named like an Object property (a board's word, any lower-case one) is no advice either.
+  assert.equal(shown('MAG: constructor 1.00 2.00'), 'magnetometer constructor: 1.00 µT, dip 2.00°');
 });
