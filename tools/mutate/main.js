@@ -125,8 +125,7 @@ async function main(argv) {
         progress.line(m, verdict, seconds);
       }
     } catch (err) {
-      guard.disarm();
-      say(err.message);
+      say(err.message);  // the files are put back by the finally below, before the return
       return 1;
     } finally {
       guard.disarm();
