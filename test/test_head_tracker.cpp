@@ -206,8 +206,9 @@ TEST(HeadTracker, AtRestTheGyrBiasIsTheLowPassAtOnceThenTheMeanOverTauBiasRestS)
   // When the rest is detected the bias is the rest detector's low-pass of the gyro at once (restTauS,
   // 0.5 s of samples: 0.5 °/s rms of noise leaves about 0.02 °/s, where one 10 ms block would leave
   // 0.16 °/s). Then it is the running mean of the rest, its memory growing to tauBiasRestS (10 s): a
-  // step of 0.3 °/s in the rate (the gyro warming) has moved it by 1 − exp(−1 s/10 s) = 10 % one
-  // second later and by 95 % after 3·tauBiasRestS.
+  // step of 0.15 °/s in the rate (the gyro warming; within restBiasToleranceDps, so the rest goes
+  // on) has moved it by 1 − exp(−1 s/10 s) = 10 % one second later and by 95 % after
+  // 3·tauBiasRestS.
   HeadTrackerSettings s;
   HeadTracker tracker(s);
   Board board(1000.0, 19);
@@ -221,15 +222,18 @@ TEST(HeadTracker, AtRestTheGyrBiasIsTheLowPassAtOnceThenTheMeanOverTauBiasRestS)
   board.rest(tracker, 30.0);
   tracker.gyrBias(b);
   const double before = D(b[1]);
-  board.biasDps[1] += 0.3;
+  const double step = 0.15;
+  ASSERT_LT(step, D(s.restBiasToleranceDps));
+  board.biasDps[1] += step;
   board.rest(tracker, 1.0);
   tracker.gyrBias(b);
-  const double moved = (D(b[1]) - before) / 0.3;
+  const double moved = (D(b[1]) - before) / step;
   EXPECT_GT(moved, 0.05);
   EXPECT_LT(moved, 0.15) << "the memory is tauBiasRestS, not shorter";
   board.rest(tracker, 3.0 * D(s.tauBiasRestS) - 1.0);
+  EXPECT_TRUE(tracker.gyrAtRest());
   tracker.gyrBias(b);
-  EXPECT_GT((D(b[1]) - before) / 0.3, 0.9);
+  EXPECT_GT((D(b[1]) - before) / step, 0.9);
 }
 
 TEST(HeadTracker, ARestAfterLongMotionStartsFromTheLowPassGyrAgain) {
@@ -245,7 +249,9 @@ TEST(HeadTracker, ARestAfterLongMotionStartsFromTheLowPassGyrAgain) {
   HeadTracker tracker(s);
   Board board(1000.0, 31);
   board.gyrNoiseDps = 0.5;
-  const double before[3] = {0.6, -0.8, 0.4}, after[3] = {1.6, -1.8, 1.2};
+  // The change (up to 0.6 °/s) is within what restBiasToleranceDps and restBiasDriftDpsPerS allow
+  // after a minute without rest (0.2 + 0.01·61.5 = 0.8 °/s); a larger one: the test below.
+  const double before[3] = {0.6, -0.8, 0.4}, after[3] = {1.2, -1.4, 0.9};
   for (int i = 0; i < 3; ++i) board.biasDps[i] = before[i];
   board.rest(tracker, 2.0 * D(s.tauBiasRestS));
   ASSERT_TRUE(tracker.gyrAtRest());
@@ -269,6 +275,90 @@ TEST(HeadTracker, ARestAfterLongMotionStartsFromTheLowPassGyrAgain) {
     const double change = after[i] - before[i];
     EXPECT_NEAR(b[i], after[i], 0.05 * std::fabs(change) + 0.1 + 0.03) << "axis " << i << " at the rest verdict";
   }
+}
+
+// A slow, steady turn about the vertical (a swivel chair, a turntable) changes nothing the
+// stillness tests see: the gyro is steady and the accelerometer does not move. Below biasClipDps
+// it would be learnt as bias, and the turn lost. Once a bias has been learnt at rest, a rest also
+// needs the gyro near it (restBiasToleranceDps, growing by restBiasDriftDpsPerS per second since).
+// 5 s at rest, 30 s turning about the vertical at rateDps, 10 s at rest: returns the largest part
+// of the turn (fraction of the whole) that the heading missed from the turn's start on.
+double partOfASlowTurnLost(double rateDps, Scalar restBiasToleranceDps, bool* restDuringTurn) {
+  HeadTrackerSettings s;
+  s.restBiasToleranceDps = restBiasToleranceDps;
+  HeadTracker tracker(s);
+  Board board(1000.0, 41);
+  board.gyrNoiseDps = 0.1;
+  board.accNoiseMps2 = 0.05;
+  board.biasDps[0] = 0.3;
+  board.biasDps[1] = -0.4;
+  board.biasDps[2] = 0.2;
+  board.rest(tracker, 5.0);
+  // Heading about the world vertical (y) of the estimate minus that of the truth, deg.
+  auto headingDifferenceDeg = [&] {
+    const Quatd e = multiply(fromTracker(tracker.orientation()), conjugate(board.truth));
+    return 2.0 * std::atan2(e.y, e.w) * kDegPerRad;
+  };
+  const double before = headingDifferenceDeg();
+  double worst = 0.0;
+  *restDuringTurn = false;
+  const double turn[3] = {0.0, rateDps, 0.0};
+  for (int i = 0; i < 40000; ++i) {
+    if (i < 30000) {
+      board.step(tracker, turn);
+      // The rest verdict ends within a few blocks of the turn's start.
+      if (i > 500) *restDuringTurn = *restDuringTurn || tracker.gyrAtRest();
+    } else {
+      board.rest(tracker, 0.001);
+    }
+    worst = std::max(worst, std::fabs(headingDifferenceDeg() - before));
+  }
+  return worst / std::fabs(30.0 * rateDps);
+}
+
+TEST(HeadTracker, ASlowSteadyTurnIsNotLearntAsBias) {
+  // What is lost: below restGyrThresholdDps (2 °/s) the turn's start is still a still block, and
+  // the bias follows the turn until the rest detector's 0.5 s low-pass has moved by
+  // restBiasToleranceDps (at 1 °/s: 5 % of the turn, 1.6°); above it the rest ends at once (3 °/s:
+  // 0.1 %).
+  bool rest = true;
+  for (double rate : {1.0, 3.0, -4.5}) {
+    EXPECT_LT(partOfASlowTurnLost(rate, HeadTrackerSettings().restBiasToleranceDps, &rest), rate < 2.0 ? 0.07 : 0.01)
+        << rate << " deg/s";
+    EXPECT_FALSE(rest) << rate << " deg/s";
+  }
+  // With the check off (0) the turn at 3 °/s, 90° in all, is learnt as bias after restMinS: most
+  // of it is lost, and turns back once the board stops.
+  EXPECT_GT(partOfASlowTurnLost(3.0, 0.0f, &rest), 0.5);
+  EXPECT_TRUE(rest);
+}
+
+TEST(HeadTracker, ABiasChangeBeyondTheRestToleranceIsLearntOnceItHasGrown) {
+  // The bias changes by 1.5 °/s while the board turns for 20 s (more than a warming gyro does). At
+  // the next rest the gyro is that far from the bias learnt before, beyond the 0.2 + 0.01·20 °/s
+  // allowed: the rest is not taken at once, but the allowance goes on growing while the board is
+  // still, and after (1.5 − 0.2)/0.01 = 130 s since the last rest the new bias is learnt.
+  HeadTrackerSettings s;
+  HeadTracker tracker(s);
+  Board board(1000.0, 43);
+  board.gyrNoiseDps = 0.1;
+  board.accNoiseMps2 = 0.05;
+  ASSERT_TRUE(board.restUntilVerdict(tracker));
+  board.rest(tracker, 5.0);
+  for (int k = 0; k < 10; ++k) {
+    for (double sign : {1.0, -1.0}) {
+      const double turn[3] = {30.0 * sign, -10.0 * sign, 20.0 * sign};
+      for (int i = 0; i < 1000; ++i) board.step(tracker, turn);
+    }
+  }
+  board.biasDps[1] = 1.5;
+  const double allowedAfterS = (1.5 - D(s.restBiasToleranceDps)) / D(s.restBiasDriftDpsPerS);  // since the last rest
+  board.rest(tracker, allowedAfterS - 20.0 - 2.0);
+  EXPECT_FALSE(tracker.gyrAtRest()) << "2 s before the allowance reaches the change";
+  ASSERT_TRUE(board.restUntilVerdict(tracker, 5000));
+  Scalar b[3];
+  tracker.gyrBias(b);
+  EXPECT_NEAR(b[1], 1.5, 0.05);
 }
 
 TEST(HeadTracker, ASetGyrBiasIsReplacedByTheNextRest) {

@@ -40,6 +40,8 @@ const SettingField kFields[] = {
     {"rest_gyr_threshold_dps", "deg/s", "rest: largest RMS gyro deviation", &HeadTrackerSettings::restGyrThresholdDps, 0.0, 1000.0},
     {"rest_acc_threshold_mps2", "m/s^2", "rest: largest RMS accelerometer deviation", &HeadTrackerSettings::restAccThresholdMps2, 0.0, 1000.0},
     {"rest_acc_smoothing_s", "s", "rest: accelerometer smoothed first (0 = raw values and their spread)", &HeadTrackerSettings::restAccSmoothingS, 0.0, 10.0},
+    {"rest_bias_tolerance_dps", "deg/s", "rest: once a bias is learnt, the low-pass gyro must be this near it (0: no such check)", &HeadTrackerSettings::restBiasToleranceDps, 0.0, 1000.0},
+    {"rest_bias_drift_dps_per_s", "deg/s/s", "rest: that tolerance grows by this per second since the last rest", &HeadTrackerSettings::restBiasDriftDpsPerS, 0.0, 1000.0},
     {"tau_bias_rest_s", "s", "bias: memory of the running mean at rest", &HeadTrackerSettings::tauBiasRestS, 0.001, 100000.0},
     {"tau_bias_motion_s", "s", "bias: time constant in motion (0: no estimation in motion)", &HeadTrackerSettings::tauBiasMotionS, 0.0, 1e6},
     {"bias_clip_dps", "deg/s", "bias: largest accepted bias per axis", &HeadTrackerSettings::biasClipDps, 0.0, 1000.0},

@@ -9,7 +9,10 @@ GyrBiasEstimator::GyrBiasEstimator(const HeadTrackerSettings& s)
       maxWeightS_(s.tauBiasRestS > 0.0f ? s.tauBiasRestS : 0.0f),
       invMaxWeight_(inverseTimeConstant(s.tauBiasRestS)),
       motionGainDegPerRad_(s.tauBiasMotionS > 0.0f ? vrmath::kDegPerRad / s.tauBiasMotionS : 0.0f),
-      clipDps_(s.biasClipDps > 0.0f ? s.biasClipDps : 0.0f) {}
+      clipDps_(s.biasClipDps > 0.0f ? s.biasClipDps : 0.0f),
+      toleranceDps_(s.restBiasToleranceDps > 0.0f ? s.restBiasToleranceDps : 0.0f),
+      driftDpsPerS_(s.restBiasDriftDpsPerS > 0.0f ? s.restBiasDriftDpsPerS : 0.0f),
+      checkRest_(s.restBiasToleranceDps > 0.0f) {}
 
 void GyrBiasEstimator::trackOrientation(const Scalar rows[6], Scalar gain) {
   state_.rows.update(rows, gain);
@@ -19,6 +22,7 @@ void GyrBiasEstimator::set(const Scalar biasDps[3]) {
   if (allFinite3(biasDps)) copy3(state_.biasDps, biasDps);
   state_.weightS = 0.0f;
   state_.resting = false;
+  state_.sinceRestS = -1.0f;
   clip();
 }
 
@@ -33,6 +37,7 @@ void GyrBiasEstimator::updateAtRest(const Scalar blockMeanDps[3], const Scalar l
     }
     state_.weightS = w;
   }
+  if (checkRest_) state_.sinceRestS = 0.0f;
   state_.weightS += blockS;
   if (state_.weightS > maxWeightS_) state_.weightS = maxWeightS_;
   if (state_.weightS > 0.0f) {
@@ -46,6 +51,8 @@ void GyrBiasEstimator::updateAtRest(const Scalar blockMeanDps[3], const Scalar l
 
 void GyrBiasEstimator::updateInMotion(const Scalar correctionWorldRad[3], Scalar blockS) {
   state_.resting = false;
+  // Up to an hour: the tolerance is then far beyond any bias, and the float still counts blocks.
+  if (state_.sinceRestS >= 0.0f && state_.sinceRestS < 3600.0f) state_.sinceRestS += blockS;
   state_.weightS -= state_.weightS * lowPassGain(blockS, invMaxWeight_);
   // −correction = LP(R)·Δb on the world x and z axes: step along LP(R)ᵀ·(−correction).
   const Scalar cx = motionGainDegPerRad_ * correctionWorldRad[0], cz = motionGainDegPerRad_ * correctionWorldRad[2];

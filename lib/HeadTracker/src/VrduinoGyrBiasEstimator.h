@@ -37,11 +37,20 @@ class GyrBiasEstimator {
   // low-pass filter; gain is the tilt corrector's per-stage gain for a step of the block's length.
   void trackOrientation(const Scalar rows[6], Scalar gain);
 
-  // A block in motion: correctionWorldRad the tilt correction applied over the block, in world
-  // coordinates (rad; the y component is 0), blockS its length.
+  // A block in motion (or still, but not yet for restMinS): correctionWorldRad the tilt correction
+  // applied over the block, in world coordinates (rad; the y component is 0), blockS its length.
+  // The time since the last rest grows by blockS.
   void updateInMotion(const Scalar correctionWorldRad[3], Scalar blockS);
 
   const Scalar* bias() const { return state_.biasDps; }
+
+  // How far (deg/s, per axis) the low-pass gyro may be from bias() for the board to count as
+  // still: restBiasToleranceDps plus restBiasDriftDpsPerS per second since the estimate was last
+  // learnt at rest. Negative while there is no such check: no rest learnt yet (a value given to
+  // set() is not trusted for it: a stored calibration may be stale), or the check switched off.
+  Scalar restToleranceDps() const {
+    return state_.sinceRestS < 0.0f ? -1.0f : toleranceDps_ + driftDpsPerS_ * state_.sinceRestS;
+  }
 
   // Everything that changes from block to block (part of HeadTrackerState).
   struct State {
@@ -50,6 +59,8 @@ class GyrBiasEstimator {
     // Second-order low-pass of rows x and z of the rotation matrix (sensor → world).
     LowPass2<6> rows = {};
     bool resting = false;
+    // Seconds since the estimate was last learnt at rest; negative before the first rest.
+    Scalar sinceRestS = -1.0f;
   };
   const State& state() const { return state_; }
   void setState(const State& state) { state_ = state; }
@@ -59,6 +70,8 @@ class GyrBiasEstimator {
   State state_;
   // Coefficients derived from the settings.
   Scalar restTauS_, maxWeightS_, invMaxWeight_, motionGainDegPerRad_, clipDps_;
+  Scalar toleranceDps_, driftDpsPerS_;
+  bool checkRest_;
 };
 
 }  // namespace headtracker

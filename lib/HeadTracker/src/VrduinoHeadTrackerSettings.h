@@ -51,6 +51,18 @@ struct HeadTrackerSettings {
   // vibration (40 Hz is divided by 25). 0 compares the raw block values and their spread, as VQF's
   // rest detector does: a board on a vibrating desk is then never at rest and its bias never learnt.
   Scalar restAccSmoothingS = 0.1f;
+  // Once a bias has been learnt at rest, a later rest also needs the low-pass gyro within
+  // restBiasToleranceDps of that bias on every axis (deg/s), plus restBiasDriftDpsPerS for every
+  // second since the bias was last learnt (deg/s per s), so that a bias which changes while the
+  // board moves is still learnt at the next rest. Without it a slow, steady turn (a swivel chair, a
+  // turntable: below biasClipDps, no change to see) passes every stillness test and is learnt as
+  // bias: 90° turned at 3 °/s showed as 24° and then turned back. 0.2 °/s is about 30 times the
+  // RMS noise of the 0.5 s low-pass gyro at rest (MPU-9250: 0.01 °/s/√Hz over 0.5 Hz); 0.01 °/s
+  // per s is a board warming by 1.2 °C a minute at the datasheet's worst zero-rate change
+  // (±30 °/s over −40…85 °C, about 0.5 °/s per °C). A tolerance of 0 switches the check off (a
+  // rest is then any plausible bias, biasClipDps, as before this setting).
+  Scalar restBiasToleranceDps = 0.2f;
+  Scalar restBiasDriftDpsPerS = 0.01f;
 
   // --- gyro bias -----------------------------------------------------------------------------
   // At rest the bias is the running mean of the gyro over the rest, with this much memory at most (s).

@@ -31,9 +31,10 @@ void RestDetector::reset() {
   s.accSmooth.fill(0.0f);
   s.smoothPrimed = false;
   s.gyrStillS = 0.0f;
+  s.nearBias = true;
 }
 
-void RestDetector::endBlock(Scalar blockS) {
+void RestDetector::endBlock(Scalar blockS, const Scalar biasDps[3], Scalar toleranceDps) {
   State& s = state_;
   s.lastCount = s.count;
   if (s.count == 0) return;
@@ -71,6 +72,11 @@ void RestDetector::endBlock(Scalar blockS) {
     accDeviation += da * da;
   }
   const bool plausible = fabsf(gyrLp[0]) <= clipDps_ && fabsf(gyrLp[1]) <= clipDps_ && fabsf(gyrLp[2]) <= clipDps_;
+  // Checked for the verdict only, not for the stillness timers: right after a turn the low-pass
+  // still holds some of it, and restMinS (3·restTauS) of stillness leaves at most 5 % of that.
+  s.nearBias = !(toleranceDps >= 0.0f) ||
+               (fabsf(gyrLp[0] - biasDps[0]) <= toleranceDps && fabsf(gyrLp[1] - biasDps[1]) <= toleranceDps &&
+                fabsf(gyrLp[2] - biasDps[2]) <= toleranceDps);
   const bool gyrStill = plausible && gyrDeviation < gyrThreshold2_ && isFinite(blockS);
   s.stillS = gyrStill && accDeviation < accThreshold2_ ? s.stillS + blockS : 0.0f;
   if (!smoothAcc_) {

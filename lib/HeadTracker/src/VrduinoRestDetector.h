@@ -4,7 +4,8 @@
 // milliseconds, HeadTrackerSettings::slowPeriodS) it compares the block's mean and spread with
 // low-pass-filtered values: the board is still while the RMS deviation of the gyro and of the
 // accelerometer from their low-pass values stays below the thresholds and the low-pass gyro is
-// a plausible bias; it is at rest once it has been still for restMinS. For the gyro bias a second
+// a plausible bias (within biasClipDps); it is at rest once it has been still for restMinS and
+// the low-pass gyro is near the bias learnt at an earlier rest (if there was one). For the gyro bias a second
 // verdict smooths the accelerometer's block means first (restAccSmoothingS) and leaves out their
 // spread: vibration is not rotation.
 #ifndef VRDUINO_HEAD_TRACKER_REST_DETECTOR_H
@@ -32,15 +33,17 @@ class RestDetector {
     ++s.count;
   }
 
-  // Ends the block, which lasted blockS seconds; updates the rest state.
-  void endBlock(Scalar blockS);
+  // Ends the block, which lasted blockS seconds; updates the rest state. With toleranceDps ≥ 0 a
+  // rest also needs the low-pass gyro within it of biasDps on every axis (the bias learnt at an
+  // earlier rest, GyrBiasEstimator::restToleranceDps): a slow steady turn is not a rest.
+  void endBlock(Scalar blockS, const Scalar biasDps[3], Scalar toleranceDps);
 
   // At rest: still, and no linear acceleration at all (the gravity filter may trust the
   // accelerometer more).
-  bool atRest() const { return state_.stillS >= minS_; }
+  bool atRest() const { return state_.stillS >= minS_ && state_.nearBias; }
   // Not turning (the gyro bias may be learnt): the same test with the accelerometer smoothed by
   // restAccSmoothingS first, so vibration or taps do not hide the rest; = atRest() when it is 0.
-  bool gyrAtRest() const { return state_.gyrStillS >= minS_; }
+  bool gyrAtRest() const { return state_.gyrStillS >= minS_ && state_.nearBias; }
   // The low-pass-filtered gyro, deg/s: at rest, the bias seen over the last restTauS.
   const Scalar* gyrLowPass() const { return state_.gyrLp.output(); }
   // The mean gyro of the block just ended, deg/s.
@@ -59,6 +62,7 @@ class RestDetector {
     LowPass<3> accSmooth;     // the block means smoothed by restAccSmoothingS while the gyro is still, m/s²
     bool smoothPrimed;        // accSmooth has been started since the gyro became still
     Scalar gyrStillS;        // how long the gyro has been still with the smoothed accelerometer, s
+    bool nearBias;           // the low-pass gyro is near the bias learnt at an earlier rest (or none to compare with)
   };
   const State& state() const { return state_; }
   void setState(const State& state) { state_ = state; }
