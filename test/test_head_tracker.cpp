@@ -333,14 +333,9 @@ TEST(HeadTracker, ASlowSteadyTurnIsNotLearntAsBias) {
   EXPECT_TRUE(rest);
 }
 
-TEST(HeadTracker, ABiasChangeBeyondTheRestToleranceIsLearntOnceItHasGrown) {
-  // The bias changes by 1.5 °/s while the board turns for 20 s (more than a warming gyro does). At
-  // the next rest the gyro is that far from the bias learnt before, beyond the 0.2 + 0.01·20 °/s
-  // allowed: the rest is not taken at once, but the allowance goes on growing while the board is
-  // still, and after (1.5 − 0.2)/0.01 = 130 s since the last rest the new bias is learnt.
-  HeadTrackerSettings s;
-  HeadTracker tracker(s);
-  Board board(1000.0, 43);
+// A rest, 20 s of turns, then the gyro's bias changed by 1.5 °/s on y (more than a warming gyro
+// does between two rests) and the board still.
+void restTurnThenABiasChange(HeadTracker& tracker, Board& board) {
   board.gyrNoiseDps = 0.1;
   board.accNoiseMps2 = 0.05;
   ASSERT_TRUE(board.restUntilVerdict(tracker));
@@ -352,6 +347,16 @@ TEST(HeadTracker, ABiasChangeBeyondTheRestToleranceIsLearntOnceItHasGrown) {
     }
   }
   board.biasDps[1] = 1.5;
+}
+
+TEST(HeadTracker, ABiasChangeBeyondTheRestToleranceIsLearntOnceItHasGrown) {
+  // At the next rest the gyro is 1.5 °/s from the bias learnt before, beyond the 0.2 + 0.01·20 °/s
+  // allowed: the rest is not taken at once, but the allowance goes on growing while the board is
+  // still, and after (1.5 − 0.2)/0.01 = 130 s since the last rest the new bias is learnt.
+  HeadTrackerSettings s;
+  HeadTracker tracker(s);
+  Board board(1000.0, 43);
+  restTurnThenABiasChange(tracker, board);
   const double allowedAfterS = (1.5 - D(s.restBiasToleranceDps)) / D(s.restBiasDriftDpsPerS);  // since the last rest
   board.rest(tracker, allowedAfterS - 20.0 - 2.0);
   EXPECT_FALSE(tracker.gyrAtRest()) << "2 s before the allowance reaches the change";
@@ -359,6 +364,12 @@ TEST(HeadTracker, ABiasChangeBeyondTheRestToleranceIsLearntOnceItHasGrown) {
   Scalar b[3];
   tracker.gyrBias(b);
   EXPECT_NEAR(b[1], 1.5, 0.05);
+  // With restBiasDriftDpsPerS = 0 the allowance does not grow: that rest is never taken.
+  s.restBiasDriftDpsPerS = 0.0f;
+  HeadTracker fixed(s);
+  Board same(1000.0, 43);
+  restTurnThenABiasChange(fixed, same);
+  EXPECT_FALSE(same.restUntilVerdict(fixed, 200000));
 }
 
 TEST(HeadTracker, ASetGyrBiasIsReplacedByTheNextRest) {
