@@ -206,7 +206,7 @@ TEST(HeadTracker, AtRestTheGyrBiasIsTheLowPassAtOnceThenTheMeanOverTauBiasRestS)
   // When the rest is detected the bias is the rest detector's low-pass of the gyro at once (restTauS,
   // 0.5 s of samples: 0.5 °/s rms of noise leaves about 0.02 °/s, where one 10 ms block would leave
   // 0.16 °/s). Then it is the running mean of the rest, its memory growing to tauBiasRestS (10 s): a
-  // step of 0.15 °/s in the rate (the gyro warming; within restBiasToleranceDps, so the rest goes
+  // step of 0.06 °/s in the rate (the gyro warming; within restBiasToleranceDps, so the rest goes
   // on) has moved it by 1 − exp(−1 s/10 s) = 10 % one second later and by 95 % after
   // 3·tauBiasRestS.
   HeadTrackerSettings s;
@@ -222,7 +222,7 @@ TEST(HeadTracker, AtRestTheGyrBiasIsTheLowPassAtOnceThenTheMeanOverTauBiasRestS)
   board.rest(tracker, 30.0);
   tracker.gyrBias(b);
   const double before = D(b[1]);
-  const double step = 0.15;
+  const double step = 0.06;
   ASSERT_LT(step, D(s.restBiasToleranceDps));
   board.biasDps[1] += step;
   board.rest(tracker, 1.0);
@@ -250,7 +250,7 @@ TEST(HeadTracker, ARestAfterLongMotionStartsFromTheLowPassGyrAgain) {
   Board board(1000.0, 31);
   board.gyrNoiseDps = 0.5;
   // The change (up to 0.6 °/s) is within what restBiasToleranceDps and restBiasDriftDpsPerS allow
-  // after a minute without rest (0.2 + 0.01·61.5 = 0.8 °/s); a larger one: the test below.
+  // after a minute without rest (0.1 + 0.01·61.5 = 0.7 °/s); a larger one: the test below.
   const double before[3] = {0.6, -0.8, 0.4}, after[3] = {1.2, -1.4, 0.9};
   for (int i = 0; i < 3; ++i) board.biasDps[i] = before[i];
   board.rest(tracker, 2.0 * D(s.tauBiasRestS));
@@ -319,11 +319,11 @@ double partOfASlowTurnLost(double rateDps, Scalar restBiasToleranceDps, bool* re
 TEST(HeadTracker, ASlowSteadyTurnIsNotLearntAsBias) {
   // What is lost: below restGyrThresholdDps (2 °/s) the turn's start is still a still block, and
   // the bias follows the turn until the rest detector's 0.5 s low-pass has moved by
-  // restBiasToleranceDps (at 1 °/s: 5 % of the turn, 1.6°); above it the rest ends at once (3 °/s:
+  // restBiasToleranceDps (at 1 °/s: 2 % of the turn, 0.6°); above it the rest ends at once (3 °/s:
   // 0.1 %).
   bool rest = true;
   for (double rate : {1.0, 3.0, -4.5}) {
-    EXPECT_LT(partOfASlowTurnLost(rate, HeadTrackerSettings().restBiasToleranceDps, &rest), rate < 2.0 ? 0.07 : 0.01)
+    EXPECT_LT(partOfASlowTurnLost(rate, HeadTrackerSettings().restBiasToleranceDps, &rest), rate < 2.0 ? 0.03 : 0.005)
         << rate << " deg/s";
     EXPECT_FALSE(rest) << rate << " deg/s";
   }
@@ -349,10 +349,64 @@ void restTurnThenABiasChange(HeadTracker& tracker, Board& board) {
   board.biasDps[1] = 1.5;
 }
 
+// A seated head sways slowly about the vertical after a rest: A·sin(2π·f·t), 120 s. Every stillness
+// test passes and the gyro's low-pass swings out of restBiasToleranceDps and back. Returns the
+// largest heading error (deg) from the sway's start on, and the bias error at its end (deg/s).
+double headingErrorOfASway(double amplitudeDps, double frequencyHz, Scalar restBiasToleranceDps, double* biasErrorDps) {
+  HeadTrackerSettings s;
+  s.restBiasToleranceDps = restBiasToleranceDps;
+  HeadTracker tracker(s);
+  Board board(1000.0, 47);
+  board.gyrNoiseDps = 0.1;
+  board.accNoiseMps2 = 0.05;
+  board.biasDps[1] = 0.4;
+  board.rest(tracker, 5.0);
+  auto headingDifferenceDeg = [&] {
+    const Quatd e = multiply(fromTracker(tracker.orientation()), conjugate(board.truth));
+    return 2.0 * std::atan2(e.y, e.w) * kDegPerRad;
+  };
+  const double before = headingDifferenceDeg();
+  double worst = 0.0;
+  const double start = board.t;
+  for (int i = 0; i < 120000; ++i) {
+    const double rate[3] = {0.0, amplitudeDps * std::sin(2.0 * 3.14159265358979 * frequencyHz * (board.t - start)), 0.0};
+    board.step(tracker, rate);
+    worst = std::max(worst, std::fabs(headingDifferenceDeg() - before));
+  }
+  Scalar b[3];
+  tracker.gyrBias(b);
+  *biasErrorDps = D(b[1]) - 0.4;
+  return worst;
+}
+
+TEST(HeadTracker, ASlowSwayLeavesTheBiasAlone) {
+  // Taking part of the sway again and again (each time the low-pass comes back within the
+  // tolerance of the estimate) would pull the estimate towards the part taken and leave it
+  // anywhere within the tolerance of the truth (0.1 °/s is 6 °/min of heading). A rest once taken
+  // keeps the largest allowance of its still period, and while the rest is not taken the weight
+  // of the rest behind the estimate does not fade: the estimate stays within 0.02 °/s, and the
+  // heading within the sway's own swing (A/(2π·f): 1.6° at 0.5 °/s and 0.05 Hz) plus a little.
+  const Scalar on = HeadTrackerSettings().restBiasToleranceDps;
+  for (double amplitude : {0.5, 1.0, 2.0}) {
+    for (double frequency : {0.05, 0.1}) {
+      double biasError = 0.0;
+      EXPECT_LT(headingErrorOfASway(amplitude, frequency, on, &biasError), 2.5) << amplitude << " deg/s, " << frequency << " Hz";
+      EXPECT_LT(std::fabs(biasError), 0.02) << amplitude << " deg/s, " << frequency << " Hz";
+    }
+  }
+  // With the check off (0) every still block is taken: the 10 s running mean follows the sway
+  // (0.58 °/s off at its end, 2 °/s and 0.05 Hz) and the heading with it.
+  double biasError = 0.0;
+  EXPECT_GT(headingErrorOfASway(2.0, 0.05, 0.0f, &biasError), 5.0);
+  EXPECT_GT(std::fabs(biasError), 0.3);
+}
+
 TEST(HeadTracker, ABiasChangeBeyondTheRestToleranceIsLearntOnceItHasGrown) {
-  // At the next rest the gyro is 1.5 °/s from the bias learnt before, beyond the 0.2 + 0.01·20 °/s
-  // allowed: the rest is not taken at once, but the allowance goes on growing while the board is
-  // still, and after (1.5 − 0.2)/0.01 = 130 s since the last rest the new bias is learnt.
+  // At the next rest the gyro is 1.5 °/s from the bias learnt before, beyond the 0.1 + 0.01·20 °/s
+  // allowed: the rest is not taken at once (nothing is learnt meanwhile), but the allowance goes on
+  // growing while the board is still, and (1.5 − 0.1)/0.01 = 140 s after the last rest the rest is
+  // taken; the weight of the earlier rests has not faded while the board was still, so the new
+  // bias is learnt over tauBiasRestS (10 s).
   HeadTrackerSettings s;
   HeadTracker tracker(s);
   Board board(1000.0, 43);
@@ -360,8 +414,12 @@ TEST(HeadTracker, ABiasChangeBeyondTheRestToleranceIsLearntOnceItHasGrown) {
   const double allowedAfterS = (1.5 - D(s.restBiasToleranceDps)) / D(s.restBiasDriftDpsPerS);  // since the last rest
   board.rest(tracker, allowedAfterS - 20.0 - 2.0);
   EXPECT_FALSE(tracker.gyrAtRest()) << "2 s before the allowance reaches the change";
-  ASSERT_TRUE(board.restUntilVerdict(tracker, 5000));
   Scalar b[3];
+  tracker.gyrBias(b);
+  EXPECT_NEAR(b[1], 0.0, 0.05) << "nothing learnt while the rest is not taken";
+  ASSERT_TRUE(board.restUntilVerdict(tracker, 5000));
+  board.rest(tracker, 3.0 * D(s.tauBiasRestS));
+  EXPECT_TRUE(tracker.gyrAtRest());
   tracker.gyrBias(b);
   EXPECT_NEAR(b[1], 1.5, 0.05);
   // With restBiasDriftDpsPerS = 0 the allowance does not grow: that rest is never taken.
@@ -644,16 +702,16 @@ TEST(HeadTracker, RestMeansGyrNoiseBelowTheThreshold) {
   EXPECT_FALSE(gyrAtRestWithNoise(1.6));
 }
 
-// The spread inside a block counts toward the threshold however small it is: a 5 Hz wobble of
-// 1.93 °/s amplitude (the rest detector's low-pass hardly follows it) is just below the threshold on
-// its own, and a jitter of 0.95 °/s rms from sample to sample (spread 0.9 (°/s)², below 1) takes it
+// The spread inside a block counts toward the threshold however small it is: an 8 Hz wobble of
+// 1.93 °/s amplitude (the rest detector's low-pass hardly follows it: 0.08 °/s of it is left in it,
+// within restBiasToleranceDps of the bias) is just below the threshold on its own, and a jitter of 0.95 °/s rms from sample to sample (spread 0.9 (°/s)², below 1) takes it
 // over: that is motion, and its bias must not be learnt as at rest.
 // Returns how many of gyrAtRest() and atRest() hold at the end (8 s).
 int restFlagsWithWobbleAndJitter(double jitterDps) {
   HeadTracker tracker;
   Board board(1000.0);
   for (int k = 0; k < 8000; ++k) {
-    const double rate[3] = {1.93 * std::sin(2.0 * 3.14159265358979 * 5.0 * board.t), k % 2 ? jitterDps : -jitterDps, 0.0};
+    const double rate[3] = {1.93 * std::sin(2.0 * 3.14159265358979 * 8.0 * board.t), k % 2 ? jitterDps : -jitterDps, 0.0};
     board.step(tracker, rate);
   }
   return (tracker.gyrAtRest() ? 1 : 0) + (tracker.atRest() ? 1 : 0);
@@ -661,7 +719,7 @@ int restFlagsWithWobbleAndJitter(double jitterDps) {
 
 TEST(HeadTracker, RestCountsTheSpreadInsideABlockEvenBelowOneDegPerSecond) {
   EXPECT_EQ(restFlagsWithWobbleAndJitter(0.0), 2);
-  EXPECT_EQ(restFlagsWithWobbleAndJitter(0.5), 2);  // 3.5 + 0.25 (°/s)²: still below 4
+  EXPECT_EQ(restFlagsWithWobbleAndJitter(0.5), 2);  // the wobble + 0.25 (°/s)²: still below 4
   EXPECT_EQ(restFlagsWithWobbleAndJitter(0.95), 0);
 }
 

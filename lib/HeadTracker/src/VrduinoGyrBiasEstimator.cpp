@@ -49,6 +49,11 @@ void GyrBiasEstimator::updateAtRest(const Scalar blockMeanDps[3], const Scalar l
   clip();
 }
 
+void GyrBiasEstimator::waitAtRest(Scalar blockS) {
+  state_.resting = false;
+  if (state_.sinceRestS >= 0.0f && state_.sinceRestS < 3600.0f) state_.sinceRestS += blockS;
+}
+
 void GyrBiasEstimator::updateInMotion(const Scalar correctionWorldRad[3], Scalar blockS) {
   state_.resting = false;
   // Up to an hour: the tolerance is then far beyond any bias, and the float still counts blocks.

@@ -42,6 +42,12 @@ class GyrBiasEstimator {
   // The time since the last rest grows by blockS.
   void updateInMotion(const Scalar correctionWorldRad[3], Scalar blockS);
 
+  // A block that is still, but not near the bias (RestDetector::gyrStill() without gyrAtRest()):
+  // nothing is learnt and the allowance grows, but the weight of the rest behind the estimate
+  // does not fade as in motion (nothing contradicted it), so that when the rest is taken at last
+  // it is learnt over tauBiasRestS, not at once: a sway taken then averages out.
+  void waitAtRest(Scalar blockS);
+
   const Scalar* bias() const { return state_.biasDps; }
 
   // How far (deg/s, per axis) the low-pass gyro may be from bias() for the board to count as

@@ -299,6 +299,9 @@ void HeadTracker::slowStep() {
   if (rest_.blockCount() > 0) {
     if (rest_.gyrAtRest()) {
       bias_.updateAtRest(rest_.blockGyrMean(), rest_.gyrLowPass(), blockS_);
+    } else if (rest_.gyrStill()) {
+      // Still, but the gyro is too far from the bias learnt before to be its bias yet.
+      bias_.waitAtRest(blockS_);
     } else {
       bias_.updateInMotion(correctionSumRad_, blockS_);
       // Learn only with the tilt filter in its normal regime: not during the start-up ramp or a

@@ -32,6 +32,7 @@ void RestDetector::reset() {
   s.smoothPrimed = false;
   s.gyrStillS = 0.0f;
   s.nearBias = true;
+  s.biasAllowedDps = 0.0f;
 }
 
 void RestDetector::endBlock(Scalar blockS, const Scalar biasDps[3], Scalar toleranceDps) {
@@ -72,11 +73,6 @@ void RestDetector::endBlock(Scalar blockS, const Scalar biasDps[3], Scalar toler
     accDeviation += da * da;
   }
   const bool plausible = fabsf(gyrLp[0]) <= clipDps_ && fabsf(gyrLp[1]) <= clipDps_ && fabsf(gyrLp[2]) <= clipDps_;
-  // Checked for the verdict only, not for the stillness timers: right after a turn the low-pass
-  // still holds some of it, and restMinS (3·restTauS) of stillness leaves at most 5 % of that.
-  s.nearBias = !(toleranceDps >= 0.0f) ||
-               (fabsf(gyrLp[0] - biasDps[0]) <= toleranceDps && fabsf(gyrLp[1] - biasDps[1]) <= toleranceDps &&
-                fabsf(gyrLp[2] - biasDps[2]) <= toleranceDps);
   const bool gyrStill = plausible && gyrDeviation < gyrThreshold2_ && isFinite(blockS);
   s.stillS = gyrStill && accDeviation < accThreshold2_ ? s.stillS + blockS : 0.0f;
   if (!smoothAcc_) {
@@ -99,6 +95,20 @@ void RestDetector::endBlock(Scalar blockS, const Scalar biasDps[3], Scalar toler
       smoothDeviation += d * d;
     }
     s.gyrStillS = smoothDeviation < accThreshold2_ ? s.gyrStillS + blockS : 0.0f;
+  }
+  // Against the bias: for the verdict only, not for the stillness timers (right after a turn the
+  // low-pass still holds some of it; restMinS = 3·restTauS of stillness leaves at most 5 % of
+  // that). The allowance is the largest of the still period: once the board has been taken to be
+  // at rest, the estimate's own moves (it starts from the low-pass) and the allowance going back
+  // to restBiasToleranceDps do not end that rest, nor does a sway that fitted in the allowance
+  // (re-taking part of it again and again would pull the estimate towards that part).
+  if (s.gyrStillS <= 0.0f && s.stillS <= 0.0f) s.biasAllowedDps = 0.0f;
+  if (!(toleranceDps >= 0.0f)) {
+    s.nearBias = true;
+  } else {
+    if (toleranceDps > s.biasAllowedDps) s.biasAllowedDps = toleranceDps;
+    const Scalar a = s.biasAllowedDps;
+    s.nearBias = fabsf(gyrLp[0] - biasDps[0]) <= a && fabsf(gyrLp[1] - biasDps[1]) <= a && fabsf(gyrLp[2] - biasDps[2]) <= a;
   }
 }
 

@@ -44,6 +44,10 @@ class RestDetector {
   // Not turning (the gyro bias may be learnt): the same test with the accelerometer smoothed by
   // restAccSmoothingS first, so vibration or taps do not hide the rest; = atRest() when it is 0.
   bool gyrAtRest() const { return state_.gyrStillS >= minS_ && state_.nearBias; }
+  // Still for the bias's verdict, but the low-pass gyro is not near the bias learnt before
+  // (a slow steady turn, a sway, or a bias that changed beyond the allowance): = gyrAtRest()
+  // without that check.
+  bool gyrStill() const { return state_.gyrStillS >= minS_; }
   // The low-pass-filtered gyro, deg/s: at rest, the bias seen over the last restTauS.
   const Scalar* gyrLowPass() const { return state_.gyrLp.output(); }
   // The mean gyro of the block just ended, deg/s.
@@ -63,6 +67,7 @@ class RestDetector {
     bool smoothPrimed;        // accSmooth has been started since the gyro became still
     Scalar gyrStillS;        // how long the gyro has been still with the smoothed accelerometer, s
     bool nearBias;           // the low-pass gyro is near the bias learnt at an earlier rest (or none to compare with)
+    Scalar biasAllowedDps;   // the largest allowance for that of the current still period, deg/s (0 in motion)
   };
   const State& state() const { return state_; }
   void setState(const State& state) { state_ = state; }
