@@ -430,6 +430,66 @@ TEST(HeadTracker, ABiasChangeBeyondTheRestToleranceIsLearntOnceItHasGrown) {
   EXPECT_FALSE(same.restUntilVerdict(fixed, 200000));
 }
 
+TEST(HeadTracker, ACalibrationGivenWhileTheRestWaitsIsUsedAtOnce) {
+  // The board is still but its rest is not taken (the bias changed beyond the allowance); a
+  // calibration then (the sketch's 'c': setGyrBias) has no rest behind it, so nothing is checked
+  // against it, and the rest is taken at the next block.
+  HeadTrackerSettings s;
+  HeadTracker tracker(s);
+  Board board(1000.0, 43);
+  restTurnThenABiasChange(tracker, board);
+  board.rest(tracker, 10.0);
+  ASSERT_FALSE(tracker.gyrAtRest());
+  const Scalar calibrated[3] = {0.0f, 1.5f, 0.0f};
+  tracker.setGyrBias(calibrated);
+  board.rest(tracker, 0.02);
+  EXPECT_TRUE(tracker.gyrAtRest());
+}
+
+TEST(HeadTracker, ABiasStepAtRestIsLearntOnceTheAllowanceHasGrownFromThatRest) {
+  // A step of 0.5 °/s in the gyro while the board lies still (beyond restBiasToleranceDps): the
+  // rest ends, and the allowance grows from the last rest block, so the rest is taken again
+  // (0.5 − 0.1)/0.01 = 40 s later.
+  HeadTrackerSettings s;
+  HeadTracker tracker(s);
+  Board board(1000.0, 53);
+  board.gyrNoiseDps = 0.1;
+  board.rest(tracker, 10.0);
+  ASSERT_TRUE(tracker.gyrAtRest());
+  board.biasDps[0] = 0.5;
+  board.rest(tracker, 2.0);
+  EXPECT_FALSE(tracker.gyrAtRest());
+  const double allowedAfterS = (0.5 - D(s.restBiasToleranceDps)) / D(s.restBiasDriftDpsPerS);
+  board.rest(tracker, allowedAfterS - 4.0);
+  EXPECT_FALSE(tracker.gyrAtRest());
+  EXPECT_TRUE(board.restUntilVerdict(tracker, 6000));
+}
+
+TEST(HeadTracker, TheRestAllowanceStartsAfreshAfterMotion) {
+  // After a rest that was taken with a grown allowance (1.5 °/s), a few turns, and a rest
+  // learnt at the tolerance again: a steady turn at 1 °/s is no rest, although it would have
+  // fitted in the earlier still period's allowance.
+  HeadTrackerSettings s;
+  HeadTracker tracker(s);
+  Board board(1000.0, 43);
+  restTurnThenABiasChange(tracker, board);
+  ASSERT_TRUE(board.restUntilVerdict(tracker, 200000));
+  board.rest(tracker, 30.0);
+  for (double sign : {1.0, -1.0}) {
+    const double turn[3] = {30.0 * sign, 10.0 * sign, -20.0 * sign};
+    for (int i = 0; i < 1000; ++i) board.step(tracker, turn);
+  }
+  ASSERT_TRUE(board.restUntilVerdict(tracker));
+  board.rest(tracker, 5.0);
+  const double slow[3] = {0.0, 1.0, 0.0};
+  int restBlocks = 0;
+  for (int i = 0; i < 20000; ++i) {
+    board.step(tracker, slow);
+    if (i > 1000 && tracker.gyrAtRest()) ++restBlocks;
+  }
+  EXPECT_EQ(restBlocks, 0);
+}
+
 TEST(HeadTracker, ASetGyrBiasIsReplacedByTheNextRest) {
   // setGyrBias() (e.g. a bias from the last session) has no rest behind it: if it is wrong, the rest
   // the board is in replaces it at the next block by the low-pass of the gyro (0.5 °/s rms of noise
