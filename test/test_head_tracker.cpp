@@ -277,6 +277,31 @@ TEST(HeadTracker, ARestAfterLongMotionStartsFromTheLowPassGyrAgain) {
   }
 }
 
+// Heading about the world vertical (y) of the estimate minus that of the truth, deg.
+double headingDifferenceDeg(const HeadTracker& tracker, const Quatd& truth) {
+  const Quatd e = multiply(fromTracker(tracker.orientation()), conjugate(truth));
+  return 2.0 * std::atan2(e.y, e.w) * kDegPerRad;
+}
+
+// A tracker with the given restBiasToleranceDps, on a board (gyro noise 0.1 °/s, accelerometer
+// noise 0.05 m/s², the given gyro bias) that has lain still for its first 5 s.
+HeadTrackerSettings withRestBiasTolerance(Scalar restBiasToleranceDps) {
+  HeadTrackerSettings s;
+  s.restBiasToleranceDps = restBiasToleranceDps;
+  return s;
+}
+struct StillAfterStart {
+  StillAfterStart(Scalar restBiasToleranceDps, std::uint32_t seed, const double biasDps[3])
+      : tracker(withRestBiasTolerance(restBiasToleranceDps)), board(1000.0, seed) {
+    board.gyrNoiseDps = 0.1;
+    board.accNoiseMps2 = 0.05;
+    for (int i = 0; i < 3; ++i) board.biasDps[i] = biasDps[i];
+    board.rest(tracker, 5.0);
+  }
+  HeadTracker tracker;
+  Board board;
+};
+
 // A slow, steady turn about the vertical (a swivel chair, a turntable) changes nothing the
 // stillness tests see: the gyro is steady and the accelerometer does not move. Below biasClipDps
 // it would be learnt as bias, and the turn lost. Once a bias has been learnt at rest, a rest also
@@ -284,22 +309,11 @@ TEST(HeadTracker, ARestAfterLongMotionStartsFromTheLowPassGyrAgain) {
 // 5 s at rest, 30 s turning about the vertical at rateDps, 10 s at rest: returns the largest part
 // of the turn (fraction of the whole) that the heading missed from the turn's start on.
 double partOfASlowTurnLost(double rateDps, Scalar restBiasToleranceDps, bool* restDuringTurn) {
-  HeadTrackerSettings s;
-  s.restBiasToleranceDps = restBiasToleranceDps;
-  HeadTracker tracker(s);
-  Board board(1000.0, 41);
-  board.gyrNoiseDps = 0.1;
-  board.accNoiseMps2 = 0.05;
-  board.biasDps[0] = 0.3;
-  board.biasDps[1] = -0.4;
-  board.biasDps[2] = 0.2;
-  board.rest(tracker, 5.0);
-  // Heading about the world vertical (y) of the estimate minus that of the truth, deg.
-  auto headingDifferenceDeg = [&] {
-    const Quatd e = multiply(fromTracker(tracker.orientation()), conjugate(board.truth));
-    return 2.0 * std::atan2(e.y, e.w) * kDegPerRad;
-  };
-  const double before = headingDifferenceDeg();
+  const double bias[3] = {0.3, -0.4, 0.2};
+  StillAfterStart run(restBiasToleranceDps, 41, bias);
+  HeadTracker& tracker = run.tracker;
+  Board& board = run.board;
+  const double before = headingDifferenceDeg(tracker, board.truth);
   double worst = 0.0;
   *restDuringTurn = false;
   const double turn[3] = {0.0, rateDps, 0.0};
@@ -311,7 +325,7 @@ double partOfASlowTurnLost(double rateDps, Scalar restBiasToleranceDps, bool* re
     } else {
       board.rest(tracker, 0.001);
     }
-    worst = std::max(worst, std::fabs(headingDifferenceDeg() - before));
+    worst = std::max(worst, std::fabs(headingDifferenceDeg(tracker, board.truth) - before));
   }
   return worst / std::fabs(30.0 * rateDps);
 }
@@ -333,45 +347,21 @@ TEST(HeadTracker, ASlowSteadyTurnIsNotLearntAsBias) {
   EXPECT_TRUE(rest);
 }
 
-// A rest, 20 s of turns, then the gyro's bias changed by 1.5 °/s on y (more than a warming gyro
-// does between two rests) and the board still.
-void restTurnThenABiasChange(HeadTracker& tracker, Board& board) {
-  board.gyrNoiseDps = 0.1;
-  board.accNoiseMps2 = 0.05;
-  ASSERT_TRUE(board.restUntilVerdict(tracker));
-  board.rest(tracker, 5.0);
-  for (int k = 0; k < 10; ++k) {
-    for (double sign : {1.0, -1.0}) {
-      const double turn[3] = {30.0 * sign, -10.0 * sign, 20.0 * sign};
-      for (int i = 0; i < 1000; ++i) board.step(tracker, turn);
-    }
-  }
-  board.biasDps[1] = 1.5;
-}
-
 // A seated head sways slowly about the vertical after a rest: A·sin(2π·f·t), 120 s. Every stillness
 // test passes and the gyro's low-pass swings out of restBiasToleranceDps and back. Returns the
 // largest heading error (deg) from the sway's start on, and the bias error at its end (deg/s).
 double headingErrorOfASway(double amplitudeDps, double frequencyHz, Scalar restBiasToleranceDps, double* biasErrorDps) {
-  HeadTrackerSettings s;
-  s.restBiasToleranceDps = restBiasToleranceDps;
-  HeadTracker tracker(s);
-  Board board(1000.0, 47);
-  board.gyrNoiseDps = 0.1;
-  board.accNoiseMps2 = 0.05;
-  board.biasDps[1] = 0.4;
-  board.rest(tracker, 5.0);
-  auto headingDifferenceDeg = [&] {
-    const Quatd e = multiply(fromTracker(tracker.orientation()), conjugate(board.truth));
-    return 2.0 * std::atan2(e.y, e.w) * kDegPerRad;
-  };
-  const double before = headingDifferenceDeg();
+  const double bias[3] = {0.0, 0.4, 0.0};
+  StillAfterStart run(restBiasToleranceDps, 47, bias);
+  HeadTracker& tracker = run.tracker;
+  Board& board = run.board;
+  const double before = headingDifferenceDeg(tracker, board.truth);
   double worst = 0.0;
   const double start = board.t;
   for (int i = 0; i < 120000; ++i) {
     const double rate[3] = {0.0, amplitudeDps * std::sin(2.0 * 3.14159265358979 * frequencyHz * (board.t - start)), 0.0};
     board.step(tracker, rate);
-    worst = std::max(worst, std::fabs(headingDifferenceDeg() - before));
+    worst = std::max(worst, std::fabs(headingDifferenceDeg(tracker, board.truth) - before));
   }
   Scalar b[3];
   tracker.gyrBias(b);
@@ -401,6 +391,26 @@ TEST(HeadTracker, ASlowSwayLeavesTheBiasAlone) {
   EXPECT_GT(std::fabs(biasError), 0.3);
 }
 
+// A rest, 20 s of turns, then the gyro's bias changed by 1.5 °/s on y (more than a warming gyro
+// does between two rests) and the board still.
+struct BiasChangedAfterTurns {
+  explicit BiasChangedAfterTurns(const HeadTrackerSettings& s = HeadTrackerSettings()) : tracker(s), board(1000.0, 43) {
+    board.gyrNoiseDps = 0.1;
+    board.accNoiseMps2 = 0.05;
+    EXPECT_TRUE(board.restUntilVerdict(tracker));
+    board.rest(tracker, 5.0);
+    for (int k = 0; k < 10; ++k) {
+      for (double sign : {1.0, -1.0}) {
+        const double turn[3] = {30.0 * sign, -10.0 * sign, 20.0 * sign};
+        for (int i = 0; i < 1000; ++i) board.step(tracker, turn);
+      }
+    }
+    board.biasDps[1] = 1.5;
+  }
+  HeadTracker tracker;
+  Board board;
+};
+
 TEST(HeadTracker, ABiasChangeBeyondTheRestToleranceIsLearntOnceItHasGrown) {
   // At the next rest the gyro is 1.5 °/s from the bias learnt before, beyond the 0.1 + 0.01·20 °/s
   // allowed: the rest is not taken at once (nothing is learnt meanwhile), but the allowance goes on
@@ -408,9 +418,9 @@ TEST(HeadTracker, ABiasChangeBeyondTheRestToleranceIsLearntOnceItHasGrown) {
   // taken; the weight of the earlier rests has not faded while the board was still, so the new
   // bias is learnt over tauBiasRestS (10 s).
   HeadTrackerSettings s;
-  HeadTracker tracker(s);
-  Board board(1000.0, 43);
-  restTurnThenABiasChange(tracker, board);
+  BiasChangedAfterTurns run(s);
+  HeadTracker& tracker = run.tracker;
+  Board& board = run.board;
   const double allowedAfterS = (1.5 - D(s.restBiasToleranceDps)) / D(s.restBiasDriftDpsPerS);  // since the last rest
   board.rest(tracker, allowedAfterS - 20.0 - 2.0);
   EXPECT_FALSE(tracker.gyrAtRest()) << "2 s before the allowance reaches the change";
@@ -424,10 +434,8 @@ TEST(HeadTracker, ABiasChangeBeyondTheRestToleranceIsLearntOnceItHasGrown) {
   EXPECT_NEAR(b[1], 1.5, 0.05);
   // With restBiasDriftDpsPerS = 0 the allowance does not grow: that rest is never taken.
   s.restBiasDriftDpsPerS = 0.0f;
-  HeadTracker fixed(s);
-  Board same(1000.0, 43);
-  restTurnThenABiasChange(fixed, same);
-  EXPECT_FALSE(same.restUntilVerdict(fixed, 200000));
+  BiasChangedAfterTurns fixed(s);
+  EXPECT_FALSE(fixed.board.restUntilVerdict(fixed.tracker, 200000));
 }
 
 TEST(HeadTracker, ACalibrationGivenWhileTheRestWaitsIsUsedAtOnce) {
@@ -435,9 +443,9 @@ TEST(HeadTracker, ACalibrationGivenWhileTheRestWaitsIsUsedAtOnce) {
   // calibration then (the sketch's 'c': setGyrBias) has no rest behind it, so nothing is checked
   // against it, and the rest is taken at the next block.
   HeadTrackerSettings s;
-  HeadTracker tracker(s);
-  Board board(1000.0, 43);
-  restTurnThenABiasChange(tracker, board);
+  BiasChangedAfterTurns run(s);
+  HeadTracker& tracker = run.tracker;
+  Board& board = run.board;
   board.rest(tracker, 10.0);
   ASSERT_FALSE(tracker.gyrAtRest());
   const Scalar calibrated[3] = {0.0f, 1.5f, 0.0f};
@@ -470,9 +478,9 @@ TEST(HeadTracker, TheRestAllowanceStartsAfreshAfterMotion) {
   // learnt at the tolerance again: a steady turn at 1 °/s is no rest, although it would have
   // fitted in the earlier still period's allowance.
   HeadTrackerSettings s;
-  HeadTracker tracker(s);
-  Board board(1000.0, 43);
-  restTurnThenABiasChange(tracker, board);
+  BiasChangedAfterTurns run(s);
+  HeadTracker& tracker = run.tracker;
+  Board& board = run.board;
   ASSERT_TRUE(board.restUntilVerdict(tracker, 200000));
   board.rest(tracker, 30.0);
   for (double sign : {1.0, -1.0}) {
