@@ -250,7 +250,7 @@ TEST(HeadTracker, ARestAfterLongMotionStartsFromTheLowPassGyrAgain) {
   Board board(1000.0, 31);
   board.gyrNoiseDps = 0.5;
   // The change (up to 0.6 °/s) is within what restBiasToleranceDps and restBiasDriftDpsPerS allow
-  // after a minute without rest (0.1 + 0.01·61.5 = 0.7 °/s); a larger one: the test below.
+  // after a minute without rest (0.1 + 0.02·61.5 = 1.3 °/s); a larger one: the test below.
   const double before[3] = {0.6, -0.8, 0.4}, after[3] = {1.2, -1.4, 0.9};
   for (int i = 0; i < 3; ++i) board.biasDps[i] = before[i];
   board.rest(tracker, 2.0 * D(s.tauBiasRestS));
@@ -320,8 +320,8 @@ double partOfASlowTurnLost(double rateDps, Scalar restBiasToleranceDps, bool* re
   for (int i = 0; i < 40000; ++i) {
     if (i < 30000) {
       board.step(tracker, turn);
-      // The rest verdict ends within a few blocks of the turn's start.
-      if (i > 500) *restDuringTurn = *restDuringTurn || tracker.gyrAtRest();
+      // The rest verdicts end within a few blocks of the turn's start (the bias's and the tilt's).
+      if (i > 500) *restDuringTurn = *restDuringTurn || tracker.gyrAtRest() || tracker.atRest();
     } else {
       board.rest(tracker, 0.001);
     }
@@ -340,6 +340,19 @@ TEST(HeadTracker, ASlowSteadyTurnIsNotLearntAsBias) {
     EXPECT_LT(partOfASlowTurnLost(rate, HeadTrackerSettings().restBiasToleranceDps, &rest), rate < 2.0 ? 0.03 : 0.005)
         << rate << " deg/s";
     EXPECT_FALSE(rest) << rate << " deg/s";
+  }
+  // A slow roll about the sensor's z axis (horizontal here: the accelerometer turns by 1° a second,
+  // too slowly for its test) is no rest either.
+  {
+    const double bias[3] = {0.3, -0.4, 0.2};
+    StillAfterStart run(HeadTrackerSettings().restBiasToleranceDps, 41, bias);
+    const double roll[3] = {0.0, 0.0, 1.0};
+    int restBlocks = 0;
+    for (int i = 0; i < 20000; ++i) {
+      run.board.step(run.tracker, roll);
+      if (i > 500 && (run.tracker.gyrAtRest() || run.tracker.atRest())) ++restBlocks;
+    }
+    EXPECT_EQ(restBlocks, 0);
   }
   // With the check off (0) the turn at 3 °/s, 90° in all, is learnt as bias after restMinS: most
   // of it is lost, and turns back once the board stops.
@@ -374,14 +387,15 @@ TEST(HeadTracker, ASlowSwayLeavesTheBiasAlone) {
   // tolerance of the estimate) would pull the estimate towards the part taken and leave it
   // anywhere within the tolerance of the truth (0.1 °/s is 6 °/min of heading). A rest once taken
   // keeps the largest allowance of its still period, and while the rest is not taken the weight
-  // of the rest behind the estimate does not fade: the estimate stays within 0.02 °/s, and the
-  // heading within the sway's own swing (A/(2π·f): 1.6° at 0.5 °/s and 0.05 Hz) plus a little.
+  // of the rest behind the estimate does not fade: the estimate stays within 0.03 °/s, and the
+  // heading within the sway's own swing (from phase 0 it reaches 2A/(2π·f): 3.2° at 0.5 °/s and
+  // 0.05 Hz; the largest error seen is 2°).
   const Scalar on = HeadTrackerSettings().restBiasToleranceDps;
   for (double amplitude : {0.5, 1.0, 2.0}) {
     for (double frequency : {0.05, 0.1}) {
       double biasError = 0.0;
       EXPECT_LT(headingErrorOfASway(amplitude, frequency, on, &biasError), 2.5) << amplitude << " deg/s, " << frequency << " Hz";
-      EXPECT_LT(std::fabs(biasError), 0.02) << amplitude << " deg/s, " << frequency << " Hz";
+      EXPECT_LT(std::fabs(biasError), 0.03) << amplitude << " deg/s, " << frequency << " Hz";
     }
   }
   // With the check off (0) every still block is taken: the 10 s running mean follows the sway
@@ -412,11 +426,11 @@ struct BiasChangedAfterTurns {
 };
 
 TEST(HeadTracker, ABiasChangeBeyondTheRestToleranceIsLearntOnceItHasGrown) {
-  // At the next rest the gyro is 1.5 °/s from the bias learnt before, beyond the 0.1 + 0.01·20 °/s
+  // At the next rest the gyro is 1.5 °/s from the bias learnt before, beyond the 0.1 + 0.02·20 °/s
   // allowed: the rest is not taken at once (nothing is learnt meanwhile), but the allowance goes on
-  // growing while the board is still, and (1.5 − 0.1)/0.01 = 140 s after the last rest the rest is
+  // growing while the board is still, and (1.5 − 0.1)/0.02 = 70 s after the last rest the rest is
   // taken; the weight of the earlier rests has not faded while the board was still, so the new
-  // bias is learnt over tauBiasRestS (10 s).
+  // bias is learnt over tauBiasRestS (10 s), not at the verdict.
   HeadTrackerSettings s;
   BiasChangedAfterTurns run(s);
   HeadTracker& tracker = run.tracker;
@@ -428,6 +442,8 @@ TEST(HeadTracker, ABiasChangeBeyondTheRestToleranceIsLearntOnceItHasGrown) {
   tracker.gyrBias(b);
   EXPECT_NEAR(b[1], 0.0, 0.05) << "nothing learnt while the rest is not taken";
   ASSERT_TRUE(board.restUntilVerdict(tracker, 5000));
+  tracker.gyrBias(b);
+  EXPECT_LT(b[1], 1.0) << "at the verdict: learnt over tauBiasRestS, not at once";
   board.rest(tracker, 3.0 * D(s.tauBiasRestS));
   EXPECT_TRUE(tracker.gyrAtRest());
   tracker.gyrBias(b);
@@ -440,24 +456,29 @@ TEST(HeadTracker, ABiasChangeBeyondTheRestToleranceIsLearntOnceItHasGrown) {
 
 TEST(HeadTracker, ACalibrationGivenWhileTheRestWaitsIsUsedAtOnce) {
   // The board is still but its rest is not taken (the bias changed beyond the allowance); a
-  // calibration then (the sketch's 'c': setGyrBias) has no rest behind it, so nothing is checked
-  // against it, and the rest is taken at the next block.
+  // calibration then (the sketch's 'c', or one from the EEPROM: setGyrBias) has no rest behind
+  // it, so nothing is checked against it, even if it is stale: the rest is taken at the next
+  // block, and the bias learnt.
   HeadTrackerSettings s;
   BiasChangedAfterTurns run(s);
   HeadTracker& tracker = run.tracker;
   Board& board = run.board;
   board.rest(tracker, 10.0);
   ASSERT_FALSE(tracker.gyrAtRest());
-  const Scalar calibrated[3] = {0.0f, 1.5f, 0.0f};
-  tracker.setGyrBias(calibrated);
+  const Scalar stale[3] = {0.0f, 0.0f, 0.0f};
+  tracker.setGyrBias(stale);
   board.rest(tracker, 0.02);
   EXPECT_TRUE(tracker.gyrAtRest());
+  board.rest(tracker, 3.0 * D(s.tauBiasRestS));
+  Scalar b[3];
+  tracker.gyrBias(b);
+  EXPECT_NEAR(b[1], 1.5, 0.05);
 }
 
 TEST(HeadTracker, ABiasStepAtRestIsLearntOnceTheAllowanceHasGrownFromThatRest) {
   // A step of 0.5 °/s in the gyro while the board lies still (beyond restBiasToleranceDps): the
   // rest ends, and the allowance grows from the last rest block, so the rest is taken again
-  // (0.5 − 0.1)/0.01 = 40 s later.
+  // (0.5 − 0.1)/0.02 = 20 s later.
   HeadTrackerSettings s;
   HeadTracker tracker(s);
   Board board(1000.0, 53);

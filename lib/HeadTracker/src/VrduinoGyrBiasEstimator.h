@@ -50,8 +50,8 @@ class GyrBiasEstimator {
 
   const Scalar* bias() const { return state_.biasDps; }
 
-  // How far (deg/s, per axis) the low-pass gyro may be from bias() for the board to count as
-  // still: restBiasToleranceDps plus restBiasDriftDpsPerS per second since the estimate was last
+  // How far (deg/s, per axis) the low-pass gyro may be from bias() for the board to be taken to
+  // be at rest: restBiasToleranceDps plus restBiasDriftDpsPerS per second since the estimate was last
   // learnt at rest. Negative while there is no such check: no rest learnt yet (a value given to
   // set() is not trusted for it: a stored calibration may be stale), or the check switched off.
   Scalar restToleranceDps() const {

@@ -57,15 +57,19 @@ struct HeadTrackerSettings {
   // board moves is still learnt at the next rest. Without it a slow, steady turn (a swivel chair, a
   // turntable: below biasClipDps, no change to see) passes every stillness test and is learnt as
   // bias: of 90° turned at 3 °/s, 86° were lost (test ASlowSteadyTurnIsNotLearntAsBias).
-  // 0.01 °/s per s is a board warming by 1.2 °C a minute at the datasheet's worst zero-rate
-  // change (±30 °/s over −40…85 °C, about 0.5 °/s per °C); 0.1 °/s is how far the running mean
-  // at rest (memory tauBiasRestS, 10 s) lags behind a bias changing that fast, and 15 times the
-  // RMS noise of the 0.5 s low-pass gyro at rest (MPU-9250: 0.01 °/s/√Hz over 0.5 Hz). It is
-  // also about how far a slow sway (a seated head) can pull the estimate (tests
-  // ASlowSwayLeavesTheBiasAlone: within 0.02 °/s). A tolerance of 0 switches the check off (a rest
-  // is then any plausible bias, biasClipDps).
+  // The fastest bias change assumed is 0.01 °/s per s: a board warming by 1.2 °C a minute at the
+  // datasheet's worst zero-rate change (±30 °/s over −40…85 °C, about 0.5 °/s per °C). The
+  // allowance grows at twice that, because the estimate stands still while a rest waits: it
+  // outgrows the gap to a bias that changes up to 0.02 °/s per s (one changing faster is not
+  // followed until it slows; the check off follows it). 0.1 °/s is about how far the running mean
+  // at rest (memory tauBiasRestS, 10 s) lags behind a bias changing at 0.01 °/s per s, and 14 times
+  // the RMS noise of the 0.5 s low-pass gyro at rest (MPU-9250: 0.01 °/s/√Hz over 0.5 Hz); it is
+  // also about how far a slow sway (a seated head) can pull the estimate (test
+  // ASlowSwayLeavesTheBiasAlone: within 0.03 °/s). A tolerance of 0 switches the check off (a rest
+  // is then any plausible bias, biasClipDps); restBiasDriftDpsPerS 0 keeps the allowance from
+  // growing, so a bias that changed by more than the tolerance is never learnt at rest again.
   Scalar restBiasToleranceDps = 0.1f;
-  Scalar restBiasDriftDpsPerS = 0.01f;
+  Scalar restBiasDriftDpsPerS = 0.02f;
 
   // --- gyro bias -----------------------------------------------------------------------------
   // At rest the bias is the running mean of the gyro over the rest, with this much memory at most (s).

@@ -36,7 +36,8 @@ struct MagneticHeadingSettings {
   // heading drift a 6D tracker shows on BROAD (10.2 °/min = 0.17 °/s, trial 08), so the
   // magnetometer still outruns the gyro. At tauHeadingS 5 s it leaves errors below 1.5° untouched.
   // The price: a gyro bias error above the limit is not held (the heading runs away at the
-  // difference) unless tauGyrBiasS learns it; the rest detector re-learns the bias at every rest.
+  // difference) unless tauGyrBiasS learns it; the rest detector re-learns the bias at the next rest
+  // (one far from the bias learnt before once its allowance has grown, restBiasToleranceDps).
   // Not a blind value: limits on the error were tried on BROAD first (docs/head-tracker.md, "9D").
   Scalar maxCorrectionRateDps = 0.3f;
   // Time constant of the gyro bias learnt from the heading corrections (s; 0: off): the part of the

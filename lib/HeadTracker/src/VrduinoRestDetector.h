@@ -67,7 +67,7 @@ class RestDetector {
     bool smoothPrimed;        // accSmooth has been started since the gyro became still
     Scalar gyrStillS;        // how long the gyro has been still with the smoothed accelerometer, s
     bool nearBias;           // the low-pass gyro is near the bias learnt at an earlier rest (or none to compare with)
-    Scalar biasAllowedDps;   // the largest allowance for that of the current still period, deg/s (0 in motion)
+    Scalar biasAllowedDps;   // the largest allowance for that of the current still period, deg/s (restarts in motion)
   };
   const State& state() const { return state_; }
   void setState(const State& state) { state_ = state; }
