@@ -191,17 +191,19 @@ test('render page: view follows the board (QH by default, QC on s), h moves the 
   await page.keyboard.press('p');
 
   // Without the neck model the eye centre stays at the viewer; with it (h), it swings with the head.
-  const eyes = async () => page.evaluate(() => {
+  // The eyes, the angle and the setting are read in one go, at a moment the head is turned by more
+  // than 20° (the board keeps moving: a check first and a reading later can see a smaller angle).
+  const eyesTurnedBy20 = (neck) => until(page, (wanted) => {
     const r = window.vrduinoRender;
+    const angle = 2 * Math.acos(Math.min(1, Math.abs(r.orientation[0]))) * 180 / Math.PI;
+    if (r.settings.neck !== wanted || !(angle > 20)) return false;
     const c = [0, 1, 2].map((i) => (r.eyes.left[i] + r.eyes.right[i]) / 2);
-    return { centre: c, angle: 2 * Math.acos(Math.min(1, Math.abs(r.orientation[0]))) * 180 / Math.PI, neck: r.settings.neck };
-  });
-  await until(page, () => 2 * Math.acos(Math.min(1, Math.abs(window.vrduinoRender.orientation[0]))) > 20 * Math.PI / 180,
-    null, 'the head turned by more than 20°', 60000);
-  const plain = await eyes();
+    return { centre: c, angle, neck: r.settings.neck };
+  }, neck, `the head turned by more than 20° (neck model ${neck ? 'on' : 'off'})`, 60000);
+  const plain = await eyesTurnedBy20(false);
   await page.keyboard.press('h');
   await nextFrames(page);
-  const neck = await eyes();
+  const neck = await eyesTurnedBy20(true);
   const viewer = [0, 0, 600];
   const dist = (a) => Math.hypot(a[0] - viewer[0], a[1] - viewer[1], a[2] - viewer[2]);
   assert.equal(plain.neck, false);
