@@ -11,8 +11,7 @@ GyrBiasEstimator::GyrBiasEstimator(const HeadTrackerSettings& s)
       motionGainDegPerRad_(s.tauBiasMotionS > 0.0f ? vrmath::kDegPerRad / s.tauBiasMotionS : 0.0f),
       clipDps_(s.biasClipDps > 0.0f ? s.biasClipDps : 0.0f),
       toleranceDps_(s.restBiasToleranceDps > 0.0f ? s.restBiasToleranceDps : 0.0f),
-      driftDpsPerS_(s.restBiasDriftDpsPerS > 0.0f ? s.restBiasDriftDpsPerS : 0.0f),
-      checkRest_(s.restBiasToleranceDps > 0.0f) {}
+      driftDpsPerS_(s.restBiasDriftDpsPerS > 0.0f ? s.restBiasDriftDpsPerS : 0.0f) {}
 
 void GyrBiasEstimator::trackOrientation(const Scalar rows[6], Scalar gain) {
   state_.rows.update(rows, gain);
@@ -37,7 +36,7 @@ void GyrBiasEstimator::updateAtRest(const Scalar blockMeanDps[3], const Scalar l
     }
     state_.weightS = w;
   }
-  if (checkRest_) state_.sinceRestS = 0.0f;
+  if (toleranceDps_ > 0.0f) state_.sinceRestS = 0.0f;  // else the check stays off
   state_.weightS += blockS;
   if (state_.weightS > maxWeightS_) state_.weightS = maxWeightS_;
   if (state_.weightS > 0.0f) {
@@ -49,15 +48,19 @@ void GyrBiasEstimator::updateAtRest(const Scalar blockMeanDps[3], const Scalar l
   clip();
 }
 
+void GyrBiasEstimator::ageSinceRest(Scalar blockS) {
+  // Up to an hour: the tolerance is then far beyond any bias, and the float still counts blocks.
+  if (state_.sinceRestS >= 0.0f && state_.sinceRestS < 3600.0f) state_.sinceRestS += blockS;
+}
+
 void GyrBiasEstimator::waitAtRest(Scalar blockS) {
   state_.resting = false;
-  if (state_.sinceRestS >= 0.0f && state_.sinceRestS < 3600.0f) state_.sinceRestS += blockS;
+  ageSinceRest(blockS);
 }
 
 void GyrBiasEstimator::updateInMotion(const Scalar correctionWorldRad[3], Scalar blockS) {
   state_.resting = false;
-  // Up to an hour: the tolerance is then far beyond any bias, and the float still counts blocks.
-  if (state_.sinceRestS >= 0.0f && state_.sinceRestS < 3600.0f) state_.sinceRestS += blockS;
+  ageSinceRest(blockS);
   state_.weightS -= state_.weightS * lowPassGain(blockS, invMaxWeight_);
   // −correction = LP(R)·Δb on the world x and z axes: step along LP(R)ᵀ·(−correction).
   const Scalar cx = motionGainDegPerRad_ * correctionWorldRad[0], cz = motionGainDegPerRad_ * correctionWorldRad[2];

@@ -73,11 +73,12 @@ class GyrBiasEstimator {
 
  private:
   void clip();
+  // The time since the last rest grows by blockS (once there was one).
+  void ageSinceRest(Scalar blockS);
   State state_;
   // Coefficients derived from the settings.
   Scalar restTauS_, maxWeightS_, invMaxWeight_, motionGainDegPerRad_, clipDps_;
-  Scalar toleranceDps_, driftDpsPerS_;
-  bool checkRest_;
+  Scalar toleranceDps_, driftDpsPerS_;  // restBiasToleranceDps (0: no check), restBiasDriftDpsPerS
 };
 
 }  // namespace headtracker

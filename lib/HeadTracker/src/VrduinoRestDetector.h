@@ -5,8 +5,8 @@
 // low-pass-filtered values: the board is still while the RMS deviation of the gyro and of the
 // accelerometer from their low-pass values stays below the thresholds and the low-pass gyro is
 // a plausible bias (within biasClipDps); it is at rest once it has been still for restMinS and
-// the low-pass gyro is near the bias learnt at an earlier rest (if there was one). For the gyro bias a second
-// verdict smooths the accelerometer's block means first (restAccSmoothingS) and leaves out their
+// the low-pass gyro is near the bias learnt at an earlier rest (if there was one). For the gyro
+// bias a second verdict smooths the accelerometer's block means first (restAccSmoothingS) and leaves out their
 // spread: vibration is not rotation.
 #ifndef VRDUINO_HEAD_TRACKER_REST_DETECTOR_H
 #define VRDUINO_HEAD_TRACKER_REST_DETECTOR_H
@@ -44,9 +44,9 @@ class RestDetector {
   // Not turning (the gyro bias may be learnt): the same test with the accelerometer smoothed by
   // restAccSmoothingS first, so vibration or taps do not hide the rest; = atRest() when it is 0.
   bool gyrAtRest() const { return state_.gyrStillS >= minS_ && state_.nearBias; }
-  // Still for the bias's verdict, but the low-pass gyro is not near the bias learnt before
-  // (a slow steady turn, a sway, or a bias that changed beyond the allowance): = gyrAtRest()
-  // without that check.
+  // Still for the bias's verdict, whether or not the low-pass gyro is near the bias learnt before
+  // (= gyrAtRest() without that check; true without gyrAtRest(): a slow steady turn, a sway, or a
+  // bias that changed beyond the allowance).
   bool gyrStill() const { return state_.gyrStillS >= minS_; }
   // The low-pass-filtered gyro, deg/s: at rest, the bias seen over the last restTauS.
   const Scalar* gyrLowPass() const { return state_.gyrLp.output(); }
