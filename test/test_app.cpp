@@ -85,6 +85,26 @@ TEST(App, PowerUpWithBlankEepromCalibratesAndStores) {
   EXPECT_GT(rig.app->tracker().getQuaternionGyr().q[0], 0.99999f);
 }
 
+// A board whose gyro zero-rate offset is beyond the MPU-9250's ±5 °/s at 25 °C (it may reach
+// ±30 °/s over temperature): the start-up calibration accepts it, and the recommended tracker uses
+// it as measured. It used to clip it to 5 °/s, so QH turned at the remaining 7 °/s at rest.
+TEST(App, TheHeadTrackerUsesAStartUpCalibrationBeyondFiveDegreesPerSecond) {
+  Rig rig;
+  rig.imu.bias[1] = 12.0f;
+  rig.start();
+  rig.runMs(1100);
+  ASSERT_FALSE(rig.app->calibrating());
+  ASSERT_NEAR(rig.app->calibration().gyrBias[1], 12.0f, 0.05f);
+  rig.runMs(20000);
+  Scalar b[3];
+  rig.app->headTracker().gyrBias(b);
+  EXPECT_NEAR(b[1], 12.0f, 0.05f);
+  EXPECT_TRUE(rig.app->headTracker().gyrAtRest());
+  const Quaternion q = rig.app->headOrientation();
+  const double turnedDeg = 2.0 * std::acos(std::min(1.0, std::fabs(static_cast<double>(q.q[0])))) * 57.29577951308232;
+  EXPECT_LT(turnedDeg, 0.5) << "QH after 20 s at rest";
+}
+
 TEST(App, StoredCalibrationIsUsedAndKeptWhenTheStartUpCalibrationSeesMotion) {
   Rig rig;
   ASSERT_TRUE(saveCalibration(rig.eeprom, storedValues()));

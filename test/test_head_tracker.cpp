@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <new>
 #include <vector>
 
@@ -635,23 +636,28 @@ TEST(HeadTracker, LearnsAnInjectedGyrBiasInMotionSlowly) {
 
 TEST(HeadTracker, TheBiasLearntInMotionStaysWithinTheClip) {
   // A gyro bias of 8 °/s on x, beyond biasClipDps (5 °/s), learnt in motion: the estimate goes to
-  // the clip and no further (the rest detector refuses a rest beyond it too).
-  HeadTrackerSettings s;
-  s.tauBiasMotionS = 20.0;
-  HeadTracker tracker(s);
-  Board board(285.714, 5);
-  board.biasDps[0] = 8.0;
-  const int n = static_cast<int>(8.0 * D(s.tauBiasMotionS) / board.dt);
-  double largest = 0;
-  for (int i = 0; i < n; ++i) {
-    const double t = board.t;
-    const double rate[3] = {40.0 * std::sin(0.7 * t), 35.0 * std::sin(0.45 * t + 1.0), 30.0 * std::cos(0.3 * t)};
-    board.step(tracker, rate);
-    Scalar b[3];
-    tracker.gyrBias(b);
-    largest = std::max(largest, D(b[0]));
+  // the clip and no further (the rest detector refuses a rest beyond it too). The clip counts from
+  // the calibration: calibrated at −2 °/s, a bias of −9 °/s is learnt down to −7.
+  for (const double calibration : {0.0, -2.0}) {
+    HeadTrackerSettings s;
+    s.tauBiasMotionS = 20.0;
+    HeadTracker tracker(s);
+    Board board(285.714, 5);
+    board.biasDps[0] = calibration == 0.0 ? 8.0 : -9.0;
+    const Scalar given[3] = {static_cast<Scalar>(calibration), 0.0f, 0.0f};
+    if (calibration != 0.0) tracker.setGyrBias(given);
+    const int n = static_cast<int>(8.0 * D(s.tauBiasMotionS) / board.dt);
+    double furthest = 0;
+    for (int i = 0; i < n; ++i) {
+      const double t = board.t;
+      const double rate[3] = {40.0 * std::sin(0.7 * t), 35.0 * std::sin(0.45 * t + 1.0), 30.0 * std::cos(0.3 * t)};
+      board.step(tracker, rate);
+      Scalar b[3];
+      tracker.gyrBias(b);
+      furthest = std::max(furthest, std::fabs(D(b[0]) - calibration));
+    }
+    EXPECT_EQ(furthest, D(s.biasClipDps)) << "calibration " << calibration;
   }
-  EXPECT_EQ(largest, D(s.biasClipDps));
 }
 
 TEST(HeadTracker, RejectsALinearAccelerationBurst) {
@@ -911,12 +917,70 @@ TEST(HeadTracker, SetGyrBiasIsUsedAndKeptByReset) {
   tracker.reset();
   tracker.gyrBias(out);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(out[i], bias[i], 0.01f);
-  // A bias beyond the clip is clipped.
-  const Scalar huge[3] = {100.0f, -100.0f, 0.0f};
-  tracker.setGyrBias(huge);
+  // A calibration beyond biasClipDps is taken as given (the clip bounds what is learnt from it);
+  // a non-finite one is ignored.
+  const Scalar large[3] = {12.0f, -30.0f, 0.0f};
+  tracker.setGyrBias(large);
   tracker.gyrBias(out);
-  EXPECT_EQ(out[0], tracker.settings().biasClipDps);
-  EXPECT_EQ(out[1], -tracker.settings().biasClipDps);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(out[i], large[i]);
+  const Scalar bad[3] = {std::numeric_limits<Scalar>::quiet_NaN(), 1.0f, 1.0f};
+  tracker.setGyrBias(bad);
+  tracker.gyrBias(out);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(out[i], large[i]);
+}
+
+// The MPU-9250's zero-rate offset is within ±5 °/s (biasClipDps) at 25 °C, but may reach ±30 °/s
+// over its temperature range. A board calibrated at rest with such an offset (the sketch's
+// start-up calibration accepts up to ±50 °/s) rests and learns around its calibration like any
+// other: the calibration used to be clipped to 5 °/s, and the low-pass gyro, further than 5 °/s
+// from 0, was never taken for rest, so the heading turned at the difference for ever.
+TEST(HeadTracker, ACalibratedBoardWithALargeZeroRateOffsetRestsAndLearnsAroundIt) {
+  HeadTrackerSettings s;
+  HeadTracker tracker(s);
+  Board board(1000.0, 61);
+  board.gyrNoiseDps = 0.1;
+  const double bias[3] = {8.0, -12.0, 6.5};
+  for (int i = 0; i < 3; ++i) board.biasDps[i] = bias[i];
+  // Calibrated a little off (at another temperature): 0.3 °/s on two axes.
+  const Scalar calibration[3] = {8.3f, -12.0f, 6.2f};
+  tracker.setGyrBias(calibration);
+  ASSERT_TRUE(board.restUntilVerdict(tracker));
+  board.rest(tracker, 3.0 * D(s.tauBiasRestS));
+  EXPECT_TRUE(tracker.gyrAtRest());
+  Scalar b[3];
+  tracker.gyrBias(b);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(b[i], bias[i], 0.03) << "axis " << i;
+  // A 90° turn about the vertical, then still for 20 s: the heading holds.
+  const double turn[3] = {0.0, 45.0, 0.0};
+  for (int i = 0; i < 2000; ++i) board.step(tracker, turn);
+  board.rest(tracker, 20.0);
+  EXPECT_NEAR(headingDifferenceDeg(tracker, board.truth), 0.0, 0.5);
+}
+
+TEST(HeadTracker, WithoutACalibrationARateBeyondTheClipIsNotTakenForABias) {
+  // The first rest cannot tell a steady turn about the vertical from a bias: without a
+  // calibration, a steady 8 °/s is neither a rest nor learnt, whatever its cause.
+  HeadTrackerSettings s;
+  HeadTracker tracker(s);
+  Board board(1000.0, 62);
+  board.biasDps[1] = 8.0;
+  int restBlocks = 0;
+  for (int i = 0; i < 30000; ++i) {
+    board.rest(tracker, 0.001);
+    if (tracker.gyrAtRest() || tracker.atRest()) ++restBlocks;
+  }
+  EXPECT_EQ(restBlocks, 0);
+  Scalar b[3];
+  tracker.gyrBias(b);
+  EXPECT_EQ(b[1], 0.0f);
+  // Calibrated at 7 °/s, the same board is at rest (within 5 °/s of the calibration) and learns
+  // the remaining 1 °/s.
+  const Scalar calibration[3] = {0.0f, 7.0f, 0.0f};
+  tracker.setGyrBias(calibration);
+  ASSERT_TRUE(board.restUntilVerdict(tracker));
+  board.rest(tracker, 3.0 * D(s.tauBiasRestS));
+  tracker.gyrBias(b);
+  EXPECT_NEAR(b[1], 8.0, 0.03);
 }
 
 // HeadTrackerState: a snapshot taken in the middle of a recording (and in the middle of a block),

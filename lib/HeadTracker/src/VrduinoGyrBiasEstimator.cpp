@@ -18,11 +18,13 @@ void GyrBiasEstimator::trackOrientation(const Scalar rows[6], Scalar gain) {
 }
 
 void GyrBiasEstimator::set(const Scalar biasDps[3]) {
-  if (allFinite3(biasDps)) copy3(state_.biasDps, biasDps);
+  if (allFinite3(biasDps)) {
+    copy3(state_.biasDps, biasDps);
+    copy3(state_.calibrationDps, biasDps);
+  }
   state_.weightS = 0.0f;
   state_.resting = false;
   state_.sinceRestS = -1.0f;
-  clip();
 }
 
 void GyrBiasEstimator::updateAtRest(const Scalar blockMeanDps[3], const Scalar lowPassDps[3], Scalar blockS) {
@@ -71,8 +73,9 @@ void GyrBiasEstimator::updateInMotion(const Scalar correctionWorldRad[3], Scalar
 
 void GyrBiasEstimator::clip() {
   for (int i = 0; i < 3; ++i) {
-    if (state_.biasDps[i] > clipDps_) state_.biasDps[i] = clipDps_;
-    if (state_.biasDps[i] < -clipDps_) state_.biasDps[i] = -clipDps_;
+    const Scalar high = state_.calibrationDps[i] + clipDps_, low = state_.calibrationDps[i] - clipDps_;
+    if (state_.biasDps[i] > high) state_.biasDps[i] = high;
+    if (state_.biasDps[i] < low) state_.biasDps[i] = low;
   }
 }
 

@@ -26,7 +26,10 @@ class GyrBiasEstimator {
  public:
   explicit GyrBiasEstimator(const HeadTrackerSettings& settings);
 
-  // Bias to the given value (deg/s, clipped), with no rest behind it yet.
+  // Bias to the given value (deg/s; a non-finite one is ignored), with no rest behind it yet: a
+  // calibration at rest. It is taken as given, however large (the sketch's RestCalibration
+  // accepts up to ±50 °/s), and becomes the centre of the box of ±biasClipDps that the estimate
+  // is learnt in from then on (calibration()).
   void set(const Scalar biasDps[3]);
 
   // A block at rest: blockMeanDps the block's mean gyro, lowPassDps the rest detector's low-pass
@@ -49,6 +52,9 @@ class GyrBiasEstimator {
   void waitAtRest(Scalar blockS);
 
   const Scalar* bias() const { return state_.biasDps; }
+  // The bias last given to set() (0 before): the estimate stays within biasClipDps of it per axis,
+  // and the rest detector takes the low-pass gyro for a bias only that near it.
+  const Scalar* calibration() const { return state_.calibrationDps; }
 
   // How far (deg/s, per axis) the low-pass gyro may be from bias() for the board to be taken to
   // be at rest: restBiasToleranceDps plus restBiasDriftDpsPerS per second since the estimate was last
@@ -61,6 +67,7 @@ class GyrBiasEstimator {
   // Everything that changes from block to block (part of HeadTrackerState).
   struct State {
     Scalar biasDps[3] = {0.0f, 0.0f, 0.0f};
+    Scalar calibrationDps[3] = {0.0f, 0.0f, 0.0f};  // the value given to set(), deg/s
     Scalar weightS = 0.0f;  // seconds of rest behind the estimate
     // Second-order low-pass of rows x and z of the rotation matrix (sensor → world).
     LowPass2<6> rows = {};
@@ -72,6 +79,7 @@ class GyrBiasEstimator {
   void setState(const State& state) { state_ = state; }
 
  private:
+  // Keeps the estimate within biasClipDps of calibration() on every axis.
   void clip();
   // The time since the last rest grows by blockS (once there was one).
   void ageSinceRest(Scalar blockS);

@@ -266,7 +266,7 @@ void HeadTracker::applySensitivity(const Scalar rateRadPerS[3]) {
 }
 
 void HeadTracker::slowStep() {
-  rest_.endBlock(blockS_, bias_.bias(), bias_.restToleranceDps());
+  rest_.endBlock(blockS_, bias_.bias(), bias_.restToleranceDps(), bias_.calibration());
   // The block's mean rate, bias removed (rad/s); not used beyond kMaxBlockTurnRad per block
   // (absurd rates, NaN), where first-order corrections are no use.
   Scalar rate[3];

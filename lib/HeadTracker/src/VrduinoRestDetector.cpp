@@ -35,7 +35,8 @@ void RestDetector::reset() {
   s.biasAllowedDps = 0.0f;
 }
 
-void RestDetector::endBlock(Scalar blockS, const Scalar biasDps[3], Scalar toleranceDps) {
+void RestDetector::endBlock(Scalar blockS, const Scalar biasDps[3], Scalar toleranceDps,
+                            const Scalar calibrationDps[3]) {
   State& s = state_;
   s.lastCount = s.count;
   if (s.count == 0) return;
@@ -72,8 +73,12 @@ void RestDetector::endBlock(Scalar blockS, const Scalar biasDps[3], Scalar toler
     gyrDeviation += dg * dg;
     accDeviation += da * da;
   }
-  const bool plausible = fabsf(gyrLp[0]) <= clipDps_ && fabsf(gyrLp[1]) <= clipDps_ && fabsf(gyrLp[2]) <= clipDps_;
-  const bool gyrStill = plausible && gyrDeviation < gyrThreshold2_ && isFinite(blockS);
+  // The low-pass gyro must be a plausible bias, within clipDps_ of the calibration: tested last,
+  // so that it costs nothing in motion.
+  const bool gyrStill = gyrDeviation < gyrThreshold2_ && isFinite(blockS) &&
+                        fabsf(gyrLp[0] - calibrationDps[0]) <= clipDps_ &&
+                        fabsf(gyrLp[1] - calibrationDps[1]) <= clipDps_ &&
+                        fabsf(gyrLp[2] - calibrationDps[2]) <= clipDps_;
   s.stillS = gyrStill && accDeviation < accThreshold2_ ? s.stillS + blockS : 0.0f;
   if (!smoothAcc_) {
     s.gyrStillS = s.stillS;

@@ -4,7 +4,7 @@
 // milliseconds, HeadTrackerSettings::slowPeriodS) it compares the block's mean and spread with
 // low-pass-filtered values: the board is still while the RMS deviation of the gyro and of the
 // accelerometer from their low-pass values stays below the thresholds and the low-pass gyro is
-// a plausible bias (within biasClipDps); it is at rest once it has been still for restMinS and
+// a plausible bias (within biasClipDps of the calibration, 0 without one); it is at rest once it has been still for restMinS and
 // the low-pass gyro is near the bias learnt at an earlier rest (if there was one). For the gyro
 // bias a second verdict smooths the accelerometer's block means first (restAccSmoothingS) and leaves out their
 // spread: vibration is not rotation.
@@ -33,10 +33,12 @@ class RestDetector {
     ++s.count;
   }
 
-  // Ends the block, which lasted blockS seconds; updates the rest state. With toleranceDps ≥ 0 a
-  // rest also needs the low-pass gyro within it of biasDps on every axis (the bias learnt at an
-  // earlier rest, GyrBiasEstimator::restToleranceDps): a slow steady turn is not a rest.
-  void endBlock(Scalar blockS, const Scalar biasDps[3], Scalar toleranceDps);
+  // Ends the block, which lasted blockS seconds; updates the rest state. The board is still only
+  // while the low-pass gyro is within biasClipDps of calibrationDps on every axis
+  // (GyrBiasEstimator::calibration). With toleranceDps ≥ 0 a rest also needs it within that of
+  // biasDps (the bias learnt at an earlier rest, GyrBiasEstimator::restToleranceDps): a slow
+  // steady turn is not a rest.
+  void endBlock(Scalar blockS, const Scalar biasDps[3], Scalar toleranceDps, const Scalar calibrationDps[3]);
 
   // At rest: still, and no linear acceleration at all (the gravity filter may trust the
   // accelerometer more).
