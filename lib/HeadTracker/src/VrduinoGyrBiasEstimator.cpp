@@ -14,7 +14,7 @@ GyrBiasEstimator::GyrBiasEstimator(const HeadTrackerSettings& s)
       driftDpsPerS_(s.restBiasDriftDpsPerS > 0.0f ? s.restBiasDriftDpsPerS : 0.0f) {}
 
 void GyrBiasEstimator::trackOrientation(const Scalar rows[6], Scalar gain) {
-  state_.rows.update(rows, gain);
+  if (motionGainDegPerRad_ > 0.0f) state_.rows.update(rows, gain);  // else nothing reads them
 }
 
 void GyrBiasEstimator::set(const Scalar biasDps[3]) {
@@ -64,6 +64,7 @@ void GyrBiasEstimator::updateInMotion(const Scalar correctionWorldRad[3], Scalar
   state_.resting = false;
   ageSinceRest(blockS);
   state_.weightS -= state_.weightS * lowPassGain(blockS, invMaxWeight_);
+  if (!(motionGainDegPerRad_ > 0.0f)) return;  // no estimation in motion (tauBiasMotionS 0)
   // −correction = LP(R)·Δb on the world x and z axes: step along LP(R)ᵀ·(−correction).
   const Scalar cx = motionGainDegPerRad_ * correctionWorldRad[0], cz = motionGainDegPerRad_ * correctionWorldRad[2];
   const Scalar* rowsLp = state_.rows.output();

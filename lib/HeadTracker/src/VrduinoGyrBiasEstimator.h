@@ -38,6 +38,7 @@ class GyrBiasEstimator {
 
   // Every block: feeds the horizontal rows of the orientation (horizontalRows()) into their
   // low-pass filter; gain is the tilt corrector's per-stage gain for a step of the block's length.
+  // Without estimation in motion (tauBiasMotionS 0) nothing uses them, and they are not kept.
   void trackOrientation(const Scalar rows[6], Scalar gain);
 
   // A block in motion (or still, but not yet for restMinS): correctionWorldRad the tilt correction
