@@ -636,8 +636,9 @@ TEST(HeadTracker, LearnsAnInjectedGyrBiasInMotionSlowly) {
 
 TEST(HeadTracker, TheBiasLearntInMotionStaysWithinTheClip) {
   // A gyro bias of 8 °/s on x, beyond biasClipDps (5 °/s), learnt in motion: the estimate goes to
-  // the clip and no further (the rest detector refuses a rest beyond it too). The clip counts from
-  // the calibration: calibrated at −2 °/s, a bias of −9 °/s is learnt down to −7.
+  // the clip and no further (the rest detector refuses such a rest too:
+  // WithoutACalibrationARateBeyondTheClipIsNotTakenForABias). The clip counts from the
+  // calibration: calibrated at −2 °/s, a bias of −9 °/s is learnt down to −7.
   for (const double calibration : {0.0, -2.0}) {
     HeadTrackerSettings s;
     s.tauBiasMotionS = 20.0;
@@ -918,15 +919,60 @@ TEST(HeadTracker, SetGyrBiasIsUsedAndKeptByReset) {
   tracker.gyrBias(out);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(out[i], bias[i], 0.01f);
   // A calibration beyond biasClipDps is taken as given (the clip bounds what is learnt from it);
-  // a non-finite one is ignored.
+  // a non-finite one, or one beyond what the gyro can read (gyrSaturationDps), is ignored.
   const Scalar large[3] = {12.0f, -30.0f, 0.0f};
   tracker.setGyrBias(large);
   tracker.gyrBias(out);
   for (int i = 0; i < 3; ++i) EXPECT_EQ(out[i], large[i]);
-  const Scalar bad[3] = {std::numeric_limits<Scalar>::quiet_NaN(), 1.0f, 1.0f};
-  tracker.setGyrBias(bad);
+  const Scalar limit = tracker.settings().gyrSaturationDps;
+  const Scalar bad[][3] = {{std::numeric_limits<Scalar>::quiet_NaN(), 1.0f, 1.0f},
+                           {1.0f, std::numeric_limits<Scalar>::infinity(), 1.0f},
+                           {1.0f, 1.0f, -1.01f * limit},
+                           {1e6f, 0.0f, 0.0f}};
+  for (const auto& b : bad) {
+    tracker.setGyrBias(b);
+    tracker.gyrBias(out);
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(out[i], large[i]);
+  }
+  const Scalar atTheLimit[3] = {limit, -limit, 0.0f};
+  tracker.setGyrBias(atTheLimit);
   tracker.gyrBias(out);
-  for (int i = 0; i < 3; ++i) EXPECT_EQ(out[i], large[i]);
+  EXPECT_EQ(out[0], limit);
+}
+
+// A calibration that is wrong by more than biasClipDps (a stale one from the EEPROM when the
+// start-up calibration saw motion, a steady turn during the calibration, a typo in gyrBiasSet)
+// is replaced at the first rest, on a vertical or a horizontal axis: the box the estimate is
+// learnt in reaches from 0 to the calibration, widened by biasClipDps. (Centred on the
+// calibration alone, no rest was ever taken: the heading turned at 12 °/s, and 12 °/s on x tilted
+// the estimate by 45°.)
+TEST(HeadTracker, ACalibrationWrongByMoreThanTheClipIsReplacedAtTheFirstRest) {
+  struct Case {
+    int axis;
+    double trueDps;
+    Scalar calibrationDps;
+  };
+  for (const Case c : {Case{1, 0.0, 12.0f}, Case{1, 3.0, 12.0f}, Case{1, 0.0, -7.0f}, Case{0, 0.0, 12.0f},
+                       Case{2, -2.0, 9.0f}}) {
+    HeadTrackerSettings s;
+    HeadTracker tracker(s);
+    Board board(1000.0, 71);
+    board.gyrNoiseDps = 0.1;
+    board.biasDps[c.axis] = c.trueDps;
+    Scalar given[3] = {0.0f, 0.0f, 0.0f};
+    given[c.axis] = c.calibrationDps;
+    tracker.setGyrBias(given);
+    ASSERT_TRUE(board.restUntilVerdict(tracker)) << "axis " << c.axis << " calibration " << c.calibrationDps;
+    board.rest(tracker, 3.0 * D(s.tauBiasRestS));
+    Scalar b[3];
+    tracker.gyrBias(b);
+    EXPECT_NEAR(b[c.axis], c.trueDps, 0.03) << "axis " << c.axis << " calibration " << c.calibrationDps;
+    // Then still for 20 s more: no turn, and the tilt is right.
+    const double before = headingDifferenceDeg(tracker, board.truth);
+    board.rest(tracker, 20.0);
+    EXPECT_NEAR(headingDifferenceDeg(tracker, board.truth), before, 0.1) << "axis " << c.axis;
+    EXPECT_LT(tiltErrorDeg(tracker.orientation(), board.truth), 1.0) << "axis " << c.axis;
+  }
 }
 
 // The MPU-9250's zero-rate offset is within ±5 °/s (biasClipDps) at 25 °C, but may reach ±30 °/s

@@ -1,5 +1,7 @@
 #include "VrduinoGyrBiasEstimator.h"
 
+#include <math.h>
+
 #include "VrduinoVec3.h"
 
 namespace headtracker {
@@ -10,6 +12,7 @@ GyrBiasEstimator::GyrBiasEstimator(const HeadTrackerSettings& s)
       invMaxWeight_(inverseTimeConstant(s.tauBiasRestS)),
       motionGainDegPerRad_(s.tauBiasMotionS > 0.0f ? vrmath::kDegPerRad / s.tauBiasMotionS : 0.0f),
       clipDps_(s.biasClipDps > 0.0f ? s.biasClipDps : 0.0f),
+      largestDps_(s.gyrSaturationDps),
       toleranceDps_(s.restBiasToleranceDps > 0.0f ? s.restBiasToleranceDps : 0.0f),
       driftDpsPerS_(s.restBiasDriftDpsPerS > 0.0f ? s.restBiasDriftDpsPerS : 0.0f) {}
 
@@ -18,10 +21,11 @@ void GyrBiasEstimator::trackOrientation(const Scalar rows[6], Scalar gain) {
 }
 
 void GyrBiasEstimator::set(const Scalar biasDps[3]) {
-  if (allFinite3(biasDps)) {
-    copy3(state_.biasDps, biasDps);
-    copy3(state_.calibrationDps, biasDps);
-  }
+  // A value beyond what the gyro can read is no bias (and !(≤) also refuses NaN).
+  for (int i = 0; i < 3; ++i)
+    if (!(fabsf(biasDps[i]) <= largestDps_)) return;
+  copy3(state_.biasDps, biasDps);
+  copy3(state_.calibrationDps, biasDps);
   state_.weightS = 0.0f;
   state_.resting = false;
   state_.sinceRestS = -1.0f;
@@ -74,7 +78,8 @@ void GyrBiasEstimator::updateInMotion(const Scalar correctionWorldRad[3], Scalar
 
 void GyrBiasEstimator::clip() {
   for (int i = 0; i < 3; ++i) {
-    const Scalar high = state_.calibrationDps[i] + clipDps_, low = state_.calibrationDps[i] - clipDps_;
+    const Scalar c = state_.calibrationDps[i];
+    const Scalar high = (c > 0.0f ? c : 0.0f) + clipDps_, low = (c < 0.0f ? c : 0.0f) - clipDps_;
     if (state_.biasDps[i] > high) state_.biasDps[i] = high;
     if (state_.biasDps[i] < low) state_.biasDps[i] = low;
   }

@@ -26,10 +26,12 @@ class GyrBiasEstimator {
  public:
   explicit GyrBiasEstimator(const HeadTrackerSettings& settings);
 
-  // Bias to the given value (deg/s; a non-finite one is ignored), with no rest behind it yet: a
-  // calibration at rest. It is taken as given, however large (the sketch's RestCalibration
-  // accepts up to ±50 °/s), and becomes the centre of the box of ±biasClipDps that the estimate
-  // is learnt in from then on (calibration()).
+  // Bias to the given value (deg/s), with no rest behind it yet: a calibration at rest. It is
+  // taken as given, however large (the sketch's RestCalibration accepts up to ±50 °/s), and the
+  // box the estimate is learnt in from then on reaches from 0 to it, widened by biasClipDps on
+  // either side (calibration()): a good calibration beyond 5 °/s is refined, a wrong or stale one
+  // replaced at the next rest. A value that is not finite or beyond gyrSaturationDps on some axis
+  // is ignored (nothing changes).
   void set(const Scalar biasDps[3]);
 
   // A block at rest: blockMeanDps the block's mean gyro, lowPassDps the rest detector's low-pass
@@ -53,8 +55,9 @@ class GyrBiasEstimator {
   void waitAtRest(Scalar blockS);
 
   const Scalar* bias() const { return state_.biasDps; }
-  // The bias last given to set() (0 before): the estimate stays within biasClipDps of it per axis,
-  // and the rest detector takes the low-pass gyro for a bias only that near it.
+  // The bias last given to set() (0 before). Per axis the estimate stays between 0 and it, or
+  // within biasClipDps beyond either, and the rest detector takes the low-pass gyro for a bias
+  // only there.
   const Scalar* calibration() const { return state_.calibrationDps; }
 
   // How far (deg/s, per axis) the low-pass gyro may be from bias() for the board to be taken to
@@ -80,13 +83,14 @@ class GyrBiasEstimator {
   void setState(const State& state) { state_ = state; }
 
  private:
-  // Keeps the estimate within biasClipDps of calibration() on every axis.
+  // Keeps the estimate in the box of calibration() on every axis.
   void clip();
   // The time since the last rest grows by blockS (once there was one).
   void ageSinceRest(Scalar blockS);
   State state_;
   // Coefficients derived from the settings.
   Scalar restTauS_, maxWeightS_, invMaxWeight_, motionGainDegPerRad_, clipDps_;
+  Scalar largestDps_;  // gyrSaturationDps: the largest calibration set() takes
   Scalar toleranceDps_, driftDpsPerS_;  // restBiasToleranceDps (0: no check), restBiasDriftDpsPerS
 };
 

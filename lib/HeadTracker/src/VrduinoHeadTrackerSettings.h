@@ -81,14 +81,15 @@ struct HeadTrackerSettings {
   // bias drifts while they move (warming up, long sessions without rest: e.g. 300 s), and
   // vrduino-eval --cross-validate searches it.
   Scalar tauBiasMotionS = 0.0f;
-  // Largest bias the estimator learns (deg/s per axis), counted from the calibration given to
-  // HeadTracker::setGyrBias (from 0 without one); rest is not detected while the low-pass gyro is
-  // further than that from it on some axis. Without a calibration the first rest cannot tell a
-  // steady turn about the vertical from a bias: this bounds what it may take. 5 °/s is the
-  // MPU-9250's initial zero-rate tolerance at 25 °C; over its temperature range the offset may
-  // reach ±30 °/s, so the calibration itself is taken as given (the sketch's RestCalibration
-  // accepts up to ±50 °/s): a calibrated board whose offset is beyond 5 °/s rests and learns
-  // like any other.
+  // Largest bias the estimator learns (deg/s per axis) beyond 0 or beyond the calibration given
+  // to HeadTracker::setGyrBias: per axis the estimate stays between 0 and the calibration, or
+  // within this beyond either, and rest is not detected while the low-pass gyro is outside that
+  // box on some axis. Without a calibration the first rest cannot tell a steady turn about the
+  // vertical from a bias: this bounds what it may take. 5 °/s is the MPU-9250's initial
+  // zero-rate tolerance at 25 °C; over its temperature range the offset may reach ±30 °/s, so the
+  // calibration itself is taken as given (the sketch's RestCalibration accepts up to ±50 °/s): a
+  // calibrated board whose offset is beyond 5 °/s rests and learns like any other, and a wrong
+  // or stale calibration is still replaced at the next rest, because the box keeps 0 in it.
   Scalar biasClipDps = 5.0f;
 
   // --- gyro sensitivity (common scale error), GyrSensitivityEstimator -----------------------

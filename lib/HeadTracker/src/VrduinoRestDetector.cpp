@@ -35,6 +35,15 @@ void RestDetector::reset() {
   s.biasAllowedDps = 0.0f;
 }
 
+bool RestDetector::plausibleBias(const Scalar gyrDps[3], const Scalar calibrationDps[3]) const {
+  for (int i = 0; i < 3; ++i) {
+    const Scalar c = calibrationDps[i];
+    const Scalar g = gyrDps[i];
+    if (!(g <= (c > 0.0f ? c : 0.0f) + clipDps_ && g >= (c < 0.0f ? c : 0.0f) - clipDps_)) return false;
+  }
+  return true;
+}
+
 void RestDetector::endBlock(Scalar blockS, const Scalar biasDps[3], Scalar toleranceDps,
                             const Scalar calibrationDps[3]) {
   State& s = state_;
@@ -73,12 +82,9 @@ void RestDetector::endBlock(Scalar blockS, const Scalar biasDps[3], Scalar toler
     gyrDeviation += dg * dg;
     accDeviation += da * da;
   }
-  // The low-pass gyro must be a plausible bias, within clipDps_ of the calibration: tested last,
-  // so that it costs nothing in motion.
-  const bool gyrStill = gyrDeviation < gyrThreshold2_ && isFinite(blockS) &&
-                        fabsf(gyrLp[0] - calibrationDps[0]) <= clipDps_ &&
-                        fabsf(gyrLp[1] - calibrationDps[1]) <= clipDps_ &&
-                        fabsf(gyrLp[2] - calibrationDps[2]) <= clipDps_;
+  // The low-pass gyro must be a plausible bias (in the calibration's box): tested last, so that
+  // it costs nothing in motion.
+  const bool gyrStill = gyrDeviation < gyrThreshold2_ && isFinite(blockS) && plausibleBias(gyrLp, calibrationDps);
   s.stillS = gyrStill && accDeviation < accThreshold2_ ? s.stillS + blockS : 0.0f;
   if (!smoothAcc_) {
     s.gyrStillS = s.stillS;
