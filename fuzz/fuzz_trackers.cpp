@@ -101,8 +101,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (setup & 0x80) {
     Scalar bias[3] = {nextValue(r), nextValue(r), nextValue(r)};
     tracker.setImuBias(bias);  // non-finite is refused
-    head.setGyrBias(bias);
-    head9.setGyrBias(bias);
+    if (setup & 0x20) {  // as the sketch's calibration at rest, or as a stored one
+      head.setGyrBiasMeasuredAtRest(bias);
+      head9.setGyrBiasMeasuredAtRest(bias);
+    } else {
+      head.setGyrBias(bias);
+      head9.setGyrBias(bias);
+    }
   }
   for (int step = 0; step < 400 && r.n > 0; ++step) {
     ImuSample s{};

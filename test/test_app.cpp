@@ -105,6 +105,27 @@ TEST(App, TheHeadTrackerUsesAStartUpCalibrationBeyondFiveDegreesPerSecond) {
   EXPECT_LT(turnedDeg, 0.5) << "QH after 20 s at rest";
 }
 
+// The start-up calibration, measured at rest, is the head tracker's reference for its next rest
+// (HeadTracker::setGyrBiasMeasuredAtRest): a swivel chair turning steadily at 3 °/s right after it
+// is no rest, and QH follows the turn. Taken like a stored calibration (not trusted for the rest
+// check), the turn became the first rest and was learnt as bias: QH stood still.
+TEST(App, ASteadyTurnRightAfterTheStartUpCalibrationIsFollowed) {
+  Rig rig;
+  rig.imu.motion = [](double t, ImuSample& s) {
+    if (t > 1.2 && t < 41.2) s.gyr[1] = 3.0f;
+  };
+  rig.start();
+  rig.runMs(1100);
+  ASSERT_FALSE(rig.app->calibrating());
+  rig.runMs(45000);
+  const Quaternion q = rig.app->headOrientation();
+  const double turnedDeg = 2.0 * std::atan2(static_cast<double>(q.q[2]), static_cast<double>(q.q[0])) * 57.29577951308232;
+  EXPECT_NEAR(turnedDeg, 120.0, 2.0);
+  Scalar b[3];
+  rig.app->headTracker().gyrBias(b);
+  EXPECT_NEAR(b[1], rig.imu.bias[1], 0.05f);
+}
+
 TEST(App, StoredCalibrationIsUsedAndKeptWhenTheStartUpCalibrationSeesMotion) {
   Rig rig;
   ASSERT_TRUE(saveCalibration(rig.eeprom, storedValues()));

@@ -919,12 +919,12 @@ TEST(HeadTracker, SetGyrBiasIsUsedAndKeptByReset) {
   tracker.gyrBias(out);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(out[i], bias[i], 0.01f);
   // A calibration beyond biasClipDps is taken as given (the clip bounds what is learnt from it);
-  // a non-finite one, or one beyond what the gyro can read (gyrSaturationDps), is ignored.
+  // a non-finite one, or one beyond biasCalibrationLimitDps (50 °/s), is ignored.
   const Scalar large[3] = {12.0f, -30.0f, 0.0f};
   tracker.setGyrBias(large);
   tracker.gyrBias(out);
   for (int i = 0; i < 3; ++i) EXPECT_EQ(out[i], large[i]);
-  const Scalar limit = tracker.settings().gyrSaturationDps;
+  const Scalar limit = tracker.settings().biasCalibrationLimitDps;
   const Scalar bad[][3] = {{std::numeric_limits<Scalar>::quiet_NaN(), 1.0f, 1.0f},
                            {1.0f, std::numeric_limits<Scalar>::infinity(), 1.0f},
                            {1.0f, 1.0f, -1.01f * limit},
@@ -1001,6 +1001,35 @@ TEST(HeadTracker, ACalibratedBoardWithALargeZeroRateOffsetRestsAndLearnsAroundIt
   for (int i = 0; i < 2000; ++i) board.step(tracker, turn);
   board.rest(tracker, 20.0);
   EXPECT_NEAR(headingDifferenceDeg(tracker, board.truth), 0.0, 0.5);
+}
+
+// A calibration just measured at rest counts as a rest: a steady turn right after it (4 °/s
+// about the vertical, well inside the box of ±5 °/s about the calibration) is no rest, and the
+// heading follows it. The same value given as a stored calibration (setGyrBias: it may be stale,
+// so the next rest is not checked against it) lets the turn be taken for the first rest.
+TEST(HeadTracker, ASteadyTurnRightAfterACalibrationAtRestIsNotLearntAsBias) {
+  for (const bool measuredAtRest : {true, false}) {
+    HeadTrackerSettings s;
+    HeadTracker tracker(s);
+    Board board(1000.0, 81);
+    board.gyrNoiseDps = 0.1;
+    board.biasDps[1] = 3.0;
+    const Scalar calibration[3] = {0.0f, 3.0f, 0.0f};
+    if (measuredAtRest) tracker.setGyrBiasMeasuredAtRest(calibration);
+    else tracker.setGyrBias(calibration);
+    const double turn[3] = {0.0, 4.0, 0.0};
+    for (int i = 0; i < 30000; ++i) board.step(tracker, turn);  // 120°
+    board.rest(tracker, 10.0);
+    const double lostDeg = std::fabs(headingDifferenceDeg(tracker, board.truth));
+    Scalar b[3];
+    tracker.gyrBias(b);
+    if (measuredAtRest) {
+      EXPECT_LT(lostDeg, 1.0);
+      EXPECT_NEAR(b[1], 3.0, 0.03);
+    } else {
+      EXPECT_GT(lostDeg, 20.0) << "the turn was taken for the first rest";
+    }
+  }
 }
 
 TEST(HeadTracker, WithoutACalibrationARateBeyondTheClipIsNotTakenForABias) {

@@ -44,7 +44,8 @@ const SettingField kFields[] = {
     {"rest_bias_drift_dps_per_s", "deg/s/s", "rest: that tolerance grows by this per second since the last rest", &HeadTrackerSettings::restBiasDriftDpsPerS, 0.0, 1000.0},
     {"tau_bias_rest_s", "s", "bias: memory of the running mean at rest", &HeadTrackerSettings::tauBiasRestS, 0.001, 100000.0},
     {"tau_bias_motion_s", "s", "bias: time constant in motion (0: no estimation in motion)", &HeadTrackerSettings::tauBiasMotionS, 0.0, 1e6},
-    {"bias_clip_dps", "deg/s", "bias: largest accepted bias per axis", &HeadTrackerSettings::biasClipDps, 0.0, 1000.0},
+    {"bias_clip_dps", "deg/s", "bias: largest bias learnt per axis beyond 0 or the calibration", &HeadTrackerSettings::biasClipDps, 0.0, 1000.0},
+    {"bias_calibration_limit_dps", "deg/s", "bias: largest calibration taken (calibration_samples), per axis", &HeadTrackerSettings::biasCalibrationLimitDps, 0.0, 100000.0},
     {"tau_sensitivity_s", "s", "gyro scale: time constant of the common scale error estimation in motion (0: off)", &HeadTrackerSettings::tauSensitivityS, 0.0, 1e6},
     {"sensitivity_min_rate_dps", "deg/s", "gyro scale: below this excitation the learning step shrinks, below half of it none", &HeadTrackerSettings::sensitivityMinRateDps, 0.0, 10000.0},
     {"sensitivity_scale_clip", "1", "gyro scale: largest scale error, learnt or set (fraction)", &HeadTrackerSettings::sensitivityScaleClip, 0.0, 1.0},
@@ -114,7 +115,7 @@ class RecommendedFilter : public Filter {
     }
     if (calibrationSamples_ == 0 || recording.samples.empty()) return;
     // Like the board's calibration at rest before tracking (VrduinoApp gives HeadTracker its gyro bias).
-    tracker_.setGyrBias(restCalibration(recording, calibrationSamples_).gyrBias);
+    tracker_.setGyrBiasMeasuredAtRest(restCalibration(recording, calibrationSamples_).gyrBias);
   }
 
   void update(const vrrec::RecordingSample& s, Scalar deltaT) override {
@@ -162,7 +163,7 @@ FilterInfo makeInfo(bool nineD) {
                                         f.minValue, f.maxValue});
   }
   info.options.push_back(FilterOption{"calibration_samples", "samples",
-                                      "if > 0: start with the mean gyro of the first N samples as bias (HeadTracker::setGyrBias), "
+                                      "if > 0: start with the mean gyro of the first N samples as bias (HeadTracker::setGyrBiasMeasuredAtRest), "
                                       "as a board calibrated at rest would",
                                       0.0, 0.0, 100000.0});
   if (nineD) {

@@ -12,7 +12,7 @@ GyrBiasEstimator::GyrBiasEstimator(const HeadTrackerSettings& s)
       invMaxWeight_(inverseTimeConstant(s.tauBiasRestS)),
       motionGainDegPerRad_(s.tauBiasMotionS > 0.0f ? vrmath::kDegPerRad / s.tauBiasMotionS : 0.0f),
       clipDps_(s.biasClipDps > 0.0f ? s.biasClipDps : 0.0f),
-      largestDps_(s.gyrSaturationDps),
+      largestDps_(s.biasCalibrationLimitDps),
       toleranceDps_(s.restBiasToleranceDps > 0.0f ? s.restBiasToleranceDps : 0.0f),
       driftDpsPerS_(s.restBiasDriftDpsPerS > 0.0f ? s.restBiasDriftDpsPerS : 0.0f) {}
 
@@ -20,15 +20,15 @@ void GyrBiasEstimator::trackOrientation(const Scalar rows[6], Scalar gain) {
   if (motionGainDegPerRad_ > 0.0f) state_.rows.update(rows, gain);  // else nothing reads them
 }
 
-void GyrBiasEstimator::set(const Scalar biasDps[3]) {
-  // A value beyond what the gyro can read is no bias (and !(≤) also refuses NaN).
+void GyrBiasEstimator::set(const Scalar biasDps[3], bool measuredAtRest) {
+  // !(≤) also refuses NaN.
   for (int i = 0; i < 3; ++i)
     if (!(fabsf(biasDps[i]) <= largestDps_)) return;
   copy3(state_.biasDps, biasDps);
   copy3(state_.calibrationDps, biasDps);
   state_.weightS = 0.0f;
   state_.resting = false;
-  state_.sinceRestS = -1.0f;
+  state_.sinceRestS = measuredAtRest && toleranceDps_ > 0.0f ? 0.0f : -1.0f;
 }
 
 void GyrBiasEstimator::updateAtRest(const Scalar blockMeanDps[3], const Scalar lowPassDps[3], Scalar blockS) {

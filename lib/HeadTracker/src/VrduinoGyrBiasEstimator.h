@@ -5,7 +5,7 @@
 // changing bias is followed); in motion that weight fades with the same time constant, so the
 // next rest counts for more the longer the motion lasted.
 //
-// In motion a bias error Δb makes the integrated orientation R drift away from gravity at the
+// In motion (only with tauBiasMotionS > 0) a bias error Δb makes the integrated orientation R drift away from gravity at the
 // world-frame rate R·Δb, and the tilt corrector rotates it back. Because the corrector works on
 // low-pass-filtered gravity, its correction rate is the low-pass-filtered drift, LP(R·Δb) =
 // LP(R)·Δb for a constant bias: so the estimator keeps the same low-pass filter of the two
@@ -26,13 +26,15 @@ class GyrBiasEstimator {
  public:
   explicit GyrBiasEstimator(const HeadTrackerSettings& settings);
 
-  // Bias to the given value (deg/s), with no rest behind it yet: a calibration at rest. It is
-  // taken as given, however large (the sketch's RestCalibration accepts up to ±50 °/s), and the
-  // box the estimate is learnt in from then on reaches from 0 to it, widened by biasClipDps on
-  // either side (calibration()): a good calibration beyond 5 °/s is refined, a wrong or stale one
-  // replaced at the next rest. A value that is not finite or beyond gyrSaturationDps on some axis
-  // is ignored (nothing changes).
-  void set(const Scalar biasDps[3]);
+  // Bias to the given value (deg/s): a calibration. It is taken as given, however large (up to
+  // biasCalibrationLimitDps), and the box the estimate is learnt in from then on reaches from 0
+  // to it, widened by biasClipDps on either side (calibration()): a good calibration beyond
+  // 5 °/s is refined, and a wrong or stale one replaced at the next rest if the true bias is in
+  // that box. measuredAtRest: it was just measured at rest and counts as one (the rest check,
+  // restToleranceDps(), starts from it); otherwise there is no rest behind it, and the next rest
+  // is not checked against it. A value that is not finite or beyond biasCalibrationLimitDps on
+  // some axis is ignored (nothing changes).
+  void set(const Scalar biasDps[3], bool measuredAtRest);
 
   // A block at rest: blockMeanDps the block's mean gyro, lowPassDps the rest detector's low-pass
   // gyro (used when a rest begins), blockS the block's length.
@@ -55,7 +57,7 @@ class GyrBiasEstimator {
   void waitAtRest(Scalar blockS);
 
   const Scalar* bias() const { return state_.biasDps; }
-  // The bias last given to set() (0 before). Per axis the estimate stays between 0 and it, or
+  // The bias last accepted by set() (0 before). Per axis the estimate stays between 0 and it, or
   // within biasClipDps beyond either, and the rest detector takes the low-pass gyro for a bias
   // only there.
   const Scalar* calibration() const { return state_.calibrationDps; }
@@ -63,7 +65,8 @@ class GyrBiasEstimator {
   // How far (deg/s, per axis) the low-pass gyro may be from bias() for the board to be taken to
   // be at rest: restBiasToleranceDps plus restBiasDriftDpsPerS per second since the estimate was last
   // learnt at rest. Negative while there is no such check: no rest learnt yet (a value given to
-  // set() is not trusted for it: a stored calibration may be stale), or the check switched off.
+  // set() counts only if measured at rest: a stored calibration may be stale), or the check
+  // switched off.
   Scalar restToleranceDps() const {
     return state_.sinceRestS < 0.0f ? -1.0f : toleranceDps_ + driftDpsPerS_ * state_.sinceRestS;
   }
@@ -90,7 +93,7 @@ class GyrBiasEstimator {
   State state_;
   // Coefficients derived from the settings.
   Scalar restTauS_, maxWeightS_, invMaxWeight_, motionGainDegPerRad_, clipDps_;
-  Scalar largestDps_;  // gyrSaturationDps: the largest calibration set() takes
+  Scalar largestDps_;  // biasCalibrationLimitDps: the largest calibration set() takes
   Scalar toleranceDps_, driftDpsPerS_;  // restBiasToleranceDps (0: no check), restBiasDriftDpsPerS
 };
 

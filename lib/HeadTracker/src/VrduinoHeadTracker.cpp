@@ -98,7 +98,9 @@ void HeadTracker::setState(const HeadTrackerState& s) {
   heading_.setState(s.heading);
 }
 
-void HeadTracker::setGyrBias(const Scalar biasDps[3]) { bias_.set(biasDps); }
+void HeadTracker::setGyrBias(const Scalar biasDps[3]) { bias_.set(biasDps, false); }
+
+void HeadTracker::setGyrBiasMeasuredAtRest(const Scalar biasDps[3]) { bias_.set(biasDps, true); }
 
 void HeadTracker::gyrBias(Scalar outDps[3]) const { headtracker::copy3(outDps, bias_.bias()); }
 

@@ -31,8 +31,14 @@ class HeadTracker {
   // in 9D the next steady field sets the heading again); keeps the gyro bias and sensitivity estimates.
   void reset();
 
-  // Sets the gyro bias estimate (deg/s), e.g. from the board's calibration at rest.
+  // Sets the gyro bias estimate (deg/s), e.g. a calibration stored from an earlier session or set
+  // by hand. It is not trusted to judge the next rest by (it may be stale): that rest replaces it.
+  // Ignored if not finite or beyond settings.biasCalibrationLimitDps on some axis.
   void setGyrBias(const Scalar biasDps[3]);
+  // The same for a calibration just measured with the board at rest (the sketch's start-up or 'b'
+  // calibration once accepted): it counts as a rest, so the next rest must be near it
+  // (restBiasToleranceDps, growing from now) and a steady turn right after is not learnt as bias.
+  void setGyrBiasMeasuredAtRest(const Scalar biasDps[3]);
 
   // One sample: angular rate in deg/s (bias may or may not be removed: the filter estimates what
   // is left), specific force in m/s², time since the previous sample in s.

@@ -91,6 +91,10 @@ struct HeadTrackerSettings {
   // calibrated board whose offset is beyond 5 °/s rests and learns like any other, and a wrong
   // or stale calibration is still replaced at the next rest, because the box keeps 0 in it.
   Scalar biasClipDps = 5.0f;
+  // Largest calibration HeadTracker::setGyrBias takes (deg/s per axis; beyond it, or not finite,
+  // it is ignored): the MPU-9250's zero-rate offset reaches ±30 °/s over temperature, and 50 is
+  // the sketch's own limit for a calibration at rest (RestCalibrationSettings::maxGyrBiasDps).
+  Scalar biasCalibrationLimitDps = 50.0f;
 
   // --- gyro sensitivity (common scale error), GyrSensitivityEstimator -----------------------
   // Time constant of the online estimation of the gyro's common scale error in motion (s), at

@@ -135,7 +135,7 @@ void VrduinoApp::setup() {
         w.text(" deg/s, limit +-").fixed(why.limit, 0).text(")");
       }
     } else if (result == CalibrationLoad::Loaded) {
-      applyCalibration(stored);
+      applyCalibration(stored, false);
       w.text("# calibration loaded from EEPROM: gyro bias");
       for (int i = 0; i < 3; ++i) w.space().fixed(stored.gyrBias[i], 3);
       w.text(" deg/s");
@@ -149,7 +149,7 @@ void VrduinoApp::setup() {
   } else {
     CalibrationValues manual;
     for (int i = 0; i < 3; ++i) manual.gyrBias[i] = settings_.gyrBiasSet[i];
-    applyCalibration(manual);
+    applyCalibration(manual, false);
     LineWriter w(line_, sizeof line_);
     w.text("# measureImuBias = false: using gyrBiasSet");
     for (int i = 0; i < 3; ++i) w.space().fixed(manual.gyrBias[i], 3);
@@ -382,9 +382,12 @@ void VrduinoApp::streamLines() {
 // ---------------------------------------------------------------------------------------------
 // Calibration
 
-void VrduinoApp::applyCalibration(const CalibrationValues& values) {
+void VrduinoApp::applyCalibration(const CalibrationValues& values, bool measuredNow) {
   if (!tracker_.setImuBiasVariance(values)) return;  // non-finite: keep what is in use
-  head_.setGyrBias(values.gyrBias);
+  // Measured now, at rest, it is also the head tracker's reference for its next rest; a stored or
+  // hand-set one may be stale and is replaced by that rest.
+  if (measuredNow) head_.setGyrBiasMeasuredAtRest(values.gyrBias);
+  else head_.setGyrBias(values.gyrBias);
 }
 
 void VrduinoApp::resetEstimates() {
@@ -398,7 +401,7 @@ void VrduinoApp::finishCalibration() {
   switch (calibration_.state()) {
     case RestCalibration::Accepted: {
       const CalibrationValues& v = calibration_.values();
-      applyCalibration(v);
+      applyCalibration(v, true);
       const bool stored = saveCalibration(storage_, v, settings_.eepromAddress);
       w.text(stored ? "# calibration done: gyro bias" : "# WARNING: calibration done: gyro bias");
       for (int i = 0; i < 3; ++i) w.space().fixed(v.gyrBias[i], 3);

@@ -105,7 +105,8 @@ class VrduinoApp {
   // The one place a calibration is taken into use: OrientationTracker keeps it (all four values;
   // INFO reports them from there), HeadTracker starts its bias estimate from the gyro bias (the
   // only calibration value it uses).
-  void applyCalibration(const CalibrationValues& values);
+  // measuredNow: just measured at rest (RestCalibration accepted it); else stored or set by hand.
+  void applyCalibration(const CalibrationValues& values, bool measuredNow);
   void resetEstimates();
   void streamLines();
   void streamInfo();
