@@ -2,6 +2,7 @@
 
 #include <math.h>
 
+#include "VrduinoBiasBox.h"
 #include "VrduinoVec3.h"
 
 namespace headtracker {
@@ -78,8 +79,8 @@ void GyrBiasEstimator::updateInMotion(const Scalar correctionWorldRad[3], Scalar
 
 void GyrBiasEstimator::clip() {
   for (int i = 0; i < 3; ++i) {
-    const Scalar c = state_.calibrationDps[i];
-    const Scalar high = (c > 0.0f ? c : 0.0f) + clipDps_, low = (c < 0.0f ? c : 0.0f) - clipDps_;
+    const Scalar high = biasBoxHigh(state_.calibrationDps[i], clipDps_);
+    const Scalar low = biasBoxLow(state_.calibrationDps[i], clipDps_);
     if (state_.biasDps[i] > high) state_.biasDps[i] = high;
     if (state_.biasDps[i] < low) state_.biasDps[i] = low;
   }

@@ -5,8 +5,8 @@
 // changing bias is followed); in motion that weight fades with the same time constant, so the
 // next rest counts for more the longer the motion lasted.
 //
-// In motion (only with tauBiasMotionS > 0) a bias error Δb makes the integrated orientation R drift away from gravity at the
-// world-frame rate R·Δb, and the tilt corrector rotates it back. Because the corrector works on
+// In motion (only with tauBiasMotionS > 0) a bias error Δb makes the integrated orientation R
+// drift away from gravity at the world-frame rate R·Δb, and the tilt corrector rotates it back. Because the corrector works on
 // low-pass-filtered gravity, its correction rate is the low-pass-filtered drift, LP(R·Δb) =
 // LP(R)·Δb for a constant bias: so the estimator keeps the same low-pass filter of the two
 // horizontal rows of R, and moves the estimate along LP(R)ᵀ·(−correction) with time constant
@@ -86,7 +86,7 @@ class GyrBiasEstimator {
   void setState(const State& state) { state_ = state; }
 
  private:
-  // Keeps the estimate in the box of calibration() on every axis.
+  // Keeps the estimate in the box of calibration() on every axis (VrduinoBiasBox.h).
   void clip();
   // The time since the last rest grows by blockS (once there was one).
   void ageSinceRest(Scalar blockS);

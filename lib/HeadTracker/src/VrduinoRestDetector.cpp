@@ -2,6 +2,7 @@
 
 #include <math.h>
 
+#include "VrduinoBiasBox.h"
 #include "VrduinoVec3.h"
 
 namespace headtracker {
@@ -37,9 +38,8 @@ void RestDetector::reset() {
 
 bool RestDetector::plausibleBias(const Scalar gyrDps[3], const Scalar calibrationDps[3]) const {
   for (int i = 0; i < 3; ++i) {
-    const Scalar c = calibrationDps[i];
     const Scalar g = gyrDps[i];
-    if (!(g <= (c > 0.0f ? c : 0.0f) + clipDps_ && g >= (c < 0.0f ? c : 0.0f) - clipDps_)) return false;
+    if (!(g <= biasBoxHigh(calibrationDps[i], clipDps_) && g >= biasBoxLow(calibrationDps[i], clipDps_))) return false;
   }
   return true;
 }

@@ -4,8 +4,8 @@
 // milliseconds, HeadTrackerSettings::slowPeriodS) it compares the block's mean and spread with
 // low-pass-filtered values: the board is still while the RMS deviation of the gyro and of the
 // accelerometer from their low-pass values stays below the thresholds and the low-pass gyro is
-// a plausible bias (between 0 and the calibration, or within biasClipDps beyond either); it is at rest once it has been still for restMinS and
-// the low-pass gyro is near the bias learnt at an earlier rest (if there was one). For the gyro
+// a plausible bias (in the box of VrduinoBiasBox.h); it is at rest once it has been still for
+// restMinS and the low-pass gyro is near the bias learnt at an earlier rest (if there was one). For the gyro
 // bias a second verdict smooths the accelerometer's block means first (restAccSmoothingS) and leaves out their
 // spread: vibration is not rotation.
 #ifndef VRDUINO_HEAD_TRACKER_REST_DETECTOR_H
@@ -34,10 +34,10 @@ class RestDetector {
   }
 
   // Ends the block, which lasted blockS seconds; updates the rest state. The board is still only
-  // while the low-pass gyro is a plausible bias on every axis: between 0 and calibrationDps
-  // (GyrBiasEstimator::calibration), or within biasClipDps beyond either. With toleranceDps ≥ 0 a rest also needs it within that of
-  // biasDps (the bias learnt at an earlier rest, GyrBiasEstimator::restToleranceDps): a slow
-  // steady turn is not a rest.
+  // while the low-pass gyro is a plausible bias on every axis: in the box of calibrationDps
+  // (GyrBiasEstimator::calibration; VrduinoBiasBox.h). With toleranceDps ≥ 0 a rest also needs
+  // it within that of biasDps (the bias learnt at an earlier rest,
+  // GyrBiasEstimator::restToleranceDps): a slow steady turn is not a rest.
   void endBlock(Scalar blockS, const Scalar biasDps[3], Scalar toleranceDps, const Scalar calibrationDps[3]);
 
   // At rest: still, and no linear acceleration at all (the gravity filter may trust the
@@ -75,7 +75,7 @@ class RestDetector {
   void setState(const State& state) { state_ = state; }
 
  private:
-  // Per axis between 0 and calibrationDps, or within clipDps_ beyond either; false for NaN.
+  // In the box of calibrationDps on every axis (VrduinoBiasBox.h); false for NaN.
   bool plausibleBias(const Scalar gyrDps[3], const Scalar calibrationDps[3]) const;
   // Coefficients derived from the settings.
   Scalar minS_, invTau_, invSmoothingTau_, gyrThreshold2_, accThreshold2_, clipDps_;
