@@ -1,6 +1,11 @@
 // The serial port as a pseudo-terminal: the simulator holds the master side; the slave side's name
 // is linked at the path the user gave. A program that opens the link talks to the board; the
 // simulator notices when it closes (POLLHUP on the master) and when a program opens it again.
+// A program that opens it counts as connected only kOpenSettleMs after the open: the opener sets
+// the terminal up first, and node-serialport (the bridge's client) ends that with
+// tcflush(TCIOFLUSH), which throws away whatever the board already wrote. A Teensy's Serial
+// likewise becomes true only once the computer has set the port up; the sketch holds its start-up
+// lines back for up to 2 s until then, so they reach the bridge instead of the flush.
 #include <fcntl.h>
 #include <poll.h>
 #include <stdlib.h>
@@ -15,6 +20,8 @@
 #include "HostPort.h"
 
 namespace {
+
+constexpr int kOpenSettleMs = 100;
 
 class PtyPort : public HostPort {
  public:
@@ -93,10 +100,22 @@ class PtyPort : public HostPort {
     pollfd p{master_, 0, 0};
     poll(&p, 1, 0);
     const bool open = (p.revents & POLLHUP) == 0;
-    if (open && !connected_) setRaw();  // a program opened the terminal
-    // The program closed it: forget what it did not read, so the next one gets only fresh lines.
-    if (!open && connected_) tcflush(master_, TCIOFLUSH);
-    connected_ = open;
+    if (!open) {
+      // The program closed it: forget what it did not read, so the next one gets only fresh lines.
+      if (connected_) tcflush(master_, TCIOFLUSH);
+      connected_ = opening_ = false;
+      return;
+    }
+    if (connected_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (!opening_) {  // a program opened the terminal: let it finish setting it up
+      opening_ = true;
+      openedAt_ = now;
+      setRaw();
+    } else if (now - openedAt_ >= std::chrono::milliseconds(kOpenSettleMs)) {
+      opening_ = false;
+      connected_ = true;
+    }
   }
 
   // Raw mode on the terminal (no echo, no line editing, no CR/LF translation), keeping its speed.
@@ -110,6 +129,8 @@ class PtyPort : public HostPort {
   int master_;
   std::string linkPath_;
   bool connected_ = false;
+  bool opening_ = false;  // opened, and not yet kOpenSettleMs ago (openedAt_)
+  std::chrono::steady_clock::time_point openedAt_;
   uint64_t dropped_ = 0;
 };
 

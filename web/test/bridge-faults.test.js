@@ -273,6 +273,25 @@ test('the virtual board killed under the bridge is restarted; at exit its tempor
   }
 });
 
+test('the virtual board\'s start-up lines reach the bridge (serialport flushes the terminal when it opens it)', { skip: !existsSync(SIM_BIN) && `no ${SIM_BIN}` }, async () => {
+  // The bridge prints the board's lines; the first ones are the banner and the calibration's
+  // instruction, which a board only sends once. They used to be lost: the virtual board wrote them
+  // as soon as the pty was opened, and node-serialport's open ends with tcflush(TCIOFLUSH).
+  const server = await startServer(['--sim', '--sim-bin', SIM_BIN], { quiet: false });
+  try {
+    const deadline = Date.now() + 10000;
+    while (!/# calibration done/.test(server.stdout) && Date.now() < deadline) await sleep(50);
+    const lines = server.stdout.split('\n');
+    const first = lines.findIndex((l) => l.includes('# VRduino toolkit: send ? for the list of commands'));
+    assert.ok(first >= 0, `no banner in:\n${server.stdout.slice(0, 2000)}`);
+    const calibrating = lines.findIndex((l) => l.includes('# calibrating: hold the board still'));
+    const done = lines.findIndex((l) => l.includes('# calibration done'));
+    assert.ok(first < calibrating && calibrating < done, server.stdout.slice(0, 2000));
+  } finally {
+    await server.stop();
+  }
+});
+
 test('a virtual board that keeps dying: restarted a bounded number of times, then the reason and exit 1', async () => {
   // A stand-in that makes its pty link and dies after 0.3 s with two lines (one write): the reason
   // told is the last one.
