@@ -26,6 +26,9 @@ vrduino_eval_test(eval_folder_with_bad_file 1 "-DARGS=--quiet|--filter|gyro|${re
 vrduino_eval_test(eval_unknown_option 2 "-DARGS=--frobnicate|${recordings}/turn_tilted.csv" "-DSTDERR_REGEX=unknown option --frobnicate")
 vrduino_eval_test(eval_bad_spec 2 "-DARGS=--filter|comp:beta=1|${recordings}/turn_tilted.csv" "-DSTDERR_REGEX=has no option 'beta'")
 vrduino_eval_test(eval_no_truth 1 "-DARGS=--quiet|${recordings}/bad_missing_column.csv" "-DSTDERR_REGEX=missing required column")
+# A trial with nothing to score is an error naming it, not a table of '-' left out of the means.
+vrduino_eval_test(eval_nothing_scored 1 "-DARGS=--quiet|${recordings}/turn_tilted.csv|${recordings}/bad_nothing_scored.csv"
+                  "-DSTDERR_REGEX=bad_nothing_scored\\.csv: no sample is scored")
 vrduino_eval_test(eval_plot 0 "-DARGS=--quiet|--filter|gyro,comp|--plot|${CMAKE_CURRENT_BINARY_DIR}/eval_plot_test.html|${recordings}/turn_tilted.csv"
                   "-DSTDOUT_REGEX=summary" "-DFILE_CHECK=${CMAKE_CURRENT_BINARY_DIR}/eval_plot_test.html"
                   "-DFILE_REGEX=<h2>turn_tilted</h2>.*<svg .*inclination error.*<polyline .*stroke=.#d62728.*<polyline .*stroke=.#1f77b4.*angular rate.*</svg>.*</html>"

@@ -78,6 +78,18 @@ vrrec::Recording loadTrial(const std::string& path, double resampleHz) {
   if (!rec.hasTruth) throw vrrec::RecordingError(path, 0, 0, "has no truth columns (truth_w..truth_z): nothing to score");
   if (!rec.hasScored) throw vrrec::RecordingError(path, 0, 0, "has no scored column: nothing to score");
   if (resampleHz > 0.0) rec = resampleRecording(rec, resampleHz);
+  // The metric uses the scored samples with finite truth: without one the trial has no figures, and
+  // leaving it out of the means quietly would report fewer trials than given.
+  bool any = false;
+  for (const vrrec::RecordingSample& s : rec.samples)
+    if (s.scored && std::isfinite(s.truth[0]) && std::isfinite(s.truth[1]) && std::isfinite(s.truth[2]) &&
+        std::isfinite(s.truth[3])) {
+      any = true;
+      break;
+    }
+  if (!any)
+    throw vrrec::RecordingError(path, 0, 0,
+                                "no sample is scored (scored 1 with finite truth_w..truth_z): nothing to score");
   return rec;
 }
 
