@@ -25,6 +25,21 @@ add_test(NAME synth_header_mag COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrd
                                        "-DARGS=--header|${synth_out}.unused.h|--mag"
                                        "-DSTDERR_REGEX=--mag adds columns to the --out recording"
                                        -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
+# Sizes it cannot make: more than an hour at 1 kHz (it is made in memory; a day crashed with
+# bad_alloc), fewer than two samples (it wrote an empty recording and said so with exit 0), and a
+# negative size of a stress.
+add_test(NAME synth_too_long COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-synth> -DEXPECT_RC=2
+                                   "-DARGS=--out|${synth_out}.unused|--duration|86400"
+                                   "-DSTDERR_REGEX=--out: 86400 s at 1000 Hz is 86400000 samples, more than the 3600000"
+                                   -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
+add_test(NAME synth_too_short COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-synth> -DEXPECT_RC=2
+                                    "-DARGS=--out|${synth_out}.unused|--rate|0.5|--duration|1"
+                                    "-DSTDERR_REGEX=--out: 1 s at 0.5 Hz is 0 samples; a recording needs at least 2"
+                                    -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
+add_test(NAME synth_negative_stress COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-synth> -DEXPECT_RC=2
+                                          "-DARGS=--out|${synth_out}.unused|--vibration-mps2|-5"
+                                          "-DSTDERR_REGEX=--vibration-mps2 is a size: it must be >= 0"
+                                          -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
 add_test(NAME synth_write COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-synth> -DEXPECT_RC=0
                                   "-DARGS=--out|${synth_out}|--duration|12|--rate|200"
                                   "-DSTDOUT_REGEX=wrote 2400 samples \\(12\\.000 s at 200 Hz\\)"

@@ -29,7 +29,9 @@ const char* const kUsage =
     "  --header FILE.h    write the sketch's built-in recording (lib/SimulatedImu/src/\n"
     "                     VrduinoBuiltinRecording.h): raw words without white noise, at most 40 KB.\n"
     "  --duration S       seconds to generate (default: one pass of the script, 60 s for\n"
-    "                     'full', 25 s for 'short'); the motion loops for longer durations\n"
+    "                     'full', 25 s for 'short'); the motion loops for longer durations.\n"
+    "                     A recording has 2 to 3.6e6 samples (an hour at 1 kHz; it is made in\n"
+    "                     memory, about 1 GB at most)\n"
     "  --rate HZ          sample rate (default 1000 for --out, 100 for --header)\n"
     "  --seed N           sensor-model seed (default 1)\n"
     "  --script NAME      'full' (default for --out) or 'short' (default for --header)\n"
@@ -131,6 +133,8 @@ int main(int argc, char** argv) {
       if (!value(v)) return usageError(arg + " needs a value");
       double x = 0;
       if (!parseDouble(v, x) || std::fabs(x) > 1000.0) return usageError(arg + " must be a number (|x| <= 1000)");
+      if ((arg == "--gyro-bias-walk" || arg == "--vibration-mps2" || arg == "--wobble-deg") && x < 0)
+        return usageError(arg + " is a size: it must be >= 0");
       if (arg == "--gyro-bias-walk") biasWalk = x;
       if (arg == "--gyro-bias-ramp") biasRamp = x;
       if (arg == "--gyro-scale-error") {
@@ -153,8 +157,6 @@ int main(int argc, char** argv) {
   if (outPath.empty() && headerPath.empty()) return usageError("nothing to do: give --out and/or --header");
   if (withMag && outPath.empty())
     return usageError("--mag adds columns to the --out recording; the --header recording has no magnetometer");
-  if (duration > 0 && rate > 0 && duration * rate > 5e8)
-    return usageError("--duration times --rate is too many samples (at most 5e8)");
 
   SensorModelSettings sensor = ideal ? SensorModelSettings::ideal() : SensorModelSettings();
   sensor.seed = static_cast<uint32_t>(seed);
@@ -177,6 +179,30 @@ int main(int argc, char** argv) {
     if (!std::isnan(wobble)) m.wobbleDeg = wobble;
     return m;
   };
+
+  // The recording is made in memory (about 290 B per sample with its copy for writing): cap it at
+  // an hour at 1 kHz, about 1 GB, and ask for at least two samples.
+  const double kMaxSamples = 3.6e6;
+  auto checkSize = [&](const char* what, double r, MotionScript defaultScript) -> bool {
+    const double d = duration > 0 ? duration : SyntheticMotion(motionFor(defaultScript)).periodS();
+    const double n = std::floor(d * r + 1e-9);
+    char text[240];
+    if (n > kMaxSamples) {
+      std::snprintf(text, sizeof text,
+                    "%s: %g s at %g Hz is %.0f samples, more than the %.0f (an hour at 1 kHz, about 1 GB of "
+                    "memory) one recording may have; generate shorter ones",
+                    what, d, r, n, kMaxSamples);
+    } else if (n < 2) {
+      std::snprintf(text, sizeof text, "%s: %g s at %g Hz is %.0f samples; a recording needs at least 2", what, d,
+                    r, n);
+    } else {
+      return true;
+    }
+    usageError(text);
+    return false;
+  };
+  if (!outPath.empty() && !checkSize("--out", rate > 0 ? rate : 1000.0, MotionScript::kFull)) return 2;
+  if (!headerPath.empty() && !checkSize("--header", rate > 0 ? rate : 100.0, MotionScript::kShort)) return 2;
 
   if (!outPath.empty()) {
     const SyntheticMotionSettings motion = motionFor(MotionScript::kFull);
