@@ -81,9 +81,10 @@ TEST(AppMagnetometer, GuidedCalibrationIsStoredAndApplied) {
   ASSERT_FALSE(lines.empty());
   EXPECT_EQ(lines[0], "# magcal: turn the board slowly through all orientations, upside down too, for 20 s");
   const std::vector<std::string> progress = matching(lines, "# magcal: ");
-  const std::regex form(R"(# magcal: (\d+\.\d) s left, coverage (\d+) % \((\d+) of 24 directions\))");
+  const std::regex form(
+      R"(# magcal: (\d+\.\d) s left, coverage (\d+) % \((\d+) of 24 directions(; no centre yet: turn it further, upside down too)?\))");
   double lastLeft = 21.0;
-  int lastBins = -1, progressLines = 0;
+  int lastBins = -1, progressLines = 0, withoutCentre = 0;
   for (const std::string& l : progress) {
     std::smatch m;
     if (!std::regex_match(l, m, form)) continue;
@@ -93,8 +94,16 @@ TEST(AppMagnetometer, GuidedCalibrationIsStoredAndApplied) {
     lastLeft = left;
     lastBins = std::stoi(m[3]);
     EXPECT_EQ(std::stoi(m[2]), std::lround(100.0 * lastBins / 24.0)) << l;
+    if (m[4].matched) {
+      // Until the readings have a centre nothing is counted, and the line says why.
+      ++withoutCentre;
+      EXPECT_EQ(lastBins, 0) << l;
+      EXPECT_EQ(withoutCentre, progressLines) << "only at the start: " << l;
+    }
   }
   EXPECT_EQ(progressLines, 39) << "one line every 0.5 s of the 20 s";
+  EXPECT_GT(withoutCentre, 0) << "the first 0.5 s have no centre";
+  EXPECT_LT(withoutCentre, 20) << "a board turned through all orientations has one within 10 s";
   EXPECT_EQ(lastBins, 24);
   const std::vector<std::string> result = matching(lines, "# magcal: accepted, field ");
   ASSERT_EQ(result.size(), 1u) << (progress.empty() ? "" : progress.back());

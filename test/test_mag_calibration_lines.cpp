@@ -49,15 +49,17 @@ MagCalibrator finished(bool planar) {
 
 TEST(MagCalibrationLines, AreTheSharedExamples) {
   const std::map<std::string, std::string> g = golden();
-  ASSERT_EQ(g.size(), 8u) << "test/data/magcal-lines.txt not read";
+  ASSERT_EQ(g.size(), 9u) << "test/data/magcal-lines.txt not read";
   char buf[protocol::kMaxLineChars];
   ASSERT_GT(magcal::formatStart(buf, sizeof buf, 20.0f), 0u);
   EXPECT_EQ(buf, g.at("START"));
-  ASSERT_GT(magcal::formatProgress(buf, sizeof buf, 19.5f, 0, 24), 0u);
+  ASSERT_GT(magcal::formatProgress(buf, sizeof buf, 19.5f, 0, 24, true), 0u);
   EXPECT_EQ(buf, g.at("PROGRESS 19.5 0"));
-  ASSERT_GT(magcal::formatProgress(buf, sizeof buf, 10.0f, 11, 24), 0u);
+  ASSERT_GT(magcal::formatProgress(buf, sizeof buf, 18.0f, 0, 24, false), 0u);
+  EXPECT_EQ(buf, g.at("PROGRESS 18.0 0 NO_CENTRE"));
+  ASSERT_GT(magcal::formatProgress(buf, sizeof buf, 10.0f, 11, 24, true), 0u);
   EXPECT_EQ(buf, g.at("PROGRESS 10.0 11"));
-  ASSERT_GT(magcal::formatProgress(buf, sizeof buf, 0.5f, 24, 24), 0u);
+  ASSERT_GT(magcal::formatProgress(buf, sizeof buf, 0.5f, 24, 24, true), 0u);
   EXPECT_EQ(buf, g.at("PROGRESS 0.5 24"));
   const MagCalibrator none = finished(false);
   ASSERT_EQ(none.verdict().fault, MagCalibrationCheck::NoSamples);
@@ -87,7 +89,7 @@ TEST(MagCalibrationLines, AreTheSharedExamples) {
 
 TEST(MagCalibrationLines, AbsurdNumbersStayShortAndEveryFaultHasItsWords) {
   char buf[protocol::kMaxLineChars];
-  ASSERT_GT(magcal::formatProgress(buf, sizeof buf, 3e38f, 24, 24), 0u);
+  ASSERT_GT(magcal::formatProgress(buf, sizeof buf, 3e38f, 24, 24, false), 0u);
   EXPECT_NE(std::string(buf).find(">1000000 s left"), std::string::npos) << buf;
   MagCalibrationCheck why;
   for (int f = MagCalibrationCheck::Plausible; f <= MagCalibrationCheck::Residual; ++f) {

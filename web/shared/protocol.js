@@ -172,7 +172,8 @@ function parseMagInfo(tokens, line) {
 /**
  * The magnetometer calibration's messages (command `m`, docs/protocol.md "Magnetometer
  * calibration"), given the text after `# `: `{phase: 'start', seconds}`, `{phase: 'progress',
- * secondsLeft, coverage (0..1), bins, totalBins}`, `{phase: 'accepted', stored, detail}`,
+ * secondsLeft, coverage (0..1), bins, totalBins, hint}` (hint: the board's advice while no
+ * direction can be counted yet, or null), `{phase: 'accepted', stored, detail}`,
  * `{phase: 'refused', detail}` or, when the calibration in use no longer fits the board,
  * `{phase: 'misfit', detail}` (detail from the opening parenthesis on); null for any other message.
  */
@@ -180,12 +181,12 @@ export function parseMagCalibration(text) {
   if (typeof text !== 'string') return null;
   let m = /^magcal: turn the board .* for (\d+) s$/.exec(text);
   if (m) return { phase: 'start', seconds: Number(m[1]) };
-  m = /^magcal: (\d+(?:\.\d+)?) s left, coverage (\d+) % \((\d+) of (\d+) directions\)$/.exec(text);
+  m = /^magcal: (\d+(?:\.\d+)?) s left, coverage (\d+) % \((\d+) of (\d+) directions(?:; ([^)]+))?\)$/.exec(text);
   if (m) {
     const bins = Number(m[3]);
     const totalBins = Number(m[4]);
     if (totalBins === 0 || bins > totalBins) return null;
-    return { phase: 'progress', secondsLeft: Number(m[1]), coverage: bins / totalBins, bins, totalBins };
+    return { phase: 'progress', secondsLeft: Number(m[1]), coverage: bins / totalBins, bins, totalBins, hint: m[5] ?? null };
   }
   m = /^(WARNING: )?magcal: accepted, (.*)$/.exec(text);
   if (m) return { phase: 'accepted', stored: !m[1], detail: m[2] };

@@ -18,15 +18,16 @@ const examples = Object.fromEntries(readFileSync(path.join(REPO, 'test', 'data',
   .map((l) => [l.slice(0, l.indexOf('|')), l.slice(l.indexOf('|') + 1)]));
 
 test('magcal lines parse to their phases and figures', () => {
-  assert.equal(Object.keys(examples).length, 8);
+  assert.equal(Object.keys(examples).length, 9);
   const start = parseLine(examples.START);
   assert.equal(start.kind, 'MESSAGE');
   assert.deepEqual(start.magcal, { phase: 'start', seconds: 20 });
   for (const [kind, line] of Object.entries(examples)) {
     if (!kind.startsWith('PROGRESS')) continue;
-    const [, left, bins] = kind.split(' ');
+    const [, left, bins, noCentre] = kind.split(' ');
     const m = parseLine(line).magcal;
     assert.equal(m.phase, 'progress', line);
+    assert.equal(m.hint, noCentre ? 'no centre yet: turn it further, upside down too' : null, line);
     assert.equal(m.secondsLeft, Number(left));
     assert.equal(m.bins, Number(bins));
     assert.equal(m.totalBins, 24);

@@ -48,6 +48,9 @@ class MagCalibrator {
 
   Scalar secondsLeft() const;
   int binsSeen() const { return coverage_.binsSeen(); }
+  // Whether the readings so far have a centre (the best sphere through them) that their directions
+  // are counted about; until then binsSeen() is 0 however the board was turned.
+  bool centreKnown() const { return coverage_.hasCentre(); }
   Scalar coverage() const { return coverage_.coverage(); }
   uint32_t magSamples() const { return fit_.count(); }
 

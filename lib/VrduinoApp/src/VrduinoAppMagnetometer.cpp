@@ -33,7 +33,7 @@ void VrduinoApp::magnetometerSample(const ImuSample& raw, uint32_t t) {
     switch (magSession_.add(raw, t)) {
       case MagCalibrator::Progress:
         send(magcal::formatProgress(line_, sizeof line_, magSession_.secondsLeft(), magSession_.binsSeen(),
-                                    kDirectionBins));
+                                    kDirectionBins, magSession_.centreKnown()));
         break;
       case MagCalibrator::Finished: finishMagCalibration(raw); break;
       case MagCalibrator::NoEvent: break;

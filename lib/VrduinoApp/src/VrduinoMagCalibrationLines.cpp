@@ -63,14 +63,17 @@ size_t formatStart(char* buf, size_t cap, Scalar durationS) {
   return w.finishLine();
 }
 
-size_t formatProgress(char* buf, size_t cap, Scalar secondsLeft, int binsSeen, int bins) {
+size_t formatProgress(char* buf, size_t cap, Scalar secondsLeft, int binsSeen, int bins, bool centreKnown) {
   LineWriter w(buf, cap);
   w.text("# magcal: ");
   number(w, secondsLeft, 1);
   w.text(" s left, coverage ");
   percent(w, bins > 0 ? static_cast<Scalar>(binsSeen) / static_cast<Scalar>(bins) : 0.0f, 0);
   w.text(" (").unsignedInt(static_cast<uint32_t>(binsSeen)).text(" of ").unsignedInt(static_cast<uint32_t>(bins));
-  w.text(" directions)");
+  w.text(" directions");
+  // Without a centre nothing is counted: 0 % then says "turn it further", not "no direction seen".
+  if (!centreKnown) w.text("; no centre yet: turn it further, upside down too");
+  w.text(")");
   return w.finishLine();
 }
 

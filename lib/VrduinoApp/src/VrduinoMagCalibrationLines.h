@@ -21,7 +21,9 @@
 namespace magcal {
 
 size_t formatStart(char* buf, size_t cap, Scalar durationS);
-size_t formatProgress(char* buf, size_t cap, Scalar secondsLeft, int binsSeen, int bins);
+// centreKnown false (no direction counted yet, MagCalibrator::centreKnown) adds the hint
+// "; no centre yet: turn it further, upside down too" inside the parenthesis.
+size_t formatProgress(char* buf, size_t cap, Scalar secondsLeft, int binsSeen, int bins, bool centreKnown);
 // The end of a session: accepted (stored: whether the EEPROM write succeeded) or refused.
 size_t formatResult(char* buf, size_t cap, const MagCalibrator& session, bool stored);
 // Start-up: the record found in EEPROM, or why there is none.

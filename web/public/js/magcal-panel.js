@@ -31,7 +31,8 @@ export class MagCalPanel {
       case 'progress': {
         const done = this.totalSeconds > 0 ? 1 - magcal.secondsLeft / this.totalSeconds : 0;
         this.text.textContent = `Magnetometer calibration: ${magcal.secondsLeft.toFixed(1)} s left, `
-          + `coverage ${Math.round(100 * magcal.coverage)} % (${magcal.bins} of ${magcal.totalBins} directions)`;
+          + `coverage ${Math.round(100 * magcal.coverage)} % (${magcal.bins} of ${magcal.totalBins} directions`
+          + `${magcal.hint ? `; ${magcal.hint}` : ''})`;
         this.setBars(done, magcal.coverage);
         break;
       }
