@@ -95,5 +95,7 @@ set_tests_properties(vrduino_sim_help_not_flat PROPERTIES FAIL_REGULAR_EXPRESSIO
 add_test(NAME vrduino_sim_flat_bad_option COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-sim-flat> -DEXPECT_RC=2
                                           "-DARGS=--bogus" "-DSTDERR_REGEX=^vrduino-sim-flat: unknown option '--bogus'"
                                           -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
-add_test(NAME vrduino_sim_missing_replay COMMAND vrduino-sim --replay ${CMAKE_CURRENT_BINARY_DIR}/no-such-file.csv)
-set_tests_properties(vrduino_sim_missing_replay PROPERTIES PASS_REGULAR_EXPRESSION "no-such-file.csv")
+add_test(NAME vrduino_sim_missing_replay COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-sim> -DEXPECT_RC=1
+                                           "-DARGS=--replay|${CMAKE_CURRENT_BINARY_DIR}/no-such-file.csv"
+                                           "-DSTDERR_REGEX=no-such-file.csv: cannot open the file"
+                                           -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)

@@ -118,7 +118,9 @@ Board:
   --quiet            no status messages on stderr.
   --help             this text.
 
-Exit status: 0 after --duration or on SIGINT/SIGTERM, 1 on a runtime failure, 2 on bad options.
+Exit status: 0 after --duration or on SIGINT/SIGTERM; 1 when a file cannot be used (a --replay
+recording that cannot be read or is malformed, the --eeprom file, the --pty path) or on a runtime
+failure; 2 on bad options.
 )";
 }
 

@@ -166,7 +166,7 @@ int main(int argc, char** argv) {
     bool hasMag = false;
     if (!loadReplay(options.replayPath, samples, hasMag, error)) {
       std::fprintf(stderr, "%s: %s\n", simToolName(), error.c_str());
-      return 2;
+      return 1;  // a file that cannot be used, as in vrduino-eval and vrduino-replay
     }
     status("replaying " + options.replayPath + " (" + std::to_string(samples.size()) + " samples, looped)");
     const double unchangedS = longestUnchangedRunS(samples);
@@ -199,7 +199,7 @@ int main(int argc, char** argv) {
 
   if (!options.eepromPath.empty() && !hostarduino::openEepromFile(options.eepromPath, &error)) {
     std::fprintf(stderr, "%s: %s\n", simToolName(), error.c_str());
-    return 2;
+    return 1;
   }
 
   std::unique_ptr<HostPort> port;
