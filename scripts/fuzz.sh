@@ -30,7 +30,7 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --seconds) whole --seconds seconds "${2-}"; seconds=$((10#$2)); shift ;;
     --minutes) whole --minutes minutes "${2-}"; seconds=$((10#$2 * 60)); shift ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     fuzz_protocol|fuzz_recording|fuzz_calibration|fuzz_trackers) targets+=("$1") ;;
     *) echo "fuzz: unknown option or target '$1' (see scripts/fuzz.sh --help)" >&2; exit 2 ;;
   esac

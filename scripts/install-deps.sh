@@ -11,7 +11,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 want=${1:-all}
-case "$want" in host|firmware|web|fuzz|run|all) ;; -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+case "$want" in host|firmware|web|fuzz|run|all) ;; -h|--help) sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
   *) echo "install-deps: unknown part '$want' (host, firmware, web, fuzz, run or all)" >&2; exit 2 ;; esac
 
 host_pkgs="cmake g++ make libgtest-dev libgmock-dev libbenchmark-dev libeigen3-dev libglm-dev"

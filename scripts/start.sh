@@ -13,9 +13,14 @@ choice=auto
 pass=()
 for arg in "$@"; do
   case "$arg" in
-    --sim) choice=sim ;;
-    --board) choice=board ;;
-    -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
+    --sim|--board)
+      want=${arg#--}
+      if [ "$choice" != auto ] && [ "$choice" != "$want" ]; then
+        echo "start: --sim and --board exclude each other (see --help)" >&2
+        exit 2
+      fi
+      choice=$want ;;
+    -h|--help) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) pass+=("$arg") ;;
   esac
 done
@@ -23,9 +28,12 @@ done
 echo "start: checking dependencies"
 scripts/install-deps.sh run
 
-echo "start: building the virtual board"
+echo "start: building the virtual board (the first time takes a few minutes; its progress below)"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build build --target vrduino-sim -j"$(nproc 2>/dev/null || echo 2)" >/dev/null
+# Only cmake's progress lines ("[ 42%] Building ..."); errors still reach the terminal on stderr,
+# and a failed build stops here (pipefail).
+cmake --build build --target vrduino-sim -j"$(nproc 2>/dev/null || echo 2)" \
+  | { grep --line-buffered -E '^\[ *[0-9]+%\]' || true; }
 
 case "$choice" in
   auto) exec node web/server.js --auto ${pass[@]+"${pass[@]}"} ;;   # the board if one is plugged in

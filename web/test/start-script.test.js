@@ -50,6 +50,7 @@ test('scripts/start.sh serves the pages and streams the virtual board until stop
     assert.match(log, /no Teensy \(USB 16c0:0483\) plugged in: starting the virtual board/);
     assert.match(log, /start: checking dependencies/);
     assert.match(log, /start: building the virtual board/);
+    assert.match(log, /\[100%\] Built target vrduino-sim/, 'the build shows its progress');
 
     for (const page of ['/', '/visualizer.html', '/render.html']) {
       const r = await fetch(base + page);
@@ -80,4 +81,16 @@ test('scripts/start.sh serves the pages and streams the virtual board until stop
   } finally {
     if (child.exitCode === null && child.signalCode === null) child.kill('SIGKILL');
   }
+});
+
+test('scripts/start.sh --sim --board: told they exclude each other, exit 2, nothing started', async () => {
+  const child = spawn('bash', ['scripts/start.sh', '--sim', '--board'], { cwd: REPO, stdio: ['ignore', 'pipe', 'pipe'] });
+  let out = '';
+  let err = '';
+  child.stdout.on('data', (d) => { out += d; });
+  child.stderr.on('data', (d) => { err += d; });
+  const code = await new Promise((resolve) => child.on('exit', resolve));
+  assert.equal(code, 2);
+  assert.match(err, /--sim and --board exclude each other/);
+  assert.doesNotMatch(out, /checking dependencies/);
 });
