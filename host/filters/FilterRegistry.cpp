@@ -33,10 +33,16 @@ OptionValues resolveOptions(const FilterInfo& filter, const OptionValues& given)
   for (const FilterOption& o : filter.options) {
     const auto it = given.find(o.name);
     const double v = it == given.end() ? o.defaultValue : it->second;
+    const std::string unit = o.unit == "1" ? "" : " " + o.unit;  // "1": a plain number
     if (!std::isfinite(v) || v < o.minValue || v > o.maxValue) {
       std::ostringstream m;
-      m << "--" << o.name << " " << v << " is outside the range of filter " << filter.name << ": [" << o.minValue
-        << ", " << o.maxValue << "] " << o.unit;
+      m << "--" << o.name << " " << v << " is outside the range of filter " << filter.name << ": " << o.minValue
+        << " to " << o.maxValue << unit;
+      throw std::invalid_argument(m.str());
+    }
+    if (o.unit == "samples" && v != std::floor(v)) {
+      std::ostringstream m;
+      m << "--" << o.name << " " << v << " is not a whole number of samples";
       throw std::invalid_argument(m.str());
     }
     values[o.name] = v;

@@ -42,6 +42,12 @@ vrduino_tool_test(replay_out_of_range vrduino-replay 2 "-DARGS=--filter|comp|--a
 vrduino_tool_test(replay_option_of_other_filter vrduino-replay 2 "-DARGS=--filter|gyro|--alpha|0.5|${recordings}/turn_tilted.csv"
                   "-DSTDERR_REGEX=not a setting of filter gyro")
 vrduino_tool_test(replay_no_input vrduino-replay 2 "-DARGS=--filter|gyro" "-DSTDERR_REGEX=no recording given")
+vrduino_tool_test(replay_recording_as_filter vrduino-replay 2 "-DARGS=--filter|${recordings}/turn_tilted.csv"
+                  "-DSTDERR_REGEX=unknown filter '[^']*turn_tilted\\.csv'")
+vrduino_tool_test(replay_fractional_samples vrduino-replay 2 "-DARGS=--filter|recommended|--calibration_samples|1.5|${recordings}/turn_tilted.csv"
+                  "-DSTDERR_REGEX=--calibration_samples 1.5 is not a whole number of samples")
+vrduino_tool_test(replay_range_message vrduino-replay 2 "-DARGS=--filter|comp|--alpha|-1|${recordings}/turn_tilted.csv"
+                  "-DSTDERR_REGEX=--alpha -1 is outside the range of filter comp: 0 to 1\n")
 vrduino_tool_test(replay_missing_value vrduino-replay 2 "-DARGS=${recordings}/turn_tilted.csv|--alpha" "-DSTDERR_REGEX=needs a value")
 
 # Broken recordings (NUL byte, 10 MB line, 2 GB sparse file, 1e39, zero truth; a BOM is read):

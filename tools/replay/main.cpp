@@ -51,9 +51,11 @@ int run(int argc, char** argv) {
       input = arg;
     }
   }
-  if (input.empty()) throw UsageError("no recording given");
+  // The filter first: a recording given as its name (--filter FILE.csv) is named as such, not
+  // reported as "no recording".
   const vrfilters::FilterInfo* filter = vrfilters::findFilter(filterName);
   if (filter == nullptr) throw UsageError("unknown filter '" + filterName + "' (see --help)");
+  if (input.empty()) throw UsageError("no recording given");
   for (const std::string& name : givenNames) {
     bool known = false;
     for (const vrfilters::FilterOption& o : filter->options) known = known || o.name == name;
