@@ -95,6 +95,18 @@ set_tests_properties(vrduino_sim_help_not_flat PROPERTIES FAIL_REGULAR_EXPRESSIO
 add_test(NAME vrduino_sim_flat_bad_option COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-sim-flat> -DEXPECT_RC=2
                                           "-DARGS=--bogus" "-DSTDERR_REGEX=^vrduino-sim-flat: unknown option '--bogus'"
                                           -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
+# Options that would be ignored together are refused with a message (exit 2).
+foreach(case "fast_speed|--fast|--speed|3|--fast and --speed exclude each other"
+             "motion_replay|--motion|full|--replay|x.csv|--motion and --replay exclude each other"
+             "magnet_replay|--replay|x.csv|--magnet|5|--magnet, --steel-desk and --mag-ideal shape the synthetic")
+  string(REPLACE "|" ";" parts "${case}")
+  list(POP_FRONT parts name)
+  list(POP_BACK parts message)
+  string(REPLACE ";" "|" args "${parts}")
+  add_test(NAME vrduino_sim_conflict_${name} COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-sim> -DEXPECT_RC=2
+                                                      "-DARGS=${args}" "-DSTDERR_REGEX=${message}"
+                                                      -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
+endforeach()
 add_test(NAME vrduino_sim_missing_replay COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-sim> -DEXPECT_RC=1
                                            "-DARGS=--replay|${CMAKE_CURRENT_BINARY_DIR}/no-such-file.csv"
                                            "-DSTDERR_REGEX=no-such-file.csv: cannot open the file"

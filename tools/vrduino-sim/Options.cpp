@@ -126,6 +126,7 @@ failure; 2 on bad options.
 
 bool parseSimOptions(int argc, char** argv, SimOptions& o, std::string& error) {
   bool havePort = false;
+  bool haveMotion = false, haveSpeed = false, haveMagField = false;  // for the options that exclude others
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&](std::string& out) {
@@ -164,6 +165,7 @@ bool parseSimOptions(int argc, char** argv, SimOptions& o, std::string& error) {
       o.replayPath = v;
     } else if (arg == "--motion") {
       if (!value(v)) return false;
+      haveMotion = true;
       if (v == "full") o.motion = SimOptions::Motion::kFull;
       else if (v == "short") o.motion = SimOptions::Motion::kShort;
       else if (v == "rest") o.motion = SimOptions::Motion::kRest;
@@ -173,6 +175,7 @@ bool parseSimOptions(int argc, char** argv, SimOptions& o, std::string& error) {
       }
     } else if (arg == "--speed") {
       if (!value(v)) return false;
+      haveSpeed = true;
       if (!parseDouble(v, o.speed) || o.speed <= 0.0 || o.speed > 1e6) {
         error = "--speed needs a number > 0 (times real time), not '" + v + "'";
         return false;
@@ -270,6 +273,21 @@ bool parseSimOptions(int argc, char** argv, SimOptions& o, std::string& error) {
       error = "unknown option '" + arg + "'";
       return false;
     }
+    if (arg == "--magnet" || arg == "--steel-desk" || arg == "--mag-ideal") haveMagField = true;
+  }
+  // Options that would be ignored together are refused, not dropped without a word.
+  if (o.fast && haveSpeed) {
+    error = "--fast and --speed exclude each other (--fast: as fast as possible)";
+    return false;
+  }
+  if (!o.replayPath.empty() && haveMotion) {
+    error = "--motion and --replay exclude each other (a replay brings its own motion)";
+    return false;
+  }
+  if (!o.replayPath.empty() && haveMagField) {
+    error = "--magnet, --steel-desk and --mag-ideal shape the synthetic motion's field; a --replay plays its own "
+            "mag_*_uT columns";
+    return false;
   }
   return true;
 }
