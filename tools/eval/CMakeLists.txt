@@ -11,8 +11,7 @@ vrduino_warnings(vrduino-eval)
 
 set(recordings ${CMAKE_SOURCE_DIR}/test/data/recordings)
 function(vrduino_eval_test name rc)
-  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-eval> -DEXPECT_RC=${rc} ${ARGN}
-                                -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
+  vrduino_tool_test(${name} vrduino-eval ${rc} ${ARGN})
 endfunction()
 vrduino_eval_test(eval_help 0 "-DARGS=--help" "-DSTDOUT_REGEX=--plot FILE.html.*--alpha VALUE")
 # The exact recording: gyro integration from a level start scores ~0 inclination.

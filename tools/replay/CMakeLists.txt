@@ -5,10 +5,6 @@ vrduino_warnings(vrduino-replay)
 
 # Command-line tests (no BROAD data needed: small hand-made files in test/data/recordings).
 set(recordings ${CMAKE_SOURCE_DIR}/test/data/recordings)
-function(vrduino_tool_test name tool rc)
-  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:${tool}> -DEXPECT_RC=${rc} ${ARGN}
-                                -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
-endfunction()
 vrduino_tool_test(replay_help vrduino-replay 0 "-DARGS=--help" "-DSTDOUT_REGEX=--alpha VALUE.*gyro")
 vrduino_tool_test(replay_output vrduino-replay 0 "-DARGS=--filter|gyro|${recordings}/turn_tilted.csv"
                   "-DSTDOUT_REGEX=^t_s,w,x,y,z\n0\\.000000(,-?[01]\\.[0-9][0-9][0-9][0-9][0-9][0-9][0-9]).*\n0\\.010000,.*\n2\\.990000(,-?[01]\\.[0-9]+)(,-?[01]\\.[0-9]+)(,-?[01]\\.[0-9]+)(,-?[01]\\.[0-9]+)\n$"

@@ -81,20 +81,14 @@ set_tests_properties(vrduino_sim_help_names PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME vrduino_sim_help_names_no_timeS COMMAND vrduino-sim --help)
 set_tests_properties(vrduino_sim_help_names_no_timeS PROPERTIES FAIL_REGULAR_EXPRESSION "timeS")
 # --duration 0 would run until killed: rejected with a message and status 2.
-add_test(NAME vrduino_sim_duration_zero COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-sim> -DEXPECT_RC=2
-                                        "-DARGS=--fast|--duration|0" "-DSTDERR_REGEX=--duration needs simulated seconds > 0"
-                                        -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
+vrduino_tool_test(vrduino_sim_duration_zero vrduino-sim 2 "-DARGS=--fast|--duration|0" "-DSTDERR_REGEX=--duration needs simulated seconds > 0")
 set_tests_properties(vrduino_sim_duration_zero PROPERTIES TIMEOUT 20)
 # vrduino-sim-flat's help names it and says what differs: FLAT at start-up and the self-tests.
-add_test(NAME vrduino_sim_flat_help COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-sim-flat> -DEXPECT_RC=0
-                                    "-DARGS=--help"
-                                    "-DSTDOUT_REGEX=^Usage: vrduino-sim-flat \\[options\\].*starts in FLAT.*test = true.*--duration S"
-                                    -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
+vrduino_tool_test(vrduino_sim_flat_help vrduino-sim-flat 0 "-DARGS=--help"
+                  "-DSTDOUT_REGEX=^Usage: vrduino-sim-flat \\[options\\].*starts in FLAT.*test = true.*--duration S")
 add_test(NAME vrduino_sim_help_not_flat COMMAND vrduino-sim --help)
 set_tests_properties(vrduino_sim_help_not_flat PROPERTIES FAIL_REGULAR_EXPRESSION "vrduino-sim-flat|starts in FLAT")
-add_test(NAME vrduino_sim_flat_bad_option COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-sim-flat> -DEXPECT_RC=2
-                                          "-DARGS=--bogus" "-DSTDERR_REGEX=^vrduino-sim-flat: unknown option '--bogus'"
-                                          -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
+vrduino_tool_test(vrduino_sim_flat_bad_option vrduino-sim-flat 2 "-DARGS=--bogus" "-DSTDERR_REGEX=^vrduino-sim-flat: unknown option '--bogus'")
 # Options that would be ignored together are refused with a message (exit 2).
 foreach(case "fast_speed|--fast|--speed|3|--fast and --speed exclude each other"
              "motion_replay|--motion|full|--replay|x.csv|--motion and --replay exclude each other"
@@ -103,11 +97,7 @@ foreach(case "fast_speed|--fast|--speed|3|--fast and --speed exclude each other"
   list(POP_FRONT parts name)
   list(POP_BACK parts message)
   string(REPLACE ";" "|" args "${parts}")
-  add_test(NAME vrduino_sim_conflict_${name} COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-sim> -DEXPECT_RC=2
-                                                      "-DARGS=${args}" "-DSTDERR_REGEX=${message}"
-                                                      -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
+  vrduino_tool_test(vrduino_sim_conflict_${name} vrduino-sim 2 "-DARGS=${args}" "-DSTDERR_REGEX=${message}")
 endforeach()
-add_test(NAME vrduino_sim_missing_replay COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:vrduino-sim> -DEXPECT_RC=1
-                                           "-DARGS=--replay|${CMAKE_CURRENT_BINARY_DIR}/no-such-file.csv"
-                                           "-DSTDERR_REGEX=no-such-file.csv: cannot open the file"
-                                           -P ${CMAKE_SOURCE_DIR}/tools/replay/RunTool.cmake)
+vrduino_tool_test(vrduino_sim_missing_replay vrduino-sim 1 "-DARGS=--replay|${CMAKE_CURRENT_BINARY_DIR}/no-such-file.csv"
+                  "-DSTDERR_REGEX=no-such-file.csv: cannot open the file")
