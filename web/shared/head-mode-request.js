@@ -15,6 +15,12 @@
 import { modeOfKind, STREAM_MODES } from './protocol.js';
 
 export const HEAD_MODE_COMMAND = '7';
+// The two pages' waits. With both open they see the board connect at the same moment; the render
+// page (HEAD: prediction) asks first, and the visualizer, which waits 1.5 s longer, then sees the
+// board's `# mode: 7 HEAD` acknowledgement and leaves it alone. With equal waits both asked within
+// the same poll and the board ended in whichever mode came last.
+export const RENDER_WAIT_MS = 2000;
+export const VISUALIZER_WAIT_MS = 3500;
 const ORIENTATION_KINDS = new Set(['HEAD', 'QH', 'QC']);
 const ORIENTATION_MODES = new Set([2, 5, 7]); // THREED, QC, HEAD
 const START_UP_MODE = 0; // vrduino/vrduino.ino: streamMode = INFO
@@ -24,7 +30,7 @@ export class HeadModeRequest {
    * @param waitMs   how long the board must show its start-up mode before the page asks
    * @param command  the mode byte the page asks for (HEAD by default; the visualizer asks for '2', THREED)
    */
-  constructor({ waitMs = 2000, enabled = true, command = HEAD_MODE_COMMAND } = {}) {
+  constructor({ waitMs = RENDER_WAIT_MS, enabled = true, command = HEAD_MODE_COMMAND } = {}) {
     if (!/^[0-7]$/.test(command)) throw new RangeError(`HeadModeRequest: command must be a mode digit 0-7, got ${command}`);
     this.waitMs = waitMs;
     this.enabled = enabled;

@@ -2,7 +2,7 @@
 // and nobody chose a mode; never over a stream the user chose (QC, THREED, FLAT, ...).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { HeadModeRequest } from '../shared/head-mode-request.js';
+import { HeadModeRequest, RENDER_WAIT_MS, VISUALIZER_WAIT_MS } from '../shared/head-mode-request.js';
 import { parseLine } from '../shared/protocol.js';
 
 // Feeds `lines` every 100 ms from `fromMs` to `toMs`, polling like the page; returns the commands sent.
@@ -83,4 +83,30 @@ test('the HUD hint follows the stream: none while an orientation streams, a key 
   r.observe(parseLine('FLAT gyr:1.000 acc:2.000 comp:1.500'));
   assert.match(r.hint(3100), /the board streams mode 1 FLAT, which has no orientation/);
   assert.equal(r.poll(9000, true), null, 'still not switched');
+});
+
+test('render page and visualizer open together: the render page asks first, the visualizer then leaves HEAD alone', () => {
+  // Both see the same lines; the board acknowledges a switch within a few tens of ms (the bridge
+  // and the sketch), here 100 ms after the request: the next tick of run's 100 ms loop.
+  const render = new HeadModeRequest({ waitMs: RENDER_WAIT_MS });
+  const visualizer = new HeadModeRequest({ waitMs: VISUALIZER_WAIT_MS, command: '2' });
+  const sent = [];
+  let ack = null;
+  for (let t = 0; t <= 10000; t += 100) {
+    const lines = ['nReads/sec: 998'];
+    if (ack !== null) lines.push(ack);
+    for (const page of [render, visualizer]) {
+      for (const l of lines) page.observe(parseLine(l));
+      const c = page.poll(t, true);
+      if (c !== null) {
+        sent.push([t, c]);
+        ack = `# mode: ${c} ${c === '7' ? 'HEAD' : 'THREED'}`;
+      }
+    }
+  }
+  assert.deepEqual(sent, [[RENDER_WAIT_MS, '7']], 'one request, HEAD');
+  assert.ok(VISUALIZER_WAIT_MS - RENDER_WAIT_MS >= 1000, 'a second for the acknowledgement to arrive');
+  // Alone, the visualizer still asks for THREED.
+  const alone = new HeadModeRequest({ waitMs: VISUALIZER_WAIT_MS, command: '2' });
+  assert.deepEqual(run(alone, ['nReads/sec: 998'], 0, 6000), [[VISUALIZER_WAIT_MS, '2']]);
 });

@@ -7,7 +7,7 @@ import * as THREE from 'three';
 import { BridgeConnection } from './connection.js';
 import { createTwin, setTwinQuaternion, setTwinEuler } from './twin.js';
 import { FlatPlot } from './flat-plot.js';
-import { HeadModeRequest } from '/shared/head-mode-request.js';
+import { HeadModeRequest, VISUALIZER_WAIT_MS } from '/shared/head-mode-request.js';
 import { MagCalPanel } from './magcal-panel.js';
 
 const params = new URLSearchParams(location.search);
@@ -58,7 +58,7 @@ const magcalPanel = new MagCalPanel(document.getElementById('magcal'));
 // (the render page's rule, web/shared/head-mode-request.js).
 const modeParam = params.get('mode');
 const explicitMode = modeParam !== null && /^[0-7]$/.test(modeParam) ? modeParam : null;
-const modeRequest = new HeadModeRequest({ enabled: modeParam === null, command: '2' });
+const modeRequest = new HeadModeRequest({ enabled: modeParam === null, command: '2', waitMs: VISUALIZER_WAIT_MS });
 
 const connection = new BridgeConnection({
   onOpen: () => {
