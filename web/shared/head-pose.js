@@ -111,10 +111,26 @@ export class HeadPose {
     return this.predict && Boolean(this.sample && this.sample.rate);
   }
 
-  /** Seconds to extrapolate the latest sample to reach local time nowMs (0 without prediction). */
+  /**
+   * True when no line has come for HOLD_NOTICE_MS before local time nowMs: the view holds the last
+   * sample as measured (an unknown time, Infinity, is not taken for one).
+   */
+  holding(nowMs) {
+    return Boolean(this.sample) && Number.isFinite(nowMs) && nowMs - this.sample.arrivalMs > HOLD_NOTICE_MS;
+  }
+
+  /** predicting(), and the sample still current at local time nowMs (not held). */
+  predictingAt(nowMs) {
+    return this.predicting() && !this.holding(nowMs);
+  }
+
+  /**
+   * Seconds to extrapolate the latest sample to reach local time nowMs (0 without prediction, and
+   * while holding: a board that stopped is shown where it was measured, not pushed on by its rate).
+   */
   horizonS(nowMs) {
     const s = this.sample;
-    if (!this.predicting()) return 0;
+    if (!this.predictingAt(nowMs)) return 0;
     const sampleLocalMs = s.boardUs !== null ? this.clock.toLocalMs(s.boardUs) : s.arrivalMs;
     const ageMs = Math.max(0, nowMs - sampleLocalMs) + this.extraHorizonMs;
     return Math.min(ageMs, this.maxHorizonMs) / 1000;
@@ -136,9 +152,8 @@ export class HeadPose {
     if (!s) return `following ${this.source} (no orientation received yet)`;
     const what = s.line === 'HEAD' ? `${s.filter} of HEAD lines` : `${s.line} lines`;
     const instead = s.filter !== this.source ? ` (${this.source} chosen but not streamed)` : '';
-    const ageS = (nowMs - s.arrivalMs) / 1000;
-    if (Number.isFinite(ageS) && ageS * 1000 > HOLD_NOTICE_MS) {
-      return `holding the last of the ${what}${instead}: none for ${ageS.toFixed(1)} s`;
+    if (this.holding(nowMs)) {
+      return `holding the last of the ${what}${instead} as measured: none for ${((nowMs - s.arrivalMs) / 1000).toFixed(1)} s`;
     }
     let prediction;
     if (!s.rate) prediction = `prediction off: ${s.line} lines carry no time or rate (HEAD lines, mode 7, do)`;

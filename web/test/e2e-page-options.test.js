@@ -100,6 +100,26 @@ test('?mode=none and an unknown ?mode= send no mode to a board in its start-up m
   await visualizer.close();
 });
 
+test('URL values a page cannot use are said on the page (render HUD, visualizer status), not dropped', async () => {
+  const render = await browser.newPage();
+  await render.goto(`${server.base}/render.html?mode=none&horizon=-50&neck=true`);
+  await until(render, () => window.vrduinoRender?.connection.board === 'connected', null, 'render page connected');
+  const got = await render.evaluate(() => ({
+    hud: document.getElementById('hud').textContent,
+    extra: window.vrduinoRender.pose.extraHorizonMs,
+    neck: window.vrduinoRender.settings.neck,
+  }));
+  assert.equal(got.extra, 0, 'a negative horizon is clamped to 0');
+  assert.equal(got.neck, false);
+  assert.match(got.hud, /\n\?horizon=-50 is outside 0 to 100 ms; using 0 ms/);
+  assert.match(got.hud, /\n\?neck=true: use 1 or 0; using 0/);
+  const vis = await browser.newPage();
+  await vis.goto(`${server.base}/visualizer.html?mode=9`);
+  await untilStatus(vis, /unknown \?mode=9 \(use 0-7 or none\); no mode sent/, 'the visualizer says ?mode=9 is unknown');
+  await render.close();
+  await vis.close();
+});
+
 test('render page: ?neck ?lens ?k1 ?k2 ?source ?predict ?horizon ?ui are applied; K1/K2/horizon keys and toolbar buttons', async () => {
   const ack = tap.next((m) => m === '# mode: 2 THREED', 10000, 'THREED');
   tap.send('2');

@@ -35,7 +35,15 @@ test('HEAD lines: the chosen filter, predicted; QC lines: followed without predi
   pose.update(line('HEAD 2000 0.7071 0.0000 0.7071 0.0000 1.0000 0.0000 0.0000 0.0000 0.00 10.00 0.00'), 1600);
   assert.match(pose.describe(1600), /following QH of HEAD lines · prediction off \(p\)/);
   // The board switched to a mode without orientation: the view holds the last sample and says so.
-  assert.match(pose.describe(4100), /holding the last of the QH of HEAD lines: none for 2\.5 s/);
+  assert.match(pose.describe(4100), /holding the last of the QH of HEAD lines as measured: none for 2\.5 s/);
+  // With prediction on, the held sample is shown as measured, not pushed on by its rate (it was
+  // extrapolated to the 100 ms limit, 1° at 10 °/s, for as long as the board stayed silent).
+  pose.predict = true;
+  assert.ok(pose.predictingAt(1700), 'a current sample is predicted');
+  assert.ok(pose.horizonS(1700) > 0);
+  assert.equal(pose.predictingAt(4100), false);
+  assert.equal(pose.horizonS(4100), 0);
+  near(pose.orientationAt(4100), [0.7071068, 0, 0.7071068, 0], 1e-4, 'the held QH as measured');
 });
 
 test('THREED lines: the chosen filter\'s line is followed, the other one ignored', () => {

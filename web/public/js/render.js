@@ -26,18 +26,18 @@ import {
 import { HeadPose, withoutHeading } from '/shared/head-pose.js';
 import { HeadModeRequest } from '/shared/head-mode-request.js';
 import { DEFAULT_MOUNTING, mountingByName, mountingNames } from '/shared/board-mounting.js';
+import { UrlOptions } from '/shared/url-options.js';
 
-const params = new URLSearchParams(location.search);
-const number = (name, fallback) => {
-  const v = Number(params.get(name));
-  return params.has(name) && Number.isFinite(v) ? v : fallback;
-};
+// A URL value the page cannot use is said on the HUD (options.errors), not dropped.
+const options = new UrlOptions(location.search);
+const params = options.params;
+const MAX_HORIZON_MS = 100; // HeadPose's limit, also where the = key stops
 
 const settings = {
-  neck: params.get('neck') === '1',
-  lens: params.get('lens') === '1',
-  k1: number('k1', P.distortionK1),
-  k2: number('k2', P.distortionK2),
+  neck: options.flag('neck', false),
+  lens: options.flag('lens', false),
+  k1: options.number('k1', P.distortionK1),
+  k2: options.number('k2', P.distortionK2),
   frozen: false, // hold the current view (inspect it, take a screenshot) while the board moves on
 };
 const mountName = params.get('mount');
@@ -46,15 +46,16 @@ const mountError = mountName !== null && !mountingByName(mountName)
   ? `unknown ?mount=${mountName} (use ${mountingNames().join(', ')}); using ${DEFAULT_MOUNTING.name}` : null;
 const pose = new HeadPose({
   mounting,
-  source: params.get('source') === 'QC' ? 'QC' : 'QH',
-  predict: params.get('predict') !== '0',
-  extraHorizonMs: number('horizon', 0),
+  source: options.choice('source', ['QH', 'QC'], 'QH'),
+  predict: options.flag('predict', true),
+  extraHorizonMs: options.number('horizon', 0, { min: 0, max: MAX_HORIZON_MS, unit: 'ms' }),
+  maxHorizonMs: MAX_HORIZON_MS,
 });
 
 const scene = createTeapotScene();
 const stereo = new StereoView(document.getElementById('stage'), P, {
-  antialias: params.get('aa') !== '0',
-  preserveDrawingBuffer: params.get('preserve') === '1',
+  antialias: options.flag('aa', true),
+  preserveDrawingBuffer: options.flag('preserve', false),
 });
 const projections = { left: perspectiveFromFrustum(computeEyeFrustum('left', P)), right: perspectiveFromFrustum(computeEyeFrustum('right', P)) };
 
@@ -115,7 +116,7 @@ window.addEventListener('keydown', (e) => {
 });
 for (const id of Object.keys(actions)) document.getElementById(id).addEventListener('click', actions[id]);
 for (const b of document.querySelectorAll('button[data-cmd]')) b.addEventListener('click', () => connection.send(b.dataset.cmd));
-if (params.get('ui') === '0') document.getElementById('toolbar').classList.add('hidden');
+if (!options.flag('ui', true)) document.getElementById('toolbar').classList.add('hidden');
 
 setInterval(() => {
   const command = modeRequest.poll(performance.now(), connection.open && connection.board === 'connected');
@@ -159,12 +160,12 @@ function frame() {
   const horizon = pose.horizonS(now) * 1000;
   const hint = modeRequest.hint(now);
   hud.textContent = `${settings.frozen ? 'FROZEN (f) · ' : ''}${pose.describe(now)}`
-    + (pose.predicting() ? ` ${horizon.toFixed(1)} ms (+${pose.extraHorizonMs} ms extra)` : '')
+    + (pose.predictingAt(now) ? ` ${horizon.toFixed(1)} ms (+${pose.extraHorizonMs} ms extra)` : '')
     + ` · ${connection.rate} lines/s\n`
     + `mount: ${mounting.description}${mountName === null ? ' (?mount=hand for board axes = head axes)' : ''}\n`
     + `neck model ${settings.neck ? 'on' : 'off'}`
     + ` · ${settings.lens ? `lens distortion K1 ${settings.k1.toFixed(2)} K2 ${settings.k2.toFixed(2)}` : 'plain stereo'}`
     + ' · r re-centres the heading'
-    + (hint ? `\n${hint}` : '') + [mountError, modeError].filter(Boolean).map((e) => `\n${e}`).join('');
+    + (hint ? `\n${hint}` : '') + [mountError, modeError, ...options.errors].filter(Boolean).map((e) => `\n${e}`).join('');
 }
 frame();

@@ -8,15 +8,18 @@ import { BridgeConnection } from './connection.js';
 import { createTwin, setTwinQuaternion, setTwinEuler } from './twin.js';
 import { FlatPlot } from './flat-plot.js';
 import { HeadModeRequest, VISUALIZER_WAIT_MS } from '/shared/head-mode-request.js';
+import { UrlOptions } from '/shared/url-options.js';
 import { MagCalPanel } from './magcal-panel.js';
 
-const params = new URLSearchParams(location.search);
+// A URL value the page cannot use is said on the status line (options.errors), not dropped.
+const options = new UrlOptions(location.search);
+const params = options.params;
 const view = document.getElementById('view');
 const statusEl = document.getElementById('status');
 
 // ?preserve=1 keeps the drawing buffer readable (pixel checks in tests); ?aa=0 turns antialiasing off.
 const renderer = new THREE.WebGLRenderer({
-  antialias: params.get('aa') !== '0', preserveDrawingBuffer: params.get('preserve') === '1',
+  antialias: options.flag('aa', true), preserveDrawingBuffer: options.flag('preserve', false),
 });
 renderer.setPixelRatio(devicePixelRatio);
 view.prepend(renderer.domElement);
@@ -58,6 +61,9 @@ const magcalPanel = new MagCalPanel(document.getElementById('magcal'));
 // (the render page's rule, web/shared/head-mode-request.js).
 const modeParam = params.get('mode');
 const explicitMode = modeParam !== null && /^[0-7]$/.test(modeParam) ? modeParam : null;
+if (modeParam !== null && modeParam !== 'none' && explicitMode === null) {
+  options.errors.push(`unknown ?mode=${modeParam} (use 0-7 or none); no mode sent`);
+}
 const modeRequest = new HeadModeRequest({ enabled: modeParam === null, command: '2', waitMs: VISUALIZER_WAIT_MS });
 
 const connection = new BridgeConnection({
@@ -124,7 +130,8 @@ function frame() {
   const command = modeRequest.poll(performance.now(), connection.open && connection.board === 'connected');
   if (command !== null) connection.send(command);
   const hint = modeRequest.hint(performance.now());
-  statusEl.textContent = connection.statusText() + (hint && connection.board === 'connected' ? ` · ${hint}` : '');
+  statusEl.textContent = connection.statusText() + (hint && connection.board === 'connected' ? ` · ${hint}` : '')
+    + options.errors.map((e) => ` · ${e}`).join('');
   statusEl.classList.toggle('offline', !connection.open || connection.board !== 'connected');
   for (const b of document.querySelectorAll('button[data-cmd]')) {
     b.classList.toggle('on', /^\d$/.test(b.dataset.cmd) && Number(b.dataset.cmd) === connection.mode);
