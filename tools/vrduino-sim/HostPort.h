@@ -15,6 +15,10 @@ class HostPort {
   virtual void receive(std::string& in, int64_t timeoutUs) = 0;
   // Whether a program has the port open (what `if (Serial)` reports).
   virtual bool connected() = 0;
+  // True while a program that has just opened the port sets it up: board time stands still until
+  // then (Simulation::pump), so the sketch's wait for the port, counted in board time, does not run
+  // out at --speed or --fast before the port counts as connected.
+  virtual bool settling() { return false; }
   // Sends the board's bytes; they are discarded while no program has the port open. Returns false
   // when the port is gone for good (stdout closed): the simulator then stops.
   virtual bool send(const std::string& bytes) = 0;

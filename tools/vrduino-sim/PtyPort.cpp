@@ -5,7 +5,15 @@
 // the terminal up first, and node-serialport (the bridge's client) ends that with
 // tcflush(TCIOFLUSH), which throws away whatever the board already wrote. A Teensy's Serial
 // likewise becomes true only once the computer has set the port up; the sketch holds its start-up
-// lines back for up to 2 s until then, so they reach the bridge instead of the flush.
+// lines back for up to 2 s of board time until then, so they reach the bridge instead of the
+// flush. Board time stands still while the port settles (HostPort::settling), and what the
+// opener sends meanwhile is read at once.
+// A master whose slave was never opened reports no POLLHUP: until the first program has opened
+// and closed the terminal it counts as open, so the settling starts when the simulator starts and
+// the start-up lines then wait in the terminal for the first program (the bridge, which opens the
+// link as soon as it appears, gets them). Opening and closing the slave once here would make
+// "no program" visible from the start, but the sketch would then wait its 2 s for the port and
+// start calibrating after the synthetic motion's initial rest.
 #include <fcntl.h>
 #include <poll.h>
 #include <stdlib.h>
@@ -21,7 +29,7 @@
 
 namespace {
 
-constexpr int kOpenSettleMs = 100;
+constexpr int kOpenSettleMs = 300;
 
 class PtyPort : public HostPort {
  public:
@@ -47,7 +55,7 @@ class PtyPort : public HostPort {
     updateConnection();
     pollfd p{master_, POLLIN, 0};
     int timeoutMs = timeoutUs <= 0 ? 0 : static_cast<int>((timeoutUs + 999) / 1000);
-    if (!connected_) {
+    if (!connected_ && !opening_) {
       // POLLHUP would wake poll at once: just wait.
       if (timeoutUs > 0) usleep(static_cast<useconds_t>(timeoutUs));
       return;
@@ -64,6 +72,11 @@ class PtyPort : public HostPort {
   bool connected() override {
     updateConnection();
     return connected_;
+  }
+
+  bool settling() override {
+    updateConnection();
+    return opening_;
   }
 
   bool send(const std::string& bytes) override {
@@ -102,7 +115,7 @@ class PtyPort : public HostPort {
     const bool open = (p.revents & POLLHUP) == 0;
     if (!open) {
       // The program closed it: forget what it did not read, so the next one gets only fresh lines.
-      if (connected_) tcflush(master_, TCIOFLUSH);
+      if (connected_ || opening_) tcflush(master_, TCIOFLUSH);
       connected_ = opening_ = false;
       return;
     }

@@ -53,6 +53,12 @@ class Simulation {
   // Serial I/O, real-time pacing and the stop conditions; runs every kPumpPeriodUs of simulated time.
   void pump(uint64_t elapsedUs) {
     if (stopRequested) throw StopSimulation{0, "stopped by a signal"};
+    if (port_.settling()) {
+      // A program is setting the port up: board time stands still meanwhile (HostPort::settling).
+      const auto pausedAt = std::chrono::steady_clock::now();
+      while (port_.settling() && !stopRequested) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      wallStart_ += std::chrono::steady_clock::now() - pausedAt;
+    }
     drainOutput();
     std::string in;
     int64_t waitUs = 0;
