@@ -30,10 +30,20 @@ scripts/install-deps.sh run
 
 echo "start: building the virtual board (the first time takes a few minutes; its progress below)"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-# Only cmake's progress lines ("[ 42%] Building ..."); errors still reach the terminal on stderr,
-# and a failed build stops here (pipefail).
-cmake --build build --target vrduino-sim -j"$(nproc 2>/dev/null || echo 2)" \
-  | { grep --line-buffered -E '^\[ *[0-9]+%\]' || true; }
+# Only the build's progress lines (Makefiles: "[ 42%] Building ...", Ninja: "[12/80] Building ...");
+# the whole output goes to build/start-build.log, and its end to stderr if the build fails (Ninja
+# prints the compiler's errors on stdout).
+mkdir -p build
+set +e
+cmake --build build --target vrduino-sim -j"$(nproc 2>/dev/null || echo 2)" 2>&1 | tee build/start-build.log \
+  | { grep --line-buffered -E '^\[ *[0-9]+(%|/[0-9]+)\]' || true; }
+built=${PIPESTATUS[0]}
+set -e
+if [ "$built" -ne 0 ]; then
+  echo "start: the build of the virtual board failed; the end of build/start-build.log:" >&2
+  tail -n 30 build/start-build.log >&2
+  exit 1
+fi
 
 case "$choice" in
   auto) exec node web/server.js --auto ${pass[@]+"${pass[@]}"} ;;   # the board if one is plugged in
