@@ -30,7 +30,7 @@ const char* const kUsage =
     "                     VrduinoBuiltinRecording.h): raw words without white noise, at most 40 KB.\n"
     "  --duration S       seconds to generate (default: one pass of the script, 60 s for\n"
     "                     'full', 25 s for 'short'); the motion loops for longer durations.\n"
-    "                     A recording has 2 to 3.6e6 samples (an hour at 1 kHz; it is made in\n"
+    "                     An --out recording has 2 to 3.6e6 samples (an hour at 1 kHz; it is made in\n"
     "                     memory, about 1 GB at most)\n"
     "  --rate HZ          sample rate (default 1000 for --out, 100 for --header)\n"
     "  --seed N           sensor-model seed (default 1)\n"
@@ -180,8 +180,9 @@ int main(int argc, char** argv) {
     return m;
   };
 
-  // The recording is made in memory (about 290 B per sample with its copy for writing): cap it at
-  // an hour at 1 kHz, about 1 GB, and ask for at least two samples.
+  // The --out recording is made in memory (about 290 B per sample with its copy for writing): cap
+  // it at an hour at 1 kHz, about 1 GB, and ask for at least two samples. (--header has its own,
+  // far smaller limit, the sketch's flash, which writeBuiltinRecordingHeader checks.)
   const double kMaxSamples = 3.6e6;
   auto checkSize = [&](const char* what, double r, MotionScript defaultScript) -> bool {
     const double d = duration > 0 ? duration : SyntheticMotion(motionFor(defaultScript)).periodS();
@@ -202,7 +203,6 @@ int main(int argc, char** argv) {
     return false;
   };
   if (!outPath.empty() && !checkSize("--out", rate > 0 ? rate : 1000.0, MotionScript::kFull)) return 2;
-  if (!headerPath.empty() && !checkSize("--header", rate > 0 ? rate : 100.0, MotionScript::kShort)) return 2;
 
   if (!outPath.empty()) {
     const SyntheticMotionSettings motion = motionFor(MotionScript::kFull);
