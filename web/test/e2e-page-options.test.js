@@ -226,6 +226,9 @@ test('status line: mode, dropped lines, last message; the board unplugged, the b
   await pty.stop();
   const gone = await untilStatus(page, /^board: disconnected /, 'board disconnected');
   assert.doesNotMatch(gone, /magnetometer|board filters/, 'what INFO said of the unplugged board is forgotten');
+  assert.match(gone, / · mode \? /, 'and its mode: a board that comes back starts in its start-up mode');
+  assert.equal(await page.evaluate(() => document.querySelector('button[data-cmd="0"]').classList.contains('on')), false,
+    'no mode button lit for a board that is gone');
   assert.ok(await page.evaluate(() => document.getElementById('status').classList.contains('offline')));
 
   const { port } = server;
@@ -244,6 +247,18 @@ test('status line: mode, dropped lines, last message; the board unplugged, the b
   await page.close();
 });
 
+test('visualizer: the keys its buttons name (0-7, r, b, m) reach the board; other keys do not', async () => {
+  const page = await browser.newPage();
+  await page.goto(`${server.base}/visualizer.html?mode=none`);
+  await until(page, () => window.vrduinoVisualizer?.connection.board === 'connected', null, 'board connected');
+  const before = board.received.length;
+  for (const key of ['r', 'x', '1', 'b', 'q']) await page.keyboard.press(key);
+  const deadline = Date.now() + 5000;
+  while (board.received.length - before < 3 && Date.now() < deadline) await page.waitForTimeout(50);
+  assert.deepEqual(board.received.slice(before), ['r', '1', 'b']);
+  await page.close();
+});
+
 test('visualizer on HEAD lines: the head tracker twin shows their QH, the complementary twin their QC', async () => {
   const page = await browser.newPage();
   await page.goto(`${server.base}/visualizer.html?mode=7`);
@@ -255,6 +270,10 @@ test('visualizer on HEAD lines: the head tracker twin shows their QH, the comple
   const close = (a, b, what) => assert.ok(a.every((x, i) => Math.abs(x - b[i]) < 1e-6), `${what}: ${a} vs ${b}`);
   close(snap.twins.QH.streamed, unit(v.slice(1, 5)), 'QH twin = the line\'s head tracker');
   close(snap.twins.QC.streamed, unit(v.slice(5, 9)), 'QC twin = the line\'s complementary filter');
+  // HEAD lines carry no QG and no EA: those twins say so instead of showing a frozen pose as current.
+  await until(page, () => window.vrduinoVisualizer.twins().QG.label.endsWith('(not streamed now)'), null, 'QG labelled not streamed');
+  const labels = await page.evaluate(() => Object.fromEntries(Object.entries(window.vrduinoVisualizer.twins()).map(([k, t]) => [k, t.label])));
+  assert.deepEqual(labels, { QG: 'gyro · QG (not streamed now)', EA: 'accel · EA (not streamed now)', QC: 'comp · QC', QH: 'head tracker · QH' });
   assert.deepEqual(page.errors, []);
   await page.close();
 });

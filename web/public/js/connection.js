@@ -117,6 +117,7 @@ export class BridgeConnection {
   forgetBoard() {
     this.magInfo = null;
     this.boardReadRate = undefined;
+    this.mode = null;  // a board that comes back starts in its start-up mode; its lines will say
   }
 
   /** Sends one protocol command byte to the board (others are not sent). */

@@ -44,6 +44,11 @@ const names = {
   QG: 'gyro · QG', EA: 'accel · EA', QC: 'comp · QC', QH: 'head tracker · QH',
 };
 const labels = {};
+// When each twin's line last came (performance.now() ms): a twin whose lines stopped (HEAD carries
+// no QG or EA; FLAT, INFO carry no orientation) is labelled as not streamed rather than shown as
+// if its frozen pose were current.
+const lastUpdateMs = { QG: -Infinity, EA: -Infinity, QC: -Infinity, QH: -Infinity };
+const STALE_TWIN_MS = 1000;
 for (const [key, twin] of Object.entries(twins)) {
   twin.position.set(...layout[key]);
   scene.add(twin);
@@ -74,9 +79,13 @@ const connection = new BridgeConnection({
     modeRequest.observe(line);
     const v = line.values;
     switch (line.kind) {
-      case 'QG': case 'QC': case 'QH': setTwinQuaternion(twins[line.kind], v); break;
-      case 'EA': if (v.every(Number.isFinite)) setTwinEuler(twins.EA, v[0], v[1], v[2]); break;
-      case 'HEAD': setTwinQuaternion(twins.QH, v.slice(1, 5)); setTwinQuaternion(twins.QC, v.slice(5, 9)); break;
+      case 'QG': case 'QC': case 'QH': setTwinQuaternion(twins[line.kind], v); lastUpdateMs[line.kind] = arrivalMs; break;
+      case 'EA': if (v.every(Number.isFinite)) setTwinEuler(twins.EA, v[0], v[1], v[2]); lastUpdateMs.EA = arrivalMs; break;
+      case 'HEAD':
+        setTwinQuaternion(twins.QH, v.slice(1, 5));
+        setTwinQuaternion(twins.QC, v.slice(5, 9));
+        lastUpdateMs.QH = lastUpdateMs.QC = arrivalMs;
+        break;
       case 'FLAT': plot.add(arrivalMs, v); break;
       case 'MESSAGE': if (line.magcal) magcalPanel.update(line.magcal); break;
       default: break;
@@ -86,9 +95,17 @@ const connection = new BridgeConnection({
   },
 });
 
+// The buttons, and their keys as the labels say (0-7, r, b, m), as on the render page.
+const commandButtons = new Map();
 for (const button of document.querySelectorAll('button[data-cmd]')) {
   button.addEventListener('click', () => connection.send(button.dataset.cmd));
+  commandButtons.set(button.dataset.cmd, button);
 }
+window.addEventListener('keydown', (e) => {
+  if (e.ctrlKey || e.metaKey || e.altKey || !commandButtons.has(e.key)) return;
+  connection.send(e.key);
+  e.preventDefault();
+});
 
 // State for people (status line) and for the end-to-end test.
 const state = {
@@ -100,7 +117,7 @@ const state = {
     time: magcalPanel.timeBar.style.width, coverage: magcalPanel.coverageBar.style.width }),
   twins: () => Object.fromEntries(Object.entries(twins).map(([k, t]) => [k, {
     streamed: t.userData.streamed, displayed: [t.quaternion.w, t.quaternion.x, t.quaternion.y, t.quaternion.z],
-    updates: t.userData.updates,
+    updates: t.userData.updates, label: labels[k].textContent,
   }])),
   connection,
   modeRequest,
@@ -121,7 +138,12 @@ const projected = new THREE.Vector3();
 function frame() {
   requestAnimationFrame(frame);
   renderer.render(scene, camera);
+  const nowMs = performance.now();
   for (const [key, twin] of Object.entries(twins)) {
+    const stale = nowMs - lastUpdateMs[key] > STALE_TWIN_MS;
+    const text = stale ? `${names[key]} (not streamed now)` : names[key];
+    if (labels[key].textContent !== text) labels[key].textContent = text;
+    labels[key].classList.toggle('stale', stale);
     projected.copy(twin.position).add(new THREE.Vector3(0, -16, 0)).project(camera);
     labels[key].style.left = `${((projected.x + 1) / 2) * view.clientWidth}px`;
     labels[key].style.top = `${((1 - projected.y) / 2) * view.clientHeight}px`;
