@@ -1,8 +1,12 @@
 # ctest helper: runs a tool and checks its exit status and output.
 #   cmake -DTOOL=... -DARGS="a;b" -DEXPECT_RC=N [-DSTDOUT_REGEX=...] [-DSTDERR_REGEX=...]
-#         [-DSTDOUT_LINES=N] [-DJSON_CHECK=ON] -P RunTool.cmake
+#         [-DSTDOUT_LINES=N] [-DJSON_CHECK=ON] [-DFILE_CHECK=F [-DFILE_REGEX=...] [-DFILE_NOT_REGEX=...]]
+#         [-DFILE_ABSENT=F (must not be written)] -P RunTool.cmake
 # ARGS is a list separated by '|' (so that values may contain ';').
 string(REPLACE "|" ";" args "${ARGS}")
+if(DEFINED FILE_ABSENT)
+  file(REMOVE "${FILE_ABSENT}")
+endif()
 if(DEFINED FILE_CHECK)
   file(REMOVE "${FILE_CHECK}")
 endif()
@@ -45,6 +49,9 @@ if(JSON_CHECK)
       message(FATAL_ERROR "first filter ${label}: inclination ${incl}, expected gyro below ${JSON_GYRO_INCLINATION_BELOW}")
     endif()
   endif()
+endif()
+if(DEFINED FILE_ABSENT AND EXISTS "${FILE_ABSENT}")
+  message(FATAL_ERROR "${FILE_ABSENT} was written, but should not have been")
 endif()
 if(DEFINED FILE_CHECK)
   # A file the tool wrote: must match FILE_REGEX and must not match FILE_NOT_REGEX.

@@ -22,6 +22,10 @@ vrduino_tool_test(synth_too_long vrduino-synth 2 "-DARGS=--out|${synth_out}.unus
                   "-DSTDERR_REGEX=--out: 86400 s at 1000 Hz is 86400000 samples, more than the 3600000")
 vrduino_tool_test(synth_too_short vrduino-synth 2 "-DARGS=--out|${synth_out}.unused|--rate|0.5|--duration|1"
                   "-DSTDERR_REGEX=--out: 1 s at 0.5 Hz is 0 samples; a recording needs at least 2")
+# A built-in recording too large for the sketch's flash is refused before the --out recording is
+# written (it used to be written first).
+vrduino_tool_test(synth_header_too_large vrduino-synth 1 "-DARGS=--out|${synth_out}.not-written|--header|${synth_out}.h|--duration|100"
+                  "-DSTDERR_REGEX=the built-in recording must fit in 40960 bytes" "-DFILE_ABSENT=${synth_out}.not-written")
 vrduino_tool_test(synth_negative_stress vrduino-synth 2 "-DARGS=--out|${synth_out}.unused|--vibration-mps2|-5"
                   "-DSTDERR_REGEX=--vibration-mps2 is a size: it must be >= 0")
 vrduino_tool_test(synth_write vrduino-synth 0 "-DARGS=--out|${synth_out}|--duration|12|--rate|200"

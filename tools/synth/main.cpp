@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -204,6 +205,22 @@ int main(int argc, char** argv) {
   };
   if (!outPath.empty() && !checkSize("--out", rate > 0 ? rate : 1000.0, MotionScript::kFull)) return 2;
 
+  // The built-in recording is made first (in memory, 40 KB at most): one it cannot make is refused
+  // before the --out recording is written.
+  std::ostringstream headerText;
+  double headerRate = 0, headerDuration = 0;
+  if (!headerPath.empty()) {
+    const SyntheticMotionSettings motion = motionFor(MotionScript::kShort);
+    headerRate = rate > 0 ? rate : 100.0;
+    headerDuration = duration > 0 ? duration : SyntheticMotion(motion).periodS();
+    std::string error;
+    if (!writeBuiltinRecordingHeader(headerText, motion, sensor, headerRate, headerDuration,
+                                     regenerate + " --header " + headerPath, &error)) {
+      std::fprintf(stderr, "vrduino-synth: %s\n", error.c_str());
+      return 1;
+    }
+  }
+
   if (!outPath.empty()) {
     const SyntheticMotionSettings motion = motionFor(MotionScript::kFull);
     const double r = rate > 0 ? rate : 1000.0;
@@ -228,29 +245,19 @@ int main(int argc, char** argv) {
   }
 
   if (!headerPath.empty()) {
-    const SyntheticMotionSettings motion = motionFor(MotionScript::kShort);
-    const double r = rate > 0 ? rate : 100.0;
-    const double d = duration > 0 ? duration : SyntheticMotion(motion).periodS();
     std::ofstream out(headerPath);
     if (!out) {
       std::fprintf(stderr, "vrduino-synth: cannot open %s for writing\n", headerPath.c_str());
       return 1;
     }
-    std::string error;
-    if (!writeBuiltinRecordingHeader(out, motion, sensor, r, d,
-                                     regenerate + " --header " + headerPath, &error)) {
-      out.close();
-      std::remove(headerPath.c_str());
-      std::fprintf(stderr, "vrduino-synth: %s\n", error.c_str());
-      return 1;
-    }
+    out << headerText.str();
     out.close();
     if (!out) {
       std::fprintf(stderr, "vrduino-synth: writing %s failed\n", headerPath.c_str());
       return 1;
     }
     std::printf("wrote the built-in recording (%.0f samples at %g Hz) to %s\n",
-                std::floor(d * r + 1e-9), r, headerPath.c_str());
+                std::floor(headerDuration * headerRate + 1e-9), headerRate, headerPath.c_str());
   }
   return 0;
 }
