@@ -9,9 +9,6 @@ export class UrlOptions {
     this.errors = [];
   }
 
-  has(name) { return this.params.has(name); }
-  get(name) { return this.params.get(name); }
-
   /** A switch: absent → fallback; '1' → true, '0' → false; anything else is an error (fallback). */
   flag(name, fallback) {
     if (!this.params.has(name)) return fallback;
@@ -41,6 +38,18 @@ export class UrlOptions {
       return used;
     }
     return v;
+  }
+
+  /**
+   * ?mode, the stream mode a page sends: `{ explicit, automatic }`. A digit 0-7 is sent on connect
+   * (explicit); absent, the page may ask for its own mode while the board shows its start-up mode
+   * (automatic); 'none' sends nothing; another value is an error and sends nothing.
+   */
+  streamMode() {
+    const v = this.params.get('mode');
+    if (v !== null && /^[0-7]$/.test(v)) return { explicit: v, automatic: false };
+    if (v !== null && v !== 'none') this.errors.push(`unknown ?mode=${v} (use 0-7 or none); no mode sent`);
+    return { explicit: null, automatic: v === null };
   }
 
   /** One of `choices` (exact): absent → fallback; another value is an error (fallback). */

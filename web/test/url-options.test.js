@@ -36,3 +36,13 @@ test('bad values: the default or the clamped value, and a sentence for each', ()
   assert.equal(high.number('horizon', 0, { min: 0, max: 100, unit: 'ms' }), 100);
   assert.deepEqual(high.errors, ['?horizon=500 is outside 0 to 100 ms; using 100 ms']);
 });
+
+test('?mode: a digit is sent on connect, absent lets the page ask, none and bad values send nothing', () => {
+  const cases = [['', { explicit: null, automatic: true }], ['?mode=5', { explicit: '5', automatic: false }],
+    ['?mode=none', { explicit: null, automatic: false }], ['?mode=9', { explicit: null, automatic: false }]];
+  for (const [search, expected] of cases) {
+    const o = new UrlOptions(search);
+    assert.deepEqual(o.streamMode(), expected, search);
+    assert.deepEqual(o.errors, search === '?mode=9' ? ['unknown ?mode=9 (use 0-7 or none); no mode sent'] : [], search);
+  }
+});

@@ -30,7 +30,6 @@ import { UrlOptions } from '/shared/url-options.js';
 
 // A URL value the page cannot use is said on the HUD (options.errors), not dropped.
 const options = new UrlOptions(location.search);
-const params = options.params;
 const MAX_HORIZON_MS = 100; // HeadPose's limit, also where the = key stops
 
 const settings = {
@@ -40,7 +39,7 @@ const settings = {
   k2: options.number('k2', P.distortionK2),
   frozen: false, // hold the current view (inspect it, take a screenshot) while the board moves on
 };
-const mountName = params.get('mount');
+const mountName = options.params.get('mount');
 const mounting = mountName === null ? DEFAULT_MOUNTING : mountingByName(mountName) ?? DEFAULT_MOUNTING;
 const mountError = mountName !== null && !mountingByName(mountName)
   ? `unknown ?mount=${mountName} (use ${mountingNames().join(', ')}); using ${DEFAULT_MOUNTING.name}` : null;
@@ -61,11 +60,8 @@ const projections = { left: perspectiveFromFrustum(computeEyeFrustum('left', P))
 
 // ?mode=N is the user's choice, sent on connect; without it the page asks for HEAD only while the
 // board shows its start-up mode; ?mode=none never sends a mode.
-const modeParam = params.get('mode');
-const explicitMode = modeParam !== null && /^[0-7]$/.test(modeParam) ? modeParam : null;
-const modeRequest = new HeadModeRequest({ enabled: modeParam === null });
-const modeError = modeParam !== null && modeParam !== 'none' && explicitMode === null
-  ? `unknown ?mode=${modeParam} (use 0-7 or none); no mode sent` : null;
+const { explicit: explicitMode, automatic: automaticMode } = options.streamMode();
+const modeRequest = new HeadModeRequest({ enabled: automaticMode });
 const connection = new BridgeConnection({
   onOpen: () => {
     if (explicitMode !== null) connection.send(explicitMode);
@@ -166,6 +162,6 @@ function frame() {
     + `neck model ${settings.neck ? 'on' : 'off'}`
     + ` · ${settings.lens ? `lens distortion K1 ${settings.k1.toFixed(2)} K2 ${settings.k2.toFixed(2)}` : 'plain stereo'}`
     + ' · r re-centres the heading'
-    + (hint ? `\n${hint}` : '') + [mountError, modeError, ...options.errors].filter(Boolean).map((e) => `\n${e}`).join('');
+    + (hint ? `\n${hint}` : '') + [mountError, ...options.errors].filter(Boolean).map((e) => `\n${e}`).join('');
 }
 frame();

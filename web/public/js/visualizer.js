@@ -13,7 +13,6 @@ import { MagCalPanel } from './magcal-panel.js';
 
 // A URL value the page cannot use is said on the status line (options.errors), not dropped.
 const options = new UrlOptions(location.search);
-const params = options.params;
 const view = document.getElementById('view');
 const statusEl = document.getElementById('status');
 
@@ -64,12 +63,8 @@ const magcalPanel = new MagCalPanel(document.getElementById('magcal'));
 // ?mode=N sends mode N whenever the page connects; ?mode=none sends nothing. By default the page asks
 // for THREED only while the board is still in its start-up mode, never over a mode someone chose
 // (the render page's rule, web/shared/head-mode-request.js).
-const modeParam = params.get('mode');
-const explicitMode = modeParam !== null && /^[0-7]$/.test(modeParam) ? modeParam : null;
-if (modeParam !== null && modeParam !== 'none' && explicitMode === null) {
-  options.errors.push(`unknown ?mode=${modeParam} (use 0-7 or none); no mode sent`);
-}
-const modeRequest = new HeadModeRequest({ enabled: modeParam === null, command: '2', waitMs: VISUALIZER_WAIT_MS });
+const { explicit: explicitMode, automatic: automaticMode } = options.streamMode();
+const modeRequest = new HeadModeRequest({ enabled: automaticMode, command: '2', waitMs: VISUALIZER_WAIT_MS });
 
 const connection = new BridgeConnection({
   onOpen: () => {
