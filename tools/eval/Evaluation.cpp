@@ -80,10 +80,10 @@ vrrec::Recording loadTrial(const std::string& path, double resampleHz) {
   if (resampleHz > 0.0) rec = resampleRecording(rec, resampleHz);
   // The metric uses the scored samples with finite truth: without one the trial has no figures, and
   // leaving it out of the means quietly would report fewer trials than given.
+  // The same test as the metric's (vrmetric::scoreTrial).
   bool any = false;
   for (const vrrec::RecordingSample& s : rec.samples)
-    if (s.scored && std::isfinite(s.truth[0]) && std::isfinite(s.truth[1]) && std::isfinite(s.truth[2]) &&
-        std::isfinite(s.truth[3])) {
+    if (s.scored && hostmath::isFinite(vrmetric::Quatd{s.truth[0], s.truth[1], s.truth[2], s.truth[3]})) {
       any = true;
       break;
     }
