@@ -185,25 +185,25 @@ int main(int argc, char** argv) {
   // it at an hour at 1 kHz, about 1 GB, and ask for at least two samples. (--header has its own,
   // far smaller limit, the sketch's flash, which writeBuiltinRecordingHeader checks.)
   const double kMaxSamples = 3.6e6;
-  auto checkSize = [&](const char* what, double r, MotionScript defaultScript) -> bool {
-    const double d = duration > 0 ? duration : SyntheticMotion(motionFor(defaultScript)).periodS();
+  const SyntheticMotionSettings outMotion = motionFor(MotionScript::kFull);
+  const double outRate = rate > 0 ? rate : 1000.0;
+  const double outDuration = duration > 0 ? duration : SyntheticMotion(outMotion).periodS();
+  if (!outPath.empty()) {
+    const double r = outRate, d = outDuration;
     const double n = std::floor(d * r + 1e-9);
     char text[240];
     if (n > kMaxSamples) {
       std::snprintf(text, sizeof text,
-                    "%s: %g s at %g Hz is %.0f samples, more than the %.0f (an hour at 1 kHz, about 1 GB of "
+                    "--out: %g s at %g Hz is %.0f samples, more than the %.0f (an hour at 1 kHz, about 1 GB of "
                     "memory) one recording may have; generate shorter ones",
-                    what, d, r, n, kMaxSamples);
-    } else if (n < 2) {
-      std::snprintf(text, sizeof text, "%s: %g s at %g Hz is %.0f samples; a recording needs at least 2", what, d,
-                    r, n);
-    } else {
-      return true;
+                    d, r, n, kMaxSamples);
+      return usageError(text);
     }
-    usageError(text);
-    return false;
-  };
-  if (!outPath.empty() && !checkSize("--out", rate > 0 ? rate : 1000.0, MotionScript::kFull)) return 2;
+    if (n < 2) {
+      std::snprintf(text, sizeof text, "--out: %g s at %g Hz is %.0f samples; a recording needs at least 2", d, r, n);
+      return usageError(text);
+    }
+  }
 
   // The built-in recording is made first (in memory, 40 KB at most): one it cannot make is refused
   // before the --out recording is written.
@@ -222,9 +222,8 @@ int main(int argc, char** argv) {
   }
 
   if (!outPath.empty()) {
-    const SyntheticMotionSettings motion = motionFor(MotionScript::kFull);
-    const double r = rate > 0 ? rate : 1000.0;
-    const double d = duration > 0 ? duration : SyntheticMotion(motion).periodS();
+    const SyntheticMotionSettings& motion = outMotion;
+    const double r = outRate, d = outDuration;
     MagnetometerModelSettings mag = ideal ? MagnetometerModelSettings::ideal() : MagnetometerModelSettings();
     mag.seed = static_cast<uint32_t>(seed) + 1000u;
     const std::vector<RecordedSample> samples = generateRecording(motion, sensor, r, d, withMag ? &mag : nullptr);
